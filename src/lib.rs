@@ -1,0 +1,4 @@
+//! armstiff: an FMI co-simulation unit of the human arm.
+//!
+//! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
+//! thin and knows no physics (see `../shared/DESIGN.md` and the README).

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Runs every test of armstiff: Rust unit and integration tests (nextest),
+# doc tests, benchmark compilation, and the Python (pytest + fmpy) tests
+# against freshly built FMUs. This is the README's test command; .ci/run calls it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+
+echo "== Rust tests"
+cargo nextest run --workspace --no-fail-fast
+cargo test --workspace --doc -q
+echo "== benchmarks compile"
+cargo bench --workspace --no-run -q
+
+if [ -d fmu_build ]; then
+  echo "== building FMUs"
+  cargo run --release -q -p fmu_build -- --no-trial
+fi
+
+echo "== Python tests"
+set +e
+.venv/bin/python -m pytest -q tests/python
+rc=$?
+set -e
+# pytest's 5 means "no tests collected": not a failure while no Python test exists yet.
+if [ $rc -ne 0 ] && [ $rc -ne 5 ]; then exit $rc; fi
+echo "all tests passed"
