@@ -2,3 +2,5 @@
 //!
 //! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
+
+pub mod muscle;

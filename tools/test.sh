@@ -6,16 +6,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 
+if [ -d fmu_build ]; then
+  echo "== main job: building FMUs (and the default trial)"
+  cargo run --release -q -p fmu_build
+fi
+
 echo "== Rust tests"
 cargo nextest run --workspace --no-fail-fast
 cargo test --workspace --doc -q
 echo "== benchmarks compile"
 cargo bench --workspace --no-run -q
 
-if [ -d fmu_build ]; then
-  echo "== building FMUs"
-  cargo run --release -q -p fmu_build -- --no-trial
-fi
 
 echo "== Python tests"
 set +e
