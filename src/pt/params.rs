@@ -1,0 +1,163 @@
+//! Parameters of the lumped Poynting–Thomson joint (seed 000 Fig. 1B) and the
+//! coefficients of its characteristic polynomial (seed 000 Eqs. 11–13).
+use super::error::{positive, PtError};
+
+/// Inertia, muscle (parallel) stiffness, tendon (series) stiffness and muscle
+/// damping of one PT joint. Rotational or translational, in consistent SI:
+/// kg·m² or kg, N·m/rad or N/m, N·m/rad or N/m, N·m·s/rad or N·s/m.
+///
+/// Build it with [`PtParams::new`] (or [`PtParams::from_kappa`]) so that every
+/// field is finite and positive; the analysis relies on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PtParams {
+    /// Inertia M of the load, kg·m² (or kg).
+    pub inertia: f64,
+    /// Muscle-fibre stiffness K^P, N·m/rad (or N/m).
+    pub k_p: f64,
+    /// Tendon stiffness K^S, N·m/rad (or N/m).
+    pub k_s: f64,
+    /// Muscle-fibre damping C^P, N·m·s/rad (or N·s/m).
+    pub c_p: f64,
+}
+
+/// Coefficients of the monic characteristic polynomial of seed 000 Eq. 13,
+/// λ³ + a2·λ² + a1·λ + a0, with A = K^S + K^P, B = K^S, C = K^S·K^P (Eq. 12):
+/// a2 = A/C^P (1/s), a1 = B/M (1/s²), a0 = C/(M·C^P) (1/s³).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CharPoly {
+    pub a2: f64,
+    pub a1: f64,
+    pub a0: f64,
+}
+
+/// Parameters are accepted only while the root scale stays within this range,
+/// so that Q³ and R² (which scale as s⁶) stay representable.
+const SCALE_LIMIT: f64 = 1e50;
+
+impl PtParams {
+    /// Validates the parameters: each must be finite and > 0; the error names
+    /// the first one that is not (`inertia`, `k_p`, `k_s`, `c_p`).
+    pub fn new(inertia: f64, k_p: f64, k_s: f64, c_p: f64) -> Result<Self, PtError> {
+        let p = PtParams {
+            inertia: positive("inertia", inertia)?,
+            k_p: positive("k_p", k_p)?,
+            k_s: positive("k_s", k_s)?,
+            c_p: positive("c_p", c_p)?,
+        };
+        let poly = p.char_poly();
+        for (name, v) in [("a2 = (K^S + K^P)/C^P", poly.a2), ("a1 = K^S/M", poly.a1), ("a0 = K^S K^P/(M C^P)", poly.a0)] {
+            if !v.is_finite() || v <= 0.0 {
+                return Err(PtError::OutOfScale { what: name, value: v });
+            }
+        }
+        let s = poly.scale();
+        if !(1.0 / SCALE_LIMIT..=SCALE_LIMIT).contains(&s) {
+            return Err(PtError::OutOfScale { what: "the root scale max(a2, √a1, ∛a0) in 1/s", value: s });
+        }
+        Ok(p)
+    }
+
+    /// Like [`PtParams::new`] with K^S = κ·K^P (seed 000, text before Eq. 21).
+    pub fn from_kappa(inertia: f64, k_p: f64, kappa: f64, c_p: f64) -> Result<Self, PtError> {
+        let k_p = positive("k_p", k_p)?;
+        let kappa = positive("kappa", kappa)?;
+        PtParams::new(inertia, k_p, kappa * k_p, c_p)
+    }
+
+    /// κ = K^S/K^P (dimensionless).
+    pub fn kappa(&self) -> f64 {
+        self.k_s / self.k_p
+    }
+
+    /// A, B, C of seed 000 Eq. 12.
+    pub fn abc(&self) -> (f64, f64, f64) {
+        (self.k_s + self.k_p, self.k_s, self.k_s * self.k_p)
+    }
+
+    /// The monic characteristic polynomial of Eq. 11, i.e. Eq. 13.
+    ///
+    /// Eq. 11 as printed starts with M·ẍ; derived from M·v̇ = −σ,
+    /// σ = K^S(x − z) = K^P·z + C^P·ż it is M·x''' + (M/C^P)(K^S + K^P)·ẍ
+    /// + K^S·ẋ + (K^S K^P/C^P)·x = 0, whose monic form is Eq. 13 as printed.
+    pub fn char_poly(&self) -> CharPoly {
+        let (a, b, c) = self.abc();
+        CharPoly { a2: a / self.c_p, a1: b / self.inertia, a0: c / (self.inertia * self.c_p) }
+    }
+}
+
+impl CharPoly {
+    /// P(λ) at a complex λ (Horner).
+    pub fn eval(&self, l: nalgebra::Complex<f64>) -> nalgebra::Complex<f64> {
+        ((l + self.a2) * l + self.a1) * l + self.a0
+    }
+
+    /// P'(λ) at a complex λ.
+    pub fn derivative(&self, l: nalgebra::Complex<f64>) -> nalgebra::Complex<f64> {
+        (l * 3.0 + 2.0 * self.a2) * l + self.a1
+    }
+
+    /// max(|a2|, √|a1|, ∛|a0|), 1/s: the magnitude of the largest root up to a
+    /// factor of about 3 (Fujiwara's bound).
+    pub fn scale(&self) -> f64 {
+        self.a2.abs().max(self.a1.abs().sqrt()).max(self.a0.abs().cbrt())
+    }
+
+    /// Cardano's Q and R of seed 000 Eq. 14 (1/s² and 1/s³):
+    /// Q = a1/3 − (a2/3)², R = a2·a1/6 − a0/2 − (a2/3)³.
+    pub fn cardano_q_r(&self) -> (f64, f64) {
+        let t = self.a2 / 3.0;
+        (self.a1 / 3.0 - t * t, self.a2 * self.a1 / 6.0 - self.a0 / 2.0 - t * t * t)
+    }
+
+    /// Δ = Q³ + R² (1/s⁶), seed 000 Eq. 14 text: > 0 one real root and a
+    /// complex pair, < 0 three distinct real roots, = 0 a repeated root.
+    pub fn discriminant(&self) -> f64 {
+        let (q, r) = self.cardano_q_r();
+        q * q * q + r * r
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_bad_parameter_is_named() {
+        let good = [0.002, 18.9, 189.0, 0.37];
+        let names = ["inertia", "k_p", "k_s", "c_p"];
+        for (i, name) in names.iter().enumerate() {
+            for bad in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut v = good;
+                v[i] = bad;
+                let e = PtParams::new(v[0], v[1], v[2], v[3]).unwrap_err();
+                assert_eq!(e.parameter(), Some(*name), "{e}");
+                match e {
+                    PtError::NotFinite { value, .. } | PtError::NotPositive { value, .. } => {
+                        assert!(value.to_bits() == bad.to_bits() || value == bad)
+                    }
+                    other => panic!("unexpected {other}"),
+                }
+            }
+        }
+        assert!(PtParams::new(good[0], good[1], good[2], good[3]).is_ok());
+    }
+
+    #[test]
+    fn extreme_scales_are_reported_not_overflowed() {
+        let e = PtParams::new(1e-300, 1e300, 1e300, 1e-300).unwrap_err();
+        assert!(matches!(e, PtError::OutOfScale { .. }), "{e}");
+    }
+
+    #[test]
+    fn eq15_closed_form_equals_q3_plus_r2() {
+        // Seed 000 Eq. 15 with its (C^P)^4 denominator, checked against Eq. 14.
+        let p = PtParams::new(0.12, 178.0, 1780.0, 8.8).unwrap();
+        let (a, b, c) = p.abc();
+        let (m, cp) = (p.inertia, p.c_p);
+        let eq15 = (4.0 * b.powi(3) * cp.powi(4) - m * (a * a * b * b + 18.0 * a * b * c - 27.0 * c * c) * cp * cp
+            + 4.0 * m * m * a.powi(3) * c)
+            / (108.0 * cp.powi(4) * m.powi(3));
+        let d = p.char_poly().discriminant();
+        assert!((eq15 - d).abs() <= 1e-9 * d.abs().max(eq15.abs()), "{eq15} vs {d}");
+    }
+}
