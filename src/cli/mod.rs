@@ -1,0 +1,3 @@
+//! Subcommands of the `armstiff` tool, one module each.
+pub mod lump;
+pub mod pt;
