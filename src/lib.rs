@@ -5,3 +5,7 @@
 
 pub mod muscle;
 pub mod pt;
+pub mod cosim;
+pub mod fmi;
+pub mod fmu_models;
+pub mod pt_joint;

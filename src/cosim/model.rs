@@ -1,0 +1,124 @@
+//! What a co-simulation model implements. The FMI layer drives any
+//! `dyn CoSimModel` through this trait; it never sees the physics.
+use std::fmt;
+
+use super::variables::VariableTable;
+
+/// A rejected get/set/initialise/restore call, naming what was wrong.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// The variable index or element does not exist (or has another type).
+    UnknownVariable { var: usize, element: usize },
+    /// A value the model cannot accept (NaN, infinite, out of range, non-positive).
+    InvalidValue { name: String, value: String, reason: String },
+    /// A parameter combination rejected at initialisation.
+    InvalidParameters { name: String, reason: String },
+    /// The variable cannot be set (output, calculated parameter, constant).
+    NotSettable { name: String },
+    /// A saved state that does not belong to this model or is corrupt.
+    BadState(String),
+    /// The model does not offer this feature (e.g. input derivatives).
+    Unsupported(String),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::UnknownVariable { var, element } => write!(f, "no variable #{var} element {element} of this type"),
+            ModelError::InvalidValue { name, value, reason } => write!(f, "{name} = {value} rejected: {reason}"),
+            ModelError::InvalidParameters { name, reason } => write!(f, "parameter {name}: {reason}"),
+            ModelError::NotSettable { name } => write!(f, "{name} cannot be set"),
+            ModelError::BadState(d) => write!(f, "bad FMU state: {d}"),
+            ModelError::Unsupported(d) => write!(f, "unsupported: {d}"),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// A communication step that could not be taken. The model's state is left
+/// as it was at the last successful time (`last_successful_time`), so the
+/// importer can retry from there, restore a saved state, or reset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepError {
+    /// Time (s) the model state corresponds to after the failure.
+    pub last_successful_time: f64,
+    /// What went wrong, naming the input or quantity.
+    pub reason: String,
+    /// `true`: the importer may retry (FMI discard); `false`: the instance
+    /// must be reset or restored (FMI error).
+    pub recoverable: bool,
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "step failed at t = {} s: {}", self.last_successful_time, self.reason)
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// A co-simulation model with internal sub-stepping. Variables are addressed
+/// by (table index, element), elements in row-major order. The independent
+/// variable (time) is answered by the FMI layer, not by the model.
+pub trait CoSimModel: Send {
+    /// The variable table (fixed for the lifetime of the model).
+    fn variables(&self) -> &VariableTable;
+
+    /// Bytes that identify the model beyond its table (e.g. its model file);
+    /// hashed into the GUID / instantiation token.
+    fn model_data(&self) -> &[u8] {
+        &[]
+    }
+
+    fn get_float64(&self, var: usize, element: usize) -> Result<f64, ModelError>;
+    fn set_float64(&mut self, var: usize, element: usize, value: f64) -> Result<(), ModelError>;
+
+    fn get_int32(&self, var: usize, element: usize) -> Result<i32, ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+    fn set_int32(&mut self, var: usize, element: usize, _value: i32) -> Result<(), ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+    fn get_bool(&self, var: usize, element: usize) -> Result<bool, ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+    fn set_bool(&mut self, var: usize, element: usize, _value: bool) -> Result<(), ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+    fn get_string(&self, var: usize, element: usize) -> Result<&str, ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+    fn set_string(&mut self, var: usize, element: usize, _value: &str) -> Result<(), ModelError> {
+        Err(ModelError::UnknownVariable { var, element })
+    }
+
+    /// Validates the parameters, computes calculated values and the initial
+    /// outputs at `start_time` (s). The error names the parameter.
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError>;
+
+    /// Advances from `t` to `t + h` (s), sub-stepping internally so the
+    /// result does not depend on `h`. On error the state stays at the last
+    /// successful time.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError>;
+
+    /// Back to the state right after construction (start values).
+    fn reset(&mut self);
+
+    /// Everything needed to continue bit-identically, as bytes.
+    fn save_state(&self) -> Vec<u8>;
+
+    /// Restores a state written by `save_state` of the same model.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
+
+    /// Highest input-derivative order the model accepts (0: none).
+    fn max_input_derivative_order(&self) -> u32 {
+        0
+    }
+
+    /// Sets the `order`-th time derivative of an input (unit per s^order),
+    /// valid from the next communication point on.
+    fn set_input_derivative(&mut self, var: usize, element: usize, order: u32, _value: f64) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(format!("input derivative of order {order} for variable #{var}[{element}]")))
+    }
+}

@@ -1,0 +1,546 @@
+//! One FMU instance: the boxed model, its state machine, logger and time.
+//! Everything here is safe Rust; `fmi2.rs` and `fmi3.rs` only translate C
+//! arguments and statuses.
+use std::ffi::CString;
+
+use super::logging::{Logger, Severity};
+use super::state_machine::{allowed, may_set, Call, FmiVersion, Phase};
+use crate::cosim::{Causality, CoSimModel, Kind, ModelError};
+
+/// Marks a pointer as ours, so a foreign or FMI-version-mismatched pointer is
+/// rejected instead of being used.
+const MAGIC: u64 = 0x4152_4d53_5449_4646; // "ARMSTIFF"
+
+/// Magic and version prefix of serialised FMU states.
+const STATE_MAGIC: &[u8; 8] = b"ASFMUST1";
+
+/// A communication point off by more than this relative amount is an error
+/// (FMI 2.0 section 4.2.2: `currentCommunicationPoint` must equal the
+/// previous point plus step size).
+const TIME_TOLERANCE: f64 = 1e-9;
+
+/// A saved FMU state (`fmiXGetFMUstate`): the layer's state and the model's bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SavedState {
+    phase: Phase,
+    time: f64,
+    start_time: f64,
+    last_successful_time: f64,
+    needs_init: bool,
+    model: Vec<u8>,
+}
+
+pub struct Instance {
+    magic: u64,
+    pub version: FmiVersion,
+    pub name: String,
+    pub token: String,
+    pub logger: Logger,
+    pub phase: Phase,
+    /// Current time of the model state (s).
+    pub time: f64,
+    /// Start time given at setup / initialisation (s).
+    pub start_time: f64,
+    /// End of the last step that succeeded (s): `fmi2LastSuccessfulTime`.
+    pub last_successful_time: f64,
+    /// Parameters changed since the model last initialised.
+    needs_init: bool,
+    /// Outcome of the last doStep (for `fmi2GetStatus(fmi2DoStepStatus)`).
+    pub last_step: Severity,
+    model: Box<dyn CoSimModel>,
+    /// Strings returned by getters live until the next getter call (FMI 2.0 section 2.1.7).
+    string_buf: Vec<CString>,
+}
+
+impl Instance {
+    pub fn new(version: FmiVersion, name: &str, token: &str, logger: Logger, model: Box<dyn CoSimModel>) -> Self {
+        Instance {
+            magic: MAGIC,
+            version,
+            name: name.to_string(),
+            token: token.to_string(),
+            logger,
+            phase: Phase::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            last_successful_time: 0.0,
+            needs_init: true,
+            last_step: Severity::Ok,
+            model,
+            string_buf: Vec::new(),
+        }
+    }
+
+    /// True when the pointer this was read from really is an instance of `version`.
+    pub fn is_valid(&self, version: FmiVersion) -> bool {
+        self.magic == MAGIC && self.version == version
+    }
+
+    /// Invalidates the marker before the memory is freed.
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    pub fn model(&self) -> &dyn CoSimModel {
+        self.model.as_ref()
+    }
+
+    /// Logs and returns `severity`.
+    pub fn fail(&self, severity: Severity, message: &str) -> Severity {
+        self.logger.log(severity, &format!("{}: {message}", self.name));
+        severity
+    }
+
+    /// Logs a debug event.
+    pub fn event(&self, message: &str) {
+        if self.logger.is_enabled(Severity::Ok, super::logging::Category::Events) {
+            self.logger.log(Severity::Ok, &format!("{}: {message}", self.name));
+        }
+    }
+
+    /// Checks the state machine for `call` from function `fname`.
+    pub fn check(&self, call: Call, fname: &str) -> Result<(), Severity> {
+        if allowed(self.version, self.phase, call) {
+            Ok(())
+        } else {
+            Err(self.fail(Severity::Error, &format!("{fname} is not allowed in state {:?}", self.phase)))
+        }
+    }
+
+    /// fmi2SetupExperiment / the time arguments of fmi3EnterInitializationMode.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Severity {
+        if !start_time.is_finite() {
+            return self.fail(Severity::Error, &format!("start time {start_time} s is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop >= start_time) {
+                return self.fail(Severity::Error, &format!("stop time {stop} s is before start time {start_time} s"));
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        Severity::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Severity {
+        self.phase = Phase::InitializationMode;
+        self.event("entered initialization mode");
+        Severity::Ok
+    }
+
+    fn ensure_initialized(&mut self) -> Severity {
+        if !self.needs_init {
+            return Severity::Ok;
+        }
+        match self.model.initialize(self.start_time) {
+            Ok(()) => {
+                self.needs_init = false;
+                Severity::Ok
+            }
+            Err(e) => self.fail(Severity::Error, &format!("initialisation failed: {e}")),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Severity {
+        let s = self.ensure_initialized();
+        if s >= Severity::Error {
+            return s;
+        }
+        self.phase = Phase::StepMode;
+        self.event("entered step mode");
+        Severity::Ok
+    }
+
+    pub fn terminate(&mut self) -> Severity {
+        self.phase = Phase::Terminated;
+        self.event("terminated");
+        Severity::Ok
+    }
+
+    pub fn reset(&mut self) -> Severity {
+        self.model.reset();
+        self.phase = Phase::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.last_successful_time = 0.0;
+        self.needs_init = true;
+        self.last_step = Severity::Ok;
+        self.event("reset to instantiated");
+        Severity::Ok
+    }
+
+    /// One communication step from `t` to `t + h` (s).
+    pub fn do_step(&mut self, t: f64, h: f64) -> Severity {
+        if !t.is_finite() || !h.is_finite() || h < 0.0 {
+            return self.fail(Severity::Error, &format!("doStep(t = {t} s, h = {h} s): time and step must be finite, step >= 0"));
+        }
+        if (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
+            return self.fail(
+                Severity::Error,
+                &format!("doStep at t = {t} s, but the FMU is at t = {} s (steps must be contiguous)", self.time),
+            );
+        }
+        if h == 0.0 {
+            return Severity::Ok;
+        }
+        match self.model.do_step(self.time, h) {
+            Ok(()) => {
+                self.time = t + h;
+                self.last_successful_time = self.time;
+                self.last_step = Severity::Ok;
+                Severity::Ok
+            }
+            Err(e) => {
+                self.time = e.last_successful_time;
+                self.last_successful_time = e.last_successful_time;
+                if e.recoverable {
+                    if self.version == FmiVersion::Fmi2 {
+                        self.phase = Phase::StepFailed;
+                    }
+                    self.last_step = Severity::Discard;
+                    self.fail(Severity::Discard, &e.to_string())
+                } else {
+                    self.last_step = Severity::Error;
+                    self.fail(Severity::Error, &e.to_string())
+                }
+            }
+        }
+    }
+
+    /// Resolves and type-checks one FMI 2 value reference.
+    fn element2(&self, vr: u32, kind: Kind) -> Result<(usize, usize), Severity> {
+        let table = self.model.variables();
+        match table.from_fmi2_vr(vr) {
+            Some((var, e)) if table.get(var).map(|v| v.kind) == Some(kind) => Ok((var, e)),
+            Some(_) => Err(self.fail(Severity::Error, &format!("value reference {vr} is not a {kind:?} variable"))),
+            None => Err(self.fail(Severity::Error, &format!("unknown value reference {vr}"))),
+        }
+    }
+
+    /// Resolves and type-checks one FMI 3 value reference.
+    fn variable3(&self, vr: u32, kind: Kind) -> Result<(usize, usize), Severity> {
+        let table = self.model.variables();
+        match table.from_fmi3_vr(vr).and_then(|i| table.get(i).map(|v| (i, v))) {
+            Some((i, v)) if v.kind == kind => Ok((i, v.element_count())),
+            Some(_) => Err(self.fail(Severity::Error, &format!("value reference {vr} is not a {kind:?} variable"))),
+            None => Err(self.fail(Severity::Error, &format!("unknown value reference {vr}"))),
+        }
+    }
+
+    /// The (variable, element) pairs addressed by `vrs`, in order, for either
+    /// version; checks FMI 3 value counts. Calls `f` for each.
+    fn for_each_element(
+        &self,
+        vrs: &[u32],
+        kind: Kind,
+        n_values: usize,
+        mut f: impl FnMut(&Self, usize, usize, usize) -> Result<(), Severity>,
+    ) -> Result<(), Severity> {
+        match self.version {
+            FmiVersion::Fmi2 => {
+                for (k, &vr) in vrs.iter().enumerate() {
+                    let (var, e) = self.element2(vr, kind)?;
+                    f(self, var, e, k)?;
+                }
+            }
+            FmiVersion::Fmi3 => {
+                let mut total = 0usize;
+                for &vr in vrs {
+                    total += self.variable3(vr, kind)?.1;
+                }
+                if total != n_values {
+                    return Err(self.fail(Severity::Error, &format!("nValues = {n_values}, but the value references hold {total} values")));
+                }
+                let mut k = 0;
+                for &vr in vrs {
+                    let (var, n) = self.variable3(vr, kind)?;
+                    for e in 0..n {
+                        f(self, var, e, k)?;
+                        k += 1;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn model_err(&self, e: ModelError) -> Severity {
+        self.fail(Severity::Error, &e.to_string())
+    }
+
+    /// Values of Float64 variables (the independent variable is the layer's time).
+    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Severity {
+        if let Err(s) = self.prepare_get() {
+            return s;
+        }
+        let indep = self.model.variables().independent_index();
+        let r = self.for_each_element(vrs, Kind::Float64, out.len(), |me, var, e, k| {
+            out[k] = if var == indep { me.time } else { me.model.get_float64(var, e).map_err(|x| me.model_err(x))? };
+            Ok(())
+        });
+        r.err().unwrap_or(Severity::Ok)
+    }
+
+    pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Severity {
+        if let Err(s) = self.prepare_get() {
+            return s;
+        }
+        let r = self.for_each_element(vrs, Kind::Int32, out.len(), |me, var, e, k| {
+            out[k] = me.model.get_int32(var, e).map_err(|x| me.model_err(x))?;
+            Ok(())
+        });
+        r.err().unwrap_or(Severity::Ok)
+    }
+
+    /// Boolean values, handed to `put(k, value)` (FMI 2 stores ints, FMI 3 bools).
+    pub fn get_bool(&mut self, vrs: &[u32], n_values: usize, mut put: impl FnMut(usize, bool)) -> Severity {
+        if let Err(s) = self.prepare_get() {
+            return s;
+        }
+        let r = self.for_each_element(vrs, Kind::Boolean, n_values, |me, var, e, k| {
+            put(k, me.model.get_bool(var, e).map_err(|x| me.model_err(x))?);
+            Ok(())
+        });
+        r.err().unwrap_or(Severity::Ok)
+    }
+
+    /// String values; the returned C strings stay valid until the next string get.
+    pub fn get_string(&mut self, vrs: &[u32], n_values: usize) -> Result<&[CString], Severity> {
+        self.prepare_get()?;
+        let mut buf = std::mem::take(&mut self.string_buf);
+        buf.clear();
+        let r = self.for_each_element(vrs, Kind::String, n_values, |me, var, e, _| {
+            let s = me.model.get_string(var, e).map_err(|x| me.model_err(x))?;
+            buf.push(super::logging::to_cstring(s));
+            Ok(())
+        });
+        self.string_buf = buf;
+        r.map(|()| self.string_buf.as_slice())
+    }
+
+    fn prepare_get(&mut self) -> Result<(), Severity> {
+        if self.phase == Phase::InitializationMode {
+            let s = self.ensure_initialized();
+            if s >= Severity::Error {
+                return Err(s);
+            }
+        }
+        Ok(())
+    }
+
+    fn check_settable(&self, var: usize, element: usize) -> Result<(), Severity> {
+        let v = self.model.variables().get(var).ok_or_else(|| self.fail(Severity::Error, &format!("no variable #{var}")))?;
+        if !may_set(self.phase, v) {
+            let name = v.element_name(element);
+            return Err(self.fail(
+                Severity::Error,
+                &format!("{name} ({:?}, {:?}) cannot be set in state {:?}", v.causality, v.variability, self.phase),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Second pass of a set call, after every value reference and value
+    /// was validated: hands each element to the model without allocating.
+    fn apply(&mut self, vrs: &[u32], mut f: impl FnMut(&mut dyn CoSimModel, usize, usize, usize) -> Result<(), ModelError>) -> Severity {
+        let mut k = 0;
+        for &vr in vrs {
+            let table = self.model.variables();
+            let (var, first, n) = match self.version {
+                FmiVersion::Fmi2 => match table.from_fmi2_vr(vr) {
+                    Some((v, e)) => (v, e, 1),
+                    None => continue,
+                },
+                FmiVersion::Fmi3 => match table.from_fmi3_vr(vr) {
+                    Some(v) => (v, 0, table.get(v).map(|x| x.element_count()).unwrap_or(0)),
+                    None => continue,
+                },
+            };
+            let is_input = table.get(var).map(|v| v.causality) == Some(Causality::Input);
+            for e in first..first + n {
+                if let Err(err) = f(self.model.as_mut(), var, e, k) {
+                    return self.model_err(err);
+                }
+                k += 1;
+            }
+            if !is_input {
+                self.needs_init = true;
+            }
+        }
+        Severity::Ok
+    }
+
+    /// Sets Float64 variables: non-finite values and values outside the
+    /// declared [min, max] are rejected here, the rest by the model. The
+    /// whole call is validated first, so a rejected call changes nothing.
+    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Severity {
+        let r = self.for_each_element(vrs, Kind::Float64, values.len(), |me, var, e, k| {
+            me.check_settable(var, e)?;
+            let x = values[k];
+            let v = me.model.variables().get(var).ok_or(Severity::Error)?;
+            if !x.is_finite() {
+                return Err(me.fail(Severity::Error, &format!("{} = {x} rejected: not a finite number", v.element_name(e))));
+            }
+            if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+                let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+                return Err(me.fail(Severity::Error, &format!("{} = {x} rejected: outside [{lo}, {hi}]", v.element_name(e))));
+            }
+            Ok(())
+        });
+        if let Err(s) = r {
+            return s;
+        }
+        self.apply(vrs, |m, var, e, k| m.set_float64(var, e, values[k]))
+    }
+
+    pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Severity {
+        let r = self.for_each_element(vrs, Kind::Int32, values.len(), |me, var, e, k| {
+            me.check_settable(var, e)?;
+            let v = me.model.variables().get(var).ok_or(Severity::Error)?;
+            let x = values[k] as f64;
+            if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+                return Err(me.fail(Severity::Error, &format!("{} = {} rejected: outside its declared range", v.element_name(e), values[k])));
+            }
+            Ok(())
+        });
+        if let Err(s) = r {
+            return s;
+        }
+        self.apply(vrs, |m, var, e, k| m.set_int32(var, e, values[k]))
+    }
+
+    /// Sets Boolean variables; `value(k)` is the k-th value of the call.
+    pub fn set_bool(&mut self, vrs: &[u32], n_values: usize, value: impl Fn(usize) -> bool) -> Severity {
+        if let Err(s) = self.for_each_element(vrs, Kind::Boolean, n_values, |me, var, e, _| me.check_settable(var, e)) {
+            return s;
+        }
+        self.apply(vrs, |m, var, e, k| m.set_bool(var, e, value(k)))
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Severity {
+        if let Err(s) = self.for_each_element(vrs, Kind::String, values.len(), |me, var, e, _| me.check_settable(var, e)) {
+            return s;
+        }
+        self.apply(vrs, |m, var, e, k| m.set_string(var, e, values[k]))
+    }
+
+    /// FMI 2 `fmi2SetRealInputDerivatives`.
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Severity {
+        let max = self.model.max_input_derivative_order();
+        for (k, &vr) in vrs.iter().enumerate() {
+            let (var, e) = match self.element2(vr, Kind::Float64) {
+                Ok(x) => x,
+                Err(s) => return s,
+            };
+            let v = match self.model.variables().get(var) {
+                Some(v) => v,
+                None => return Severity::Error,
+            };
+            if v.causality != Causality::Input {
+                return self.fail(Severity::Error, &format!("{} is not an input: no input derivative", v.element_name(e)));
+            }
+            let order = orders[k];
+            if order < 1 || order as u32 > max {
+                return self.fail(Severity::Error, &format!("input derivative order {order} of {} not in 1..={max}", v.element_name(e)));
+            }
+            if !values[k].is_finite() {
+                return self.fail(Severity::Error, &format!("derivative of {} = {} rejected: not finite", v.element_name(e), values[k]));
+            }
+            if let Err(err) = self.model.set_input_derivative(var, e, order as u32, values[k]) {
+                return self.model_err(err);
+            }
+        }
+        Severity::Ok
+    }
+
+    /// fmiXGetFMUstate.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            phase: self.phase,
+            time: self.time,
+            start_time: self.start_time,
+            last_successful_time: self.last_successful_time,
+            needs_init: self.needs_init,
+            model: self.model.save_state(),
+        }
+    }
+
+    /// fmiXSetFMUstate: model and state machine back to the saved point.
+    pub fn restore(&mut self, s: &SavedState) -> Severity {
+        if let Err(e) = self.model.restore_state(&s.model) {
+            return self.model_err(e);
+        }
+        self.phase = s.phase;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.last_successful_time = s.last_successful_time;
+        self.needs_init = s.needs_init;
+        self.last_step = Severity::Ok;
+        self.event(&format!("FMU state restored at t = {} s", s.time));
+        Severity::Ok
+    }
+
+    /// Serialised form: magic, token (so a state of another FMU is refused),
+    /// layer fields (little endian), model bytes.
+    pub fn serialize(&self, s: &SavedState) -> Vec<u8> {
+        let mut out = Vec::with_capacity(64 + self.token.len() + s.model.len());
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&(self.token.len() as u64).to_le_bytes());
+        out.extend_from_slice(self.token.as_bytes());
+        out.push(s.phase.to_byte());
+        out.push(s.needs_init as u8);
+        for x in [s.time, s.start_time, s.last_successful_time] {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
+        out.extend_from_slice(&(s.model.len() as u64).to_le_bytes());
+        out.extend_from_slice(&s.model);
+        out
+    }
+
+    /// Inverse of `serialize`; checks magic, token and lengths.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, String> {
+        let mut r = Reader { b: bytes, pos: 0 };
+        if r.take(8)? != STATE_MAGIC {
+            return Err("not an armstiff FMU state (bad magic)".into());
+        }
+        let n = r.u64()? as usize;
+        let token = r.take(n)?;
+        if token != self.token.as_bytes() {
+            return Err(format!("state belongs to FMU {}, not {}", String::from_utf8_lossy(token), self.token));
+        }
+        let phase = Phase::from_byte(r.take(1)?[0]).ok_or("bad phase byte")?;
+        let needs_init = r.take(1)?[0] != 0;
+        let time = r.f64()?;
+        let start_time = r.f64()?;
+        let last_successful_time = r.f64()?;
+        let m = r.u64()? as usize;
+        let model = r.take(m)?.to_vec();
+        if r.pos != bytes.len() {
+            return Err(format!("{} trailing bytes", bytes.len() - r.pos));
+        }
+        Ok(SavedState { phase, time, start_time, last_successful_time, needs_init, model })
+    }
+}
+
+struct Reader<'a> {
+    b: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.b.len()).ok_or("serialised state is truncated")?;
+        let s = &self.b[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        let mut a = [0u8; 8];
+        a.copy_from_slice(self.take(8)?);
+        Ok(u64::from_le_bytes(a))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+}

@@ -1,0 +1,185 @@
+//! The models this library can serve as FMUs: model kind → constructor,
+//! FMU metadata and GUID / instantiation token. The FMI layer asks this
+//! registry for a `dyn CoSimModel` and knows nothing else about models.
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::hash::{fnv1a_128, uuid_string};
+use crate::cosim::CoSimModel;
+use crate::fmi::model_description::{DefaultExperiment, FmuInfo};
+use crate::pt_joint::PtJointModel;
+
+/// Name of the file in `resources/` that says which model an FMU holds.
+pub const CONFIG_FILE: &str = "fmu.json";
+
+/// Contents of `resources/fmu.json`: `{"model": "pt_joint"}` or, for models
+/// read from a file, `{"model": "...", "model_file": "model.json"}`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FmuConfig {
+    pub model: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model_file: Option<String>,
+}
+
+/// The model kinds built into this library.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    /// The lumped third-order Poynting–Thomson joint (seed 000 Fig. 1B).
+    PtJoint,
+}
+
+impl ModelKind {
+    pub const ALL: [ModelKind; 1] = [ModelKind::PtJoint];
+
+    /// Name used in `fmu.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::PtJoint => "pt_joint",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<ModelKind> {
+        ModelKind::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// The model with its default data (no model file).
+    pub fn build_default(self) -> Result<Box<dyn CoSimModel>, RegistryError> {
+        match self {
+            ModelKind::PtJoint => Ok(Box::new(PtJointModel::new())),
+        }
+    }
+
+    /// modelDescription metadata of this kind's FMU.
+    pub fn info(self) -> FmuInfo {
+        match self {
+            ModelKind::PtJoint => FmuInfo {
+                model_name: "PTJoint".into(),
+                model_identifier: "PTJoint".into(),
+                description: "Lumped joint with third-order Poynting-Thomson muscle-tendon dynamics \
+                              (inertia M driven through a tendon K_S in series with a muscle K_P parallel C_P; \
+                              Piovesan, Pierobon & Mussa-Ivaldi 2012, Fig. 1B)"
+                    .into(),
+                author: "armstiff contributors".into(),
+                version: env!("CARGO_PKG_VERSION").into(),
+                license: "MIT OR Apache-2.0".into(),
+                default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 1e-3 }),
+                can_interpolate_inputs: true,
+            },
+        }
+    }
+}
+
+/// Why no model could be built for an instantiation.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RegistryError {
+    /// `resources/fmu.json` exists but cannot be read or parsed.
+    Config { path: PathBuf, reason: String },
+    UnknownModel(String),
+    /// The model does not take a model file, or its file cannot be used.
+    ModelFile { model: String, reason: String },
+    /// The token/GUID passed by the importer is not the one of this FMU.
+    TokenMismatch { expected: String, got: String },
+    /// No resources, and no built-in model has this token.
+    NoModelForToken(String),
+}
+
+impl fmt::Display for RegistryError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RegistryError::Config { path, reason } => write!(f, "cannot use {}: {reason}", path.display()),
+            RegistryError::UnknownModel(m) => write!(f, "unknown model kind `{m}` in {CONFIG_FILE}"),
+            RegistryError::ModelFile { model, reason } => write!(f, "model `{model}`: {reason}"),
+            RegistryError::TokenMismatch { expected, got } => {
+                write!(f, "GUID / instantiation token `{got}` does not match this FMU's `{expected}`")
+            }
+            RegistryError::NoModelForToken(t) => {
+                write!(f, "no resource location given and no built-in model has GUID / instantiation token `{t}`")
+            }
+        }
+    }
+}
+
+impl std::error::Error for RegistryError {}
+
+/// GUID / instantiation token of a model: FNV-1a 128 of its kind, variable
+/// table and model data, as a UUID.
+pub fn token(kind: ModelKind, model: &dyn CoSimModel) -> String {
+    let table = model.variables().canonical_text();
+    uuid_string(fnv1a_128(&[kind.name().as_bytes(), table.as_bytes(), model.model_data()]))
+}
+
+/// Builds the model described by `config` (model files relative to `resources`).
+pub fn build(config: &FmuConfig, resources: &Path) -> Result<(ModelKind, Box<dyn CoSimModel>), RegistryError> {
+    let kind = ModelKind::from_name(&config.model).ok_or_else(|| RegistryError::UnknownModel(config.model.clone()))?;
+    match (kind, &config.model_file) {
+        (ModelKind::PtJoint, Some(f)) => Err(RegistryError::ModelFile {
+            model: kind.name().into(),
+            reason: format!("takes no model file, but {CONFIG_FILE} names `{}`", resources.join(f).display()),
+        }),
+        (_, None) => Ok((kind, kind.build_default()?)),
+    }
+}
+
+/// The model for an instantiation: from `resources/fmu.json` when a resource
+/// directory is given, else the built-in model whose token matches; the
+/// token must match either way.
+pub fn instantiate(resources: Option<&Path>, requested_token: &str) -> Result<Box<dyn CoSimModel>, RegistryError> {
+    let config_path = resources.map(|r| r.join(CONFIG_FILE)).filter(|p| p.is_file());
+    match (resources, config_path) {
+        (Some(dir), Some(path)) => {
+            let text = std::fs::read_to_string(&path).map_err(|e| RegistryError::Config { path: path.clone(), reason: e.to_string() })?;
+            let config: FmuConfig =
+                serde_json::from_str(&text).map_err(|e| RegistryError::Config { path: path.clone(), reason: e.to_string() })?;
+            let (kind, model) = build(&config, dir)?;
+            let expected = token(kind, model.as_ref());
+            if expected != requested_token {
+                return Err(RegistryError::TokenMismatch { expected, got: requested_token.to_string() });
+            }
+            Ok(model)
+        }
+        _ => {
+            for kind in ModelKind::ALL {
+                let model = kind.build_default()?;
+                if token(kind, model.as_ref()) == requested_token {
+                    return Ok(model);
+                }
+            }
+            Err(RegistryError::NoModelForToken(requested_token.to_string()))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn token_is_stable_and_model_specific() {
+        let a = ModelKind::PtJoint.build_default().unwrap();
+        let b = ModelKind::PtJoint.build_default().unwrap();
+        let t = token(ModelKind::PtJoint, a.as_ref());
+        assert_eq!(t, token(ModelKind::PtJoint, b.as_ref()));
+        assert_eq!(t.len(), 38);
+        assert!(t.starts_with('{') && t.ends_with('}'));
+    }
+
+    #[test]
+    fn instantiate_checks_the_token_and_the_config() {
+        let model = ModelKind::PtJoint.build_default().unwrap();
+        let t = token(ModelKind::PtJoint, model.as_ref());
+        assert!(instantiate(None, &t).is_ok());
+        assert_eq!(instantiate(None, "{nope}").err(), Some(RegistryError::NoModelForToken("{nope}".into())));
+        let dir = std::env::temp_dir().join(format!("armstiff_registry_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(CONFIG_FILE), r#"{"model": "pt_joint"}"#).unwrap();
+        assert!(instantiate(Some(&dir), &t).is_ok());
+        assert!(matches!(instantiate(Some(&dir), "{x}"), Err(RegistryError::TokenMismatch { .. })));
+        std::fs::write(dir.join(CONFIG_FILE), r#"{"model": "elephant"}"#).unwrap();
+        assert_eq!(instantiate(Some(&dir), &t).err(), Some(RegistryError::UnknownModel("elephant".into())));
+        std::fs::write(dir.join(CONFIG_FILE), "not json").unwrap();
+        assert!(matches!(instantiate(Some(&dir), &t), Err(RegistryError::Config { .. })));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
