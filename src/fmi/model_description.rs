@@ -90,7 +90,7 @@ fn start_text(s: &Start, element: Option<usize>) -> String {
     parts.join(" ")
 }
 
-fn units_block(out: &mut String, table: &VariableTable) {
+fn used_units(table: &VariableTable) -> Vec<&str> {
     let mut used: Vec<&str> = Vec::new();
     for v in table.iter() {
         if let Some(u) = v.unit.as_deref() {
@@ -99,6 +99,26 @@ fn units_block(out: &mut String, table: &VariableTable) {
             }
         }
     }
+    used
+}
+
+/// FMI 3 `<TypeDefinitions>`: one Float64Type per unit, named after it.
+/// FMI 3 variables carry their unit through `declaredType`, which every
+/// importer reads (the `fmi` 0.8 crate rejects `unit` on `<Float64>`).
+fn fmi3_type_definitions(out: &mut String, table: &VariableTable) {
+    let used = used_units(table);
+    if used.is_empty() {
+        return;
+    }
+    out.push_str("  <TypeDefinitions>\n");
+    for u in used {
+        let _ = writeln!(out, "    <Float64Type name=\"{}\" unit=\"{}\"/>", esc(u), esc(u));
+    }
+    out.push_str("  </TypeDefinitions>\n");
+}
+
+fn units_block(out: &mut String, table: &VariableTable) {
+    let used = used_units(table);
     if used.is_empty() {
         return;
     }
@@ -270,6 +290,7 @@ pub fn fmi3_xml(info: &FmuInfo, table: &VariableTable, token: &str) -> String {
         esc(&info.model_identifier)
     );
     units_block(&mut out, table);
+    fmi3_type_definitions(&mut out, table);
     log_categories(&mut out);
     default_experiment(&mut out, info);
     out.push_str("  <ModelVariables>\n");
@@ -287,8 +308,8 @@ pub fn fmi3_xml(info: &FmuInfo, table: &VariableTable, token: &str) -> String {
             esc(&v.description),
             common_attrs(v)
         );
-        if let Some(u) = &v.unit {
-            let _ = write!(attrs, " unit=\"{}\"", esc(u));
+        if let (Some(u), Kind::Float64) = (&v.unit, v.kind) {
+            let _ = write!(attrs, " declaredType=\"{}\"", esc(u));
         }
         attrs.push_str(&bounds(v));
         let mut children = String::new();
@@ -423,6 +444,9 @@ mod tests {
         assert_eq!(out.len(), 2);
         assert_eq!(out[0].attribute("valueReference"), Some("2"));
         assert_eq!(out[0].attribute("dependencies"), Some("1"));
+        assert_eq!(r.attribute("declaredType"), Some("N.m/rad"));
+        let ty = doc.descendants().find(|n| n.has_tag_name("Float64Type") && n.attribute("name") == Some("N.m/rad")).unwrap();
+        assert_eq!(ty.attribute("unit"), Some("N.m/rad"));
         let time = doc.descendants().find(|n| n.attribute("name") == Some("time")).unwrap();
         assert_eq!(time.attribute("causality"), Some("independent"));
         assert_eq!(time.attribute("initial"), None);

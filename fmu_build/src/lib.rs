@@ -1,0 +1,244 @@
+//! Packages the armstiff cdylib into FMUs: modelDescription.xml generated
+//! from the model's variable table, the binary as
+//! `binaries/<platform>/<modelIdentifier>.so`, `resources/fmu.json` (which
+//! model the one shared library serves) and `documentation/index.html`.
+use std::fmt;
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use armstiff::cosim::{Causality, Kind, VariableTable};
+use armstiff::fmi::model_description::{fmi2_xml, fmi3_xml, FmuInfo};
+use armstiff::fmu_models::{self, FmuConfig, ModelKind, RegistryError, CONFIG_FILE};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// FMI version of an FMU to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// Binary folder of 64-bit Linux (FMI 2.0 section 2.4 / FMI 3.0 section 2.5.1.1).
+    pub fn platform_dir(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "binaries/linux64",
+            FmiVersion::Fmi3 => "binaries/x86_64-linux",
+        }
+    }
+}
+
+/// Why an FMU could not be written.
+#[derive(Debug)]
+pub enum BuildError {
+    Io { path: PathBuf, source: std::io::Error },
+    Zip { path: PathBuf, reason: String },
+    Model(RegistryError),
+    Cargo(String),
+    MissingCdylib(PathBuf),
+}
+
+impl fmt::Display for BuildError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BuildError::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            BuildError::Zip { path, reason } => write!(f, "writing {}: {reason}", path.display()),
+            BuildError::Model(e) => write!(f, "{e}"),
+            BuildError::Cargo(e) => write!(f, "cargo build of the cdylib failed: {e}"),
+            BuildError::MissingCdylib(p) => write!(f, "the cdylib {} does not exist", p.display()),
+        }
+    }
+}
+
+impl std::error::Error for BuildError {}
+
+impl From<RegistryError> for BuildError {
+    fn from(e: RegistryError) -> Self {
+        BuildError::Model(e)
+    }
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {
+    move |source| BuildError::Io { path: path.to_path_buf(), source }
+}
+
+/// One FMU to write: which model (as in `resources/fmu.json`), an optional
+/// model file copied into `resources/`, the FMI version and the output path.
+#[derive(Debug, Clone)]
+pub struct PackageSpec {
+    pub config: FmuConfig,
+    /// Source of `config.model_file` (copied to `resources/<model_file>`).
+    pub model_file_src: Option<PathBuf>,
+    pub fmi: FmiVersion,
+    pub out: PathBuf,
+}
+
+impl PackageSpec {
+    /// A built-in model with its default data.
+    pub fn builtin(kind: ModelKind, fmi: FmiVersion, out: PathBuf) -> Self {
+        PackageSpec { config: FmuConfig { model: kind.name().into(), model_file: None }, model_file_src: None, fmi, out }
+    }
+}
+
+/// The generated modelDescription.xml of `spec`'s model, and its metadata.
+pub fn model_description(spec: &PackageSpec) -> Result<(String, FmuInfo), BuildError> {
+    let resources = spec.model_file_src.as_deref().and_then(Path::parent).unwrap_or(Path::new("."));
+    let (kind, model) = fmu_models::build(&spec.config, resources)?;
+    let info = kind.info();
+    let token = fmu_models::token(kind, model.as_ref());
+    let xml = match spec.fmi {
+        FmiVersion::Fmi2 => fmi2_xml(&info, model.variables(), &token),
+        FmiVersion::Fmi3 => fmi3_xml(&info, model.variables(), &token),
+    };
+    Ok((xml, info))
+}
+
+/// The model's variable table (for documentation).
+fn table_of(spec: &PackageSpec) -> Result<VariableTable, BuildError> {
+    let resources = spec.model_file_src.as_deref().and_then(Path::parent).unwrap_or(Path::new("."));
+    let (_, model) = fmu_models::build(&spec.config, resources)?;
+    Ok(model.variables().clone())
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// `documentation/index.html`: description and the variable list.
+pub fn documentation_html(info: &FmuInfo, table: &VariableTable, fmi: FmiVersion) -> String {
+    let mut rows = String::new();
+    for v in table.iter() {
+        let kind = match v.kind {
+            Kind::Float64 => "Float64",
+            Kind::Int32 => "Int32",
+            Kind::Boolean => "Boolean",
+            Kind::String => "String",
+        };
+        let dims = if v.dims.is_empty() { String::new() } else { format!("{:?}", v.dims) };
+        let start = v.start.as_ref().map(|s| format!("{s:?}")).unwrap_or_default();
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculated parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code>{}</td><td>{causality}</td><td>{kind}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&v.name),
+            html_escape(&dims),
+            html_escape(v.unit.as_deref().unwrap_or("1")),
+            html_escape(&start),
+            html_escape(&v.description)
+        ));
+    }
+    let version = match fmi {
+        FmiVersion::Fmi2 => "FMI 2.0",
+        FmiVersion::Fmi3 => "FMI 3.0",
+    };
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{name}</title></head><body>\n\
+         <h1>{name} ({version} co-simulation)</h1>\n<p>{desc}</p>\n\
+         <p>Built by armstiff {ver} (licence {lic}). Internal sub-stepping makes results independent of the \
+         communication step; FMU state get/set and serialisation are supported.</p>\n\
+         <table border=\"1\"><tr><th>Name</th><th>Causality</th><th>Type</th><th>Unit</th><th>Start</th><th>Description</th></tr>\n{rows}</table>\n\
+         </body></html>\n",
+        name = html_escape(&info.model_name),
+        desc = html_escape(&info.description),
+        ver = html_escape(&info.version),
+        lic = html_escape(&info.license),
+    )
+}
+
+/// Writes the FMU of `spec` with `cdylib` as its binary.
+pub fn package(cdylib: &Path, spec: &PackageSpec) -> Result<(), BuildError> {
+    if !cdylib.is_file() {
+        return Err(BuildError::MissingCdylib(cdylib.to_path_buf()));
+    }
+    let (xml, info) = model_description(spec)?;
+    let table = table_of(spec)?;
+    let binary = std::fs::read(cdylib).map_err(io(cdylib))?;
+    let config_json = serde_json::to_string_pretty(&spec.config).map_err(|e| BuildError::Zip { path: spec.out.clone(), reason: e.to_string() })?;
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
+        (format!("{}/{}.so", spec.fmi.platform_dir(), info.model_identifier), binary, 0o755),
+        (format!("resources/{CONFIG_FILE}"), (config_json + "\n").into_bytes(), 0o644),
+        ("documentation/index.html".into(), documentation_html(&info, &table, spec.fmi).into_bytes(), 0o644),
+    ];
+    if let (Some(src), Some(name)) = (&spec.model_file_src, &spec.config.model_file) {
+        entries.push((format!("resources/{name}"), std::fs::read(src).map_err(io(src))?, 0o644));
+    }
+    if let Some(dir) = spec.out.parent() {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+    }
+    let file = File::create(&spec.out).map_err(io(&spec.out))?;
+    let mut zip = ZipWriter::new(file);
+    let zerr = |e: &dyn fmt::Display| BuildError::Zip { path: spec.out.clone(), reason: e.to_string() };
+    for (name, data, mode) in entries {
+        // Fixed timestamps so the same inputs give the same FMU bytes.
+        let opts = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(mode);
+        zip.start_file(name, opts).map_err(|e| zerr(&e))?;
+        zip.write_all(&data).map_err(|e| zerr(&e))?;
+    }
+    zip.finish().map_err(|e| zerr(&e))?;
+    Ok(())
+}
+
+/// The workspace root (parent of this crate).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// The cargo target directory (`CARGO_TARGET_DIR` or `<root>/target`).
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
+}
+
+/// Runs `cargo build --release --lib -p armstiff` and returns the cdylib path.
+pub fn build_release_cdylib() -> Result<PathBuf, BuildError> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--lib", "-p", "armstiff"])
+        .current_dir(workspace_root())
+        .status()
+        .map_err(|e| BuildError::Cargo(e.to_string()))?;
+    if !status.success() {
+        return Err(BuildError::Cargo(format!("exit status {status}")));
+    }
+    let lib = target_dir().join("release").join("libarmstiff.so");
+    if lib.is_file() {
+        Ok(lib)
+    } else {
+        Err(BuildError::MissingCdylib(lib))
+    }
+}
+
+/// The built-in FMUs of the main job: (kind, version, file name).
+pub fn builtin_fmus() -> Vec<(ModelKind, FmiVersion, &'static str)> {
+    vec![(ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint.fmu"), (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.fmu")]
+}
+
+/// Checked-in modelDescription files: (kind, version, path under `modelDescription/`).
+pub fn checked_in_model_descriptions() -> Vec<(ModelKind, FmiVersion, &'static str)> {
+    vec![(ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint_fmi2.xml"), (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.xml")]
+}
+
+/// Writes every checked-in modelDescription file into `dir`.
+pub fn write_model_descriptions(dir: &Path) -> Result<Vec<PathBuf>, BuildError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let mut written = Vec::new();
+    for (kind, fmi, name) in checked_in_model_descriptions() {
+        let (xml, _) = model_description(&PackageSpec::builtin(kind, fmi, PathBuf::new()))?;
+        let path = dir.join(name);
+        std::fs::write(&path, xml).map_err(io(&path))?;
+        written.push(path);
+    }
+    Ok(written)
+}
