@@ -428,18 +428,18 @@ fn validate(v: &Variable, units: &UnitDefinitions) -> Result<(), TableError> {
     }
     let bad = |detail: &str| Err(TableError::InvalidCombination { name: name.clone(), detail: detail.to_string() });
     // FMI 2.0 Table "Combinations of variability and causality" and the allowed `initial` values.
-    let ok = match (v.causality, v.variability, v.initial) {
-        (C::Parameter, V::Fixed | V::Tunable, I::Exact) => true,
-        (C::CalculatedParameter, V::Fixed | V::Tunable, I::Calculated | I::Approx) => true,
-        (C::Input, V::Discrete | V::Continuous, I::None) => true,
-        (C::Output, V::Constant, I::Exact) => true,
-        (C::Output, V::Discrete | V::Continuous, I::Calculated | I::Exact | I::Approx) => true,
-        (C::Local, V::Constant, I::Exact) => true,
-        (C::Local, V::Fixed | V::Tunable, I::Calculated | I::Approx) => true,
-        (C::Local, V::Discrete | V::Continuous, I::Calculated | I::Exact | I::Approx) => true,
-        (C::Independent, V::Continuous, I::None) => true,
-        _ => false,
-    };
+    let ok = matches!(
+        (v.causality, v.variability, v.initial),
+        (C::Parameter, V::Fixed | V::Tunable, I::Exact)
+            | (C::CalculatedParameter, V::Fixed | V::Tunable, I::Calculated | I::Approx)
+            | (C::Input, V::Discrete | V::Continuous, I::None)
+            | (C::Output, V::Constant, I::Exact)
+            | (C::Output, V::Discrete | V::Continuous, I::Calculated | I::Exact | I::Approx)
+            | (C::Local, V::Constant, I::Exact)
+            | (C::Local, V::Fixed | V::Tunable, I::Calculated | I::Approx)
+            | (C::Local, V::Discrete | V::Continuous, I::Calculated | I::Exact | I::Approx)
+            | (C::Independent, V::Continuous, I::None)
+    );
     if !ok {
         return bad(&format!(
             "causality {:?}, variability {:?} and initial {:?} are not an allowed combination",
@@ -467,7 +467,7 @@ fn validate(v: &Variable, units: &UnitDefinitions) -> Result<(), TableError> {
         }
     }
     if let (Some(min), Some(max)) = (v.min, v.max) {
-        if !(min <= max) {
+        if min.is_nan() || max.is_nan() || min > max {
             return Err(TableError::BadBounds { name: name.clone(), min, max });
         }
     }

@@ -113,7 +113,7 @@ impl Instance {
             return self.fail(Severity::Error, &format!("start time {start_time} s is not finite"));
         }
         if let Some(stop) = stop_time {
-            if !(stop >= start_time) {
+            if stop.is_nan() || stop < start_time {
                 return self.fail(Severity::Error, &format!("stop time {stop} s is before start time {start_time} s"));
             }
         }
@@ -542,5 +542,108 @@ impl<'a> Reader<'a> {
     }
     fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pt_joint::cosim::idx;
+    use crate::pt_joint::PtJointModel;
+
+    fn instance(version: FmiVersion) -> Instance {
+        let logger = match version {
+            FmiVersion::Fmi2 => Logger::fmi2(None, std::ptr::null_mut(), "t", false),
+            FmiVersion::Fmi3 => Logger::fmi3(None, std::ptr::null_mut(), false),
+        };
+        Instance::new(version, "t", "{token}", logger, Box::new(PtJointModel::new()))
+    }
+
+    fn started(version: FmiVersion) -> Instance {
+        let mut i = instance(version);
+        assert_eq!(i.set_float64(&[idx::X0 as u32], &[0.1]), Severity::Ok);
+        assert_eq!(i.setup_experiment(0.0, None), Severity::Ok);
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Severity::Ok);
+        i
+    }
+
+    fn x(i: &mut Instance) -> f64 {
+        let mut out = [0.0];
+        assert_eq!(i.get_float64(&[idx::X as u32], &mut out), Severity::Ok);
+        out[0]
+    }
+
+    #[test]
+    fn serialised_state_round_trips_and_continues_bit_identically() {
+        let mut i = started(FmiVersion::Fmi2);
+        for k in 0..20 {
+            assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Severity::Ok);
+        }
+        let bytes = i.serialize(&i.save());
+        let back = i.deserialize(&bytes).unwrap();
+        assert_eq!(back, i.save());
+        i.do_step(0.02, 5e-3);
+        let want = x(&mut i);
+        let mut j = instance(FmiVersion::Fmi2);
+        assert_eq!(j.restore(&back), Severity::Ok);
+        assert_eq!(j.phase, Phase::StepMode);
+        assert_eq!(j.do_step(0.02, 5e-3), Severity::Ok);
+        assert_eq!(x(&mut j).to_bits(), want.to_bits());
+    }
+
+    #[test]
+    fn foreign_or_damaged_states_are_refused() {
+        let i = started(FmiVersion::Fmi3);
+        let bytes = i.serialize(&i.save());
+        assert!(i.deserialize(&bytes[..bytes.len() - 1]).unwrap_err().contains("truncated"));
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(i.deserialize(&longer).unwrap_err().contains("trailing"));
+        let mut other = instance(FmiVersion::Fmi3);
+        other.token = "{other}".into();
+        assert!(other.deserialize(&bytes).unwrap_err().contains("belongs to FMU"));
+        assert!(i.deserialize(b"garbage!").unwrap_err().contains("magic"));
+    }
+
+    #[test]
+    fn rejected_set_changes_nothing_and_steps_must_be_contiguous() {
+        let mut i = started(FmiVersion::Fmi2);
+        let vrs = [idx::TAU_EXT as u32, idx::F_A as u32];
+        assert_eq!(i.set_float64(&vrs, &[1.0, f64::NAN]), Severity::Error);
+        let mut out = [9.0; 2];
+        assert_eq!(i.get_float64(&vrs, &mut out), Severity::Ok);
+        assert_eq!(out, [0.0, 0.0], "the valid first value must not have been applied");
+        assert_eq!(i.set_float64(&[idx::K_S as u32], &[60.0]), Severity::Error, "fixed parameter in step mode");
+        assert_eq!(i.do_step(0.5, 1e-3), Severity::Error);
+        assert_eq!(i.do_step(0.0, -1e-3), Severity::Error);
+        assert_eq!(i.do_step(0.0, 0.0), Severity::Ok);
+        assert_eq!(i.time, 0.0);
+        assert_eq!(i.set_float64(&[999], &[1.0]), Severity::Error);
+        assert_eq!(i.get_float64(&[idx::OSCILLATORY as u32], &mut [0.0]), Severity::Error, "Boolean read as Float64");
+    }
+
+    #[test]
+    fn fmi3_value_counts_must_match_the_arrays() {
+        let mut i = started(FmiVersion::Fmi3);
+        let mut out = [0.0; 3];
+        assert_eq!(i.get_float64(&[idx::X as u32, idx::V as u32], &mut out), Severity::Error);
+        assert_eq!(i.get_float64(&[idx::X as u32, idx::V as u32, idx::TIME as u32], &mut out), Severity::Ok);
+        assert_eq!(out[0], 0.1);
+        let mut flags = [false; 2];
+        assert_eq!(i.get_bool(&[idx::OSCILLATORY as u32, idx::HAS_CRITICAL_INTERVAL as u32], 2, |k, b| flags[k] = b), Severity::Ok);
+        assert_eq!(flags, [true, false]);
+    }
+
+    #[test]
+    fn discarded_step_keeps_a_finite_state_at_the_last_successful_time() {
+        let mut i = started(FmiVersion::Fmi2);
+        assert_eq!(i.set_float64(&[idx::TAU_EXT as u32, idx::F_A as u32], &[1e308, -1e308]), Severity::Ok);
+        assert_eq!(i.do_step(0.0, 0.1), Severity::Discard);
+        assert_eq!(i.phase, Phase::StepFailed);
+        assert!(i.last_successful_time >= 0.0 && i.last_successful_time < 0.1);
+        assert!(x(&mut i).is_finite());
+        assert_eq!(i.reset(), Severity::Ok);
+        assert_eq!(i.phase, Phase::Instantiated);
     }
 }
