@@ -37,6 +37,10 @@ fn bench(c: &mut Criterion) {
         let tau = [idx::TAU_EXT as u32];
         let outs = [idx::X as u32, idx::V as u32, idx::Z as u32, idx::SIGMA as u32];
         let mut y = [0.0; 4];
+        // A constant torque keeps the state at a normal-range equilibrium: an
+        // unforced response decays into subnormal numbers, whose arithmetic is
+        // several times slower and not what a running co-simulation sees.
+        assert_eq!(fmi2SetReal(comp, tau.as_ptr(), 1, [0.01].as_ptr()), Fmi2Status::Ok);
         c.bench_function("fmi2DoStep PTJoint h=1ms", |b| {
             b.iter(|| {
                 let s = fmi2DoStep(comp, black_box(t), h, 1);
