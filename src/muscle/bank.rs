@@ -1,0 +1,361 @@
+//! All muscles of a model, each simulated in three independent activation
+//! cases that share the same path-length history: at the input excitation
+//! (Φ_emg), at u = 0 (Φ_min) and at u = 1 (Φ_max) (seed 001 Sec. 2.3).
+//!
+//! Built once; `step` allocates nothing and fills per-muscle output slices.
+use serde::{Deserialize, Serialize};
+
+use super::activation::SharedState;
+use super::coefficients::CoefficientSet;
+use super::error::MuscleError;
+use super::linearise::Linearisation;
+use super::params::MuscleParams;
+use super::unit::{CaseState, UnitConstants};
+
+/// Index of the activation cases in the per-case outputs.
+pub const CASE_EMG: usize = 0;
+pub const CASE_MIN: usize = 1;
+pub const CASE_MAX: usize = 2;
+/// Excitation of the bound cases.
+const CASE_EXCITATION: [f64; 3] = [f64::NAN, 0.0, 1.0];
+
+/// Options of a `MuscleBank`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MuscleOptions {
+    /// Dimensionless short-range stiffness factor γ of K_M = γΦ/x₀ (seed 001 Eq. 7;
+    /// 24.5 as in the seeds; Cui et al. 2008 report 23.4).
+    pub gamma: f64,
+    /// Coefficient set of the curves.
+    pub coefficients: CoefficientSet,
+    /// Longest internal sub-step, s. An outer step h uses ceil(h/max_substep_s) sub-steps.
+    pub max_substep_s: f64,
+    /// Start each case with its activation at steady state for the first
+    /// excitation (true), or from rest with zero firing (false).
+    pub steady_initial_activation: bool,
+    /// (slow, fast) half-velocity |V₀.₅| in L₀/s for every muscle; `None` keeps the
+    /// coefficient set's templates (VM set: 1.0 and 1.67 L₀/s).
+    pub v_half_l0_per_s: Option<(f64, f64)>,
+}
+
+impl Default for MuscleOptions {
+    fn default() -> Self {
+        MuscleOptions {
+            gamma: 24.5,
+            coefficients: CoefficientSet::VirtualMuscle,
+            max_substep_s: 5e-4,
+            steady_initial_activation: true,
+            v_half_l0_per_s: None,
+        }
+    }
+}
+
+/// What a step had to report without failing.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct StepReport {
+    /// Number of muscles whose excitation was outside [0, 1] and was clamped.
+    pub clamped_excitations: usize,
+    /// The first clamped muscle (index) and its excitation before clamping.
+    pub first_clamped: Option<(usize, f64)>,
+    /// Internal sub-steps per muscle in this step (0 for the initialising call).
+    pub substeps: usize,
+    /// True when this call set the initial equilibrium instead of advancing time.
+    pub initialised: bool,
+}
+
+/// Per-muscle outputs of one activation case.
+#[derive(Clone, Debug, Default)]
+struct CaseOutputs {
+    force_n: Vec<f64>,
+    fascicle_length_m: Vec<f64>,
+    k_m_n_per_m: Vec<f64>,
+}
+
+/// The muscle model of a whole model: see the module documentation.
+#[derive(Clone, Debug)]
+pub struct MuscleBank {
+    names: Vec<String>,
+    units: Vec<UnitConstants>,
+    cases: Vec<[CaseState; 3]>,
+    shared: Vec<SharedState>,
+    prev_length_m: Vec<f64>,
+    prev_velocity_m_s: Vec<f64>,
+    initialised: bool,
+    options: MuscleOptions,
+    out: [CaseOutputs; 3],
+    lin: Vec<Linearisation>,
+    k_s: Vec<f64>,
+    k_p: Vec<f64>,
+    c_p: Vec<f64>,
+    kappa: Vec<f64>,
+    oscillatory: Vec<bool>,
+}
+
+impl MuscleBank {
+    /// Bank for `params`, muscles named `muscle[i]` in errors.
+    pub fn new(params: &[MuscleParams], options: MuscleOptions) -> Result<Self, MuscleError> {
+        let names: Vec<String> = (0..params.len()).map(|i| format!("muscle[{i}]")).collect();
+        let pairs: Vec<(&str, &MuscleParams)> = names.iter().map(String::as_str).zip(params).collect();
+        Self::new_named(&pairs, options)
+    }
+
+    /// Bank for named muscles (names appear in errors).
+    pub fn new_named(muscles: &[(&str, &MuscleParams)], options: MuscleOptions) -> Result<Self, MuscleError> {
+        let opt_check = |option: &'static str, value: f64, ok: bool, expected: &'static str| {
+            if value.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(MuscleError::InvalidOption { option, value, expected })
+            }
+        };
+        opt_check("gamma", options.gamma, options.gamma > 0.0, "> 0")?;
+        opt_check("max_substep_s", options.max_substep_s, options.max_substep_s > 0.0, "> 0 s")?;
+        let set = options.coefficients.coefficients();
+        let units = muscles
+            .iter()
+            .map(|(name, p)| UnitConstants::new(name, p, set, options.v_half_l0_per_s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let n = units.len();
+        let case_out = || CaseOutputs { force_n: vec![0.0; n], fascicle_length_m: vec![0.0; n], k_m_n_per_m: vec![0.0; n] };
+        Ok(MuscleBank {
+            names: muscles.iter().map(|(name, _)| name.to_string()).collect(),
+            units,
+            cases: vec![[CaseState::default(); 3]; n],
+            shared: vec![SharedState { yield_: 1.0, sag: 1.0, l_eff: 1.0 }; n],
+            prev_length_m: vec![0.0; n],
+            prev_velocity_m_s: vec![0.0; n],
+            initialised: false,
+            options,
+            out: [case_out(), case_out(), case_out()],
+            lin: vec![Linearisation::default(); n],
+            k_s: vec![0.0; n],
+            k_p: vec![0.0; n],
+            c_p: vec![0.0; n],
+            kappa: vec![0.0; n],
+            oscillatory: vec![false; n],
+        })
+    }
+
+    pub fn len(&self) -> usize {
+        self.units.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.units.is_empty()
+    }
+
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    pub fn options(&self) -> &MuscleOptions {
+        &self.options
+    }
+
+    /// Per-muscle constants (φ₀, x₀, …) as built from the parameters.
+    pub fn units(&self) -> &[UnitConstants] {
+        &self.units
+    }
+
+    /// Forgets the state: the next `step` sets a new initial equilibrium.
+    pub fn reset(&mut self) {
+        self.initialised = false;
+    }
+
+    /// Advances every muscle by `h` seconds to path lengths `lengths_m` (m) and
+    /// lengthening velocities `velocities_m_s` (m/s) under `excitations` (0…1).
+    ///
+    /// The first call (and the first after `reset`) does not advance time: it
+    /// sets each case at force equilibrium at these inputs (F_SE = F_CE + F_PE
+    /// solved for the fascicle length, activation per `steady_initial_activation`).
+    /// Between two calls the path follows the cubic Hermite curve through both
+    /// lengths and velocities. Inputs are checked before any state changes; if a
+    /// state leaves the model's range mid-step the error says so and the bank
+    /// should be `reset`.
+    pub fn step(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64], h: f64) -> Result<StepReport, MuscleError> {
+        let n = self.len();
+        for (input, got) in [("lengths", lengths_m.len()), ("velocities", velocities_m_s.len()), ("excitations", excitations.len())] {
+            if got != n {
+                return Err(MuscleError::LengthMismatch { input, expected: n, got });
+            }
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(MuscleError::InvalidStep { h });
+        }
+        let mut report = StepReport::default();
+        for i in 0..n {
+            let name = &self.names[i];
+            for (input, value) in [("path length (m)", lengths_m[i]), ("path velocity (m/s)", velocities_m_s[i]), ("excitation", excitations[i])] {
+                if !value.is_finite() {
+                    return Err(MuscleError::NonFiniteInput { muscle: name.clone(), input, value });
+                }
+            }
+            if lengths_m[i] <= 0.0 {
+                return Err(MuscleError::InputOutOfRange { muscle: name.clone(), input: "path length (m)", value: lengths_m[i], expected: "> 0 m" });
+            }
+            let u = excitations[i];
+            if !(0.0..=1.0).contains(&u) {
+                report.clamped_excitations += 1;
+                report.first_clamped.get_or_insert((i, u));
+            }
+        }
+        if !self.initialised {
+            self.initialise(lengths_m, velocities_m_s, excitations)?;
+            report.initialised = true;
+        } else {
+            let substeps = (h / self.options.max_substep_s).ceil().max(1.0);
+            report.substeps = substeps as usize;
+            let dt = h / substeps;
+            for i in 0..n {
+                self.advance_muscle(i, lengths_m[i], velocities_m_s[i], excitations[i].clamp(0.0, 1.0), h, report.substeps, dt)?;
+            }
+        }
+        self.prev_length_m.copy_from_slice(lengths_m);
+        self.prev_velocity_m_s.copy_from_slice(velocities_m_s);
+        self.initialised = true;
+        self.update_outputs();
+        Ok(report)
+    }
+
+    fn initialise(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<(), MuscleError> {
+        let steady = self.options.steady_initial_activation;
+        for i in 0..self.len() {
+            let k = &self.units[i];
+            let name = &self.names[i];
+            let u = excitations[i].clamp(0.0, 1.0);
+            // Rigid-tendon estimate of the fascicle velocity at the start.
+            let v0 = velocities_m_s[i] / (k.x0_m * k.cos_pennation);
+            let fast_f_eff = if steady { k.recruitment[1].f_env(&k.fibres[1], u) } else { 0.0 };
+            let mut shared = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, v0, fast_f_eff);
+            let x = lengths_m[i];
+            let emg = CaseState::equilibrium(k, name, x, v0, u, steady, &mut shared, true)?;
+            let min = CaseState::equilibrium(k, name, x, v0, 0.0, steady, &mut shared, false)?;
+            let max = CaseState::equilibrium(k, name, x, v0, 1.0, steady, &mut shared, false)?;
+            self.cases[i] = [emg, min, max];
+            self.shared[i] = shared;
+        }
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn advance_muscle(&mut self, i: usize, x1: f64, v1: f64, u: f64, h: f64, substeps: usize, dt: f64) -> Result<(), MuscleError> {
+        let k = &self.units[i];
+        let name = &self.names[i];
+        let (x0, v0) = (self.prev_length_m[i], self.prev_velocity_m_s[i]);
+        let cases = &mut self.cases[i];
+        let shared = &mut self.shared[i];
+        for j in 1..=substeps {
+            let t = j as f64 / substeps as f64;
+            // Cubic Hermite basis through (x0, v0) and (x1, v1).
+            let (t2, t3) = (t * t, t * t * t);
+            let x_end = (2.0 * t3 - 3.0 * t2 + 1.0) * x0
+                + (t3 - 2.0 * t2 + t) * h * v0
+                + (3.0 * t2 - 2.0 * t3) * x1
+                + (t3 - t2) * h * v1;
+            for (c, case) in cases.iter_mut().enumerate() {
+                let u_c = if c == CASE_EMG { u } else { CASE_EXCITATION[c] };
+                case.substep(k, name, x_end, u_c, shared, dt)?;
+            }
+            let emg = &cases[CASE_EMG];
+            shared.advance(&k.fibres[0], &k.fibres[1], k.general.t_l_s, emg.l, emg.v, emg.fibres[1].f_eff, dt);
+            if shared.l_eff >= k.l_eff_limit {
+                return Err(MuscleError::StateOutOfRange {
+                    muscle: name.clone(),
+                    state: "effective fascicle length L_eff (L0)",
+                    value: shared.l_eff,
+                    limit: k.l_eff_limit,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        let gamma = self.options.gamma;
+        for i in 0..self.len() {
+            let k = &self.units[i];
+            let x = self.prev_length_m[i];
+            for c in 0..3 {
+                let case = &self.cases[i][c];
+                let (se, se_slope) = case.tendon(k, x);
+                let force = k.phi0_n * se;
+                let out = &mut self.out[c];
+                out.force_n[i] = force;
+                out.fascicle_length_m[i] = case.l * k.x0_m;
+                out.k_m_n_per_m[i] = gamma * force / k.x0_m;
+                if c == CASE_EMG {
+                    let k_s = k.phi0_n * se_slope / k.x0t_m;
+                    // Fibre short-range stiffness γ·F_fibre/x₀ with F_fibre = Φ/cos α; with a
+                    // constant pennation angle it maps unchanged onto the path.
+                    let k_p = gamma * force / (k.x0_m * k.cos_pennation);
+                    let c_p = k.phi0_n * case.fibre_force.d_velocity / k.x0_m;
+                    let lin = Linearisation::new(k_s, k_p, c_p, k.mass_kg);
+                    self.lin[i] = lin;
+                    self.k_s[i] = lin.k_s;
+                    self.k_p[i] = lin.k_p;
+                    self.c_p[i] = lin.c_p;
+                    self.kappa[i] = lin.kappa;
+                    self.oscillatory[i] = lin.oscillatory;
+                }
+            }
+        }
+    }
+
+    /// Φ_emg, N: tendon force at the input excitation.
+    pub fn force(&self) -> &[f64] {
+        &self.out[CASE_EMG].force_n
+    }
+    /// Φ_min, N: tendon force of the case at u = 0.
+    pub fn force_min(&self) -> &[f64] {
+        &self.out[CASE_MIN].force_n
+    }
+    /// Φ_max, N: tendon force of the case at u = 1.
+    pub fn force_max(&self) -> &[f64] {
+        &self.out[CASE_MAX].force_n
+    }
+    /// Fascicle length of the EMG case, m.
+    pub fn fascicle_length(&self) -> &[f64] {
+        &self.out[CASE_EMG].fascicle_length_m
+    }
+    /// Fascicle length of case `CASE_EMG`, `CASE_MIN` or `CASE_MAX`, m.
+    pub fn fascicle_length_case(&self, case: usize) -> &[f64] {
+        &self.out[case.min(2)].fascicle_length_m
+    }
+    /// K_M = γΦ_emg/x₀, N/m (seed 001 Eq. 7).
+    pub fn k_m(&self) -> &[f64] {
+        &self.out[CASE_EMG].k_m_n_per_m
+    }
+    /// γΦ_min/x₀, N/m.
+    pub fn k_m_min(&self) -> &[f64] {
+        &self.out[CASE_MIN].k_m_n_per_m
+    }
+    /// γΦ_max/x₀, N/m.
+    pub fn k_m_max(&self) -> &[f64] {
+        &self.out[CASE_MAX].k_m_n_per_m
+    }
+    /// Tendon stiffness K^S (slope of F_SE at the current tendon length), N/m.
+    pub fn k_s(&self) -> &[f64] {
+        &self.k_s
+    }
+    /// Fibre stiffness K^P along the path, N/m.
+    pub fn k_p(&self) -> &[f64] {
+        &self.k_p
+    }
+    /// Fibre damping C^P along the path (∂F/∂V of FV and PE1 viscosity), N·s/m.
+    pub fn c_p(&self) -> &[f64] {
+        &self.c_p
+    }
+    /// κ = K^S/K^P (+∞ when Φ_emg is exactly zero).
+    pub fn kappa(&self) -> &[f64] {
+        &self.kappa
+    }
+    /// Whether each unit's PT free response oscillates (seed 000 Eq. 21 and the
+    /// critical-damping interval, with the fascicle mass).
+    pub fn oscillatory(&self) -> &[bool] {
+        &self.oscillatory
+    }
+    /// The whole PT linearisation per muscle.
+    pub fn linearisation(&self) -> &[Linearisation] {
+        &self.lin
+    }
+}

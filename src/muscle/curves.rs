@@ -1,0 +1,217 @@
+//! Virtual Muscle curves with their exact partial derivatives (Brown, Cheng &
+//! Loeb 1999; Cheng, Brown & Loeb 2000; equations as in
+//! `../shared/reference/virtual_muscle.md`). Normalised units: L in L₀, V in
+//! L₀/s (negative = shortening), L_T in L₀ᵀ, forces in φ₀.
+//!
+//! Every function returns the value and the partials the semi-implicit
+//! integrator and the PT linearisation need, computed from the same
+//! transcendental calls (one `exp`/`powf` serves value and slope).
+use super::coefficients::{FibreCoefficients, GeneralCoefficients};
+
+/// A value with its partials with respect to length and velocity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Curve {
+    pub value: f64,
+    /// ∂/∂L (per L₀, or per L₀ᵀ for the tendon).
+    pub d_length: f64,
+    /// ∂/∂V (per L₀/s).
+    pub d_velocity: f64,
+}
+
+/// ln(1 + eᶻ) and its slope, without overflow for large |z|.
+#[inline]
+fn softplus(z: f64) -> (f64, f64) {
+    let e = (-z.abs()).exp();
+    let value = z.max(0.0) + e.ln_1p();
+    let sigmoid = if z >= 0.0 { 1.0 / (1.0 + e) } else { e / (1.0 + e) };
+    (value, sigmoid)
+}
+
+/// Force–length FL(L) = exp(−|(L^β − 1)/ω|^ρ); L > 0.
+#[inline]
+pub fn force_length(c: &FibreCoefficients, l: f64) -> Curve {
+    let l_beta = l.powf(c.beta);
+    let z = (l_beta - 1.0) / c.omega;
+    let az = z.abs();
+    let az_rho = az.powf(c.rho);
+    let value = (-az_rho).exp();
+    // d|z|^ρ/dL = ρ|z|^ρ/z · dz/dL, with |z|^ρ/z → 0 at z = 0 because ρ > 1.
+    let dz_dl = c.beta * l_beta / (l * c.omega);
+    let d_length = if az > 0.0 { -value * c.rho * az_rho / z * dz_dl } else { 0.0 };
+    Curve { value, d_length, d_velocity: 0.0 }
+}
+
+/// Force–velocity FV(L, V): shortening branch for V ≤ 0, lengthening branch for V > 0.
+#[inline]
+pub fn force_velocity(c: &FibreCoefficients, l: f64, v: f64) -> Curve {
+    if v <= 0.0 {
+        // FV = (V_max − V)/(V_max + (c_V0 + c_V1 L)V)
+        let num = c.v_max - v;
+        let den = c.v_max + (c.c_v0 + c.c_v1 * l) * v;
+        let value = num / den;
+        let d_velocity = (-den - num * (c.c_v0 + c.c_v1 * l)) / (den * den);
+        let d_length = -num * c.c_v1 * v / (den * den);
+        Curve { value, d_length, d_velocity }
+    } else {
+        // FV = (b_V − (a_V0 + a_V1 L + a_V2 L²)V)/(b_V + V)
+        let a = c.a_v0 + c.a_v1 * l + c.a_v2 * l * l;
+        let num = c.b_v - a * v;
+        let den = c.b_v + v;
+        let value = num / den;
+        let d_velocity = (-a * den - num) / (den * den);
+        let d_length = -(c.a_v1 + 2.0 * c.a_v2 * l) * v / den;
+        Curve { value, d_length, d_velocity }
+    }
+}
+
+/// PE1 (parallel stretch with viscosity): c1·k1·ln(exp((L/L_max − L_r1)/k1) + 1) + η·V,
+/// `l_max` = Table C x_max (in L₀).
+#[inline]
+pub fn pe1(g: &GeneralCoefficients, l: f64, v: f64, l_max: f64) -> Curve {
+    let (sp, sig) = softplus((l / l_max - g.l_r1) / g.k1);
+    Curve { value: g.c1 * g.k1 * sp + g.eta * v, d_length: g.c1 * sig / l_max, d_velocity: g.eta }
+}
+
+/// PE2 (thick-filament compression): c2·(exp(k2(L − L_r2)) − 1), only where negative.
+#[inline]
+pub fn pe2(g: &GeneralCoefficients, l: f64) -> Curve {
+    let e = (g.k2 * (l - g.l_r2)).exp();
+    let value = g.c2 * (e - 1.0);
+    if value < 0.0 {
+        Curve { value, d_length: g.c2 * g.k2 * e, d_velocity: 0.0 }
+    } else {
+        Curve { value: 0.0, d_length: 0.0, d_velocity: 0.0 }
+    }
+}
+
+/// Series elastic element (tendon and aponeurosis): c_T·k_T·ln(exp((L_T − L_rT)/k_T) + 1).
+/// `d_length` is per L₀ᵀ.
+#[inline]
+pub fn series_elastic(g: &GeneralCoefficients, l_t: f64) -> Curve {
+    let (sp, sig) = softplus((l_t - g.l_rt) / g.k_t);
+    Curve { value: g.c_t * g.k_t * sp, d_length: g.c_t * sig, d_velocity: 0.0 }
+}
+
+/// Exponent n_f = n_f0 + n_f1(1/L_eff − 1) of the activation–frequency curve.
+#[inline]
+pub fn n_f(c: &FibreCoefficients, l_eff: f64) -> f64 {
+    c.n_f0 + c.n_f1 * (1.0 / l_eff - 1.0)
+}
+
+/// L_eff above which n_f ≤ 0 and the activation–frequency curve has no meaning.
+pub fn l_eff_limit(c: &FibreCoefficients) -> f64 {
+    if c.n_f1 > c.n_f0 {
+        c.n_f1 / (c.n_f1 - c.n_f0)
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Activation–frequency A_f = 1 − exp(−(Y·S·f_eff/(a_f·n_f))^n_f); f_eff in f₀.₅, ≥ 0.
+#[inline]
+pub fn activation_frequency(c: &FibreCoefficients, f_eff: f64, yield_: f64, sag: f64, l_eff: f64) -> f64 {
+    if f_eff <= 0.0 {
+        return 0.0;
+    }
+    let n = n_f(c, l_eff);
+    let x = yield_ * sag * f_eff / (c.a_f * n);
+    -(-x.powf(n)).exp_m1()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::muscle::coefficients::{BROWN_1999, VIRTUAL_MUSCLE};
+
+    const TOL: f64 = 5e-5;
+
+    fn close(a: f64, b: f64, what: &str) {
+        assert!((a - b).abs() < TOL, "{what}: {a} vs reference {b}");
+    }
+
+    #[test]
+    fn reference_test_values() {
+        // virtual_muscle.md "Test values (computed from the formulas above)".
+        let rows = [
+            ("slow VM", VIRTUAL_MUSCLE.slow, [0.82718, 0.74872, 0.68207, 0.5, 1.37059, 0.50907, 0.95264]),
+            ("fast VM", VIRTUAL_MUSCLE.fast, [0.87306, 0.84232, 0.79431, 0.64529, 1.22269, 0.50907, 0.95264]),
+            ("slow Brown", BROWN_1999.slow, [0.85490, 0.78732, 0.50857, 0.30785, 1.46324, 0.50501, 0.95196]),
+            ("fast Brown", BROWN_1999.fast, [0.89109, 0.86436, 0.87548, 0.76527, 1.17097, 0.50501, 0.95196]),
+        ];
+        for (name, c, want) in rows {
+            close(force_length(&c, 0.8).value, want[0], &format!("{name} FL(0.8)"));
+            close(force_length(&c, 1.2).value, want[1], &format!("{name} FL(1.2)"));
+            close(force_velocity(&c, 1.0, -0.5).value, want[2], &format!("{name} FV(1,-0.5)"));
+            close(force_velocity(&c, 1.0, -1.0).value, want[3], &format!("{name} FV(1,-1)"));
+            close(force_velocity(&c, 1.0, 0.5).value, want[4], &format!("{name} FV(1,0.5)"));
+            close(activation_frequency(&c, 1.0, 1.0, 1.0, 1.0), want[5], &format!("{name} A_f(1)"));
+            close(activation_frequency(&c, 2.0, 1.0, 1.0, 1.0), want[6], &format!("{name} A_f(2)"));
+        }
+    }
+
+    #[test]
+    fn tendon_force_at_its_reference_length() {
+        // virtual_muscle.md: F_SE(1.0) = 1.0009, slope ≈ c_T = 27.8 in the linear region.
+        let se = series_elastic(&VIRTUAL_MUSCLE.general, 1.0);
+        close(se.value, 1.0009, "F_SE(1)");
+        assert!((se.d_length - 27.8).abs() < 0.02, "slope {}", se.d_length);
+    }
+
+    #[test]
+    fn force_is_zero_at_maximal_shortening_velocity() {
+        for c in [VIRTUAL_MUSCLE.slow, VIRTUAL_MUSCLE.fast, BROWN_1999.slow, BROWN_1999.fast] {
+            for l in [0.7, 1.0, 1.2] {
+                assert!(force_velocity(&c, l, c.v_max).value.abs() < 1e-12);
+            }
+            assert!((force_velocity(&c, 1.0, 0.0).value - 1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn pe2_only_compresses() {
+        let g = VIRTUAL_MUSCLE.general;
+        assert_eq!(pe2(&g, 0.9).value, 0.0);
+        assert!(pe2(&g, 0.6).value < 0.0);
+    }
+
+    fn central(f: impl Fn(f64) -> f64, x: f64) -> f64 {
+        let h = 1e-6 * x.abs().max(1.0);
+        (f(x + h) - f(x - h)) / (2.0 * h)
+    }
+
+    fn check(exact: f64, numeric: f64, what: &str) {
+        let tol = 1e-6 * (1.0 + exact.abs());
+        assert!((exact - numeric).abs() < tol, "{what}: exact {exact} vs central difference {numeric}");
+    }
+
+    #[test]
+    fn derivatives_match_central_differences() {
+        let g = VIRTUAL_MUSCLE.general;
+        for c in [VIRTUAL_MUSCLE.slow, VIRTUAL_MUSCLE.fast, BROWN_1999.fast] {
+            for &l in &[0.55, 0.8, 1.0 + 1e-3, 1.15, 1.4] {
+                check(force_length(&c, l).d_length, central(|x| force_length(&c, x).value, l), "FL'");
+                for &v in &[-3.0, -0.4, 0.3, 2.0] {
+                    let fv = force_velocity(&c, l, v);
+                    check(fv.d_velocity, central(|x| force_velocity(&c, l, x).value, v), "FV_V");
+                    check(fv.d_length, central(|x| force_velocity(&c, x, v).value, l), "FV_L");
+                }
+            }
+        }
+        for &l in &[0.5, 0.65, 1.0, 1.3, 1.45] {
+            check(pe1(&g, l, 0.2, 1.2).d_length, central(|x| pe1(&g, x, 0.2, 1.2).value, l), "PE1'");
+            check(pe1(&g, l, 0.2, 1.2).d_velocity, central(|v| pe1(&g, l, v, 1.2).value, 0.2), "PE1_V");
+            check(pe2(&g, l).d_length, central(|x| pe2(&g, x).value, l), "PE2'");
+        }
+        for &lt in &[0.95, 0.964, 0.98, 1.0, 1.05] {
+            check(series_elastic(&g, lt).d_length, central(|x| series_elastic(&g, x).value, lt), "SE'");
+        }
+    }
+
+    #[test]
+    fn softplus_does_not_overflow() {
+        let (v, s) = softplus(800.0);
+        assert_eq!((v, s), (800.0, 1.0));
+        let (v, s) = softplus(-800.0);
+        assert!(v >= 0.0 && v < 1e-300 && s >= 0.0);
+    }
+}

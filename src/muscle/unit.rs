@@ -1,0 +1,323 @@
+//! One muscle–tendon unit: the fascicle mass of seed 001 Eq. (16) between the
+//! contractile/parallel elements and the tendon, for one activation case.
+//!
+//! Eq. (16) prints a_CE = (F_CE + F_PVE − F_SE)/Mass, which is the acceleration
+//! of *shortening*; with L growing on lengthening the tendon pulls the mass out
+//! and the fibres pull it in. With the mass moving along the path
+//! (s = L·x₀·cos α, constant pennation α):
+//!   m·x₀·cos α · dV/dt = φ₀·(F_SE(L_T) − cos α · F_M(L, V)),
+//!   F_M = F_PE1 + Σ_k w_k·r_k·A_f,k·(FL_k·FV_k + F_PE2),  L_T = (x − L·x₀·cos α)/x₀ᵀ,
+//! with w_k the Table C fibre fractions and r_k the recruited fraction.
+//! The stiff tendon–mass pair (ω up to ≈ 4000 rad/s for the arm's short tendons,
+//! FV damping time m/c ≈ 0.1 ms at full activation) is advanced by the
+//! linearly implicit Euler step, L-stable, so any step is stable; activation
+//! enters explicitly (its time constants are ≥ 14 ms).
+use super::activation::{FibreActivation, Recruitment, SharedState};
+use super::coefficients::{Coefficients, FibreCoefficients, GeneralCoefficients};
+use super::curves::{force_length, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
+use super::error::MuscleError;
+use super::params::MuscleParams;
+
+/// Per-muscle constants, computed once from `MuscleParams` and the coefficient set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitConstants {
+    /// Maximal isometric force φ₀, N.
+    pub phi0_n: f64,
+    /// Optimal fascicle length x₀, m.
+    pub x0_m: f64,
+    /// Tendon length at φ₀, x₀ᵀ, m.
+    pub x0t_m: f64,
+    /// cos of the (constant) pennation angle.
+    pub cos_pennation: f64,
+    /// Fascicle mass, kg.
+    pub mass_kg: f64,
+    /// Table C x_max (L₀), the L_max of PE1.
+    pub l_max: f64,
+    /// Slow and fast fibre fractions.
+    pub fractions: [f64; 2],
+    /// Slow and fast coefficients with V_max and b_V scaled to this muscle's V₀.₅.
+    pub fibres: [FibreCoefficients; 2],
+    pub recruitment: [Recruitment; 2],
+    pub general: GeneralCoefficients,
+    /// L_eff above which an n_f would not be positive.
+    pub l_eff_limit: f64,
+    /// φ₀/(m·x₀·cos α), converts a force in φ₀ into dV/dt in L₀/s².
+    accel_per_force: f64,
+}
+
+fn check(name: &str, parameter: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), MuscleError> {
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(MuscleError::InvalidParameter { muscle: name.to_string(), parameter, value, expected })
+    }
+}
+
+impl UnitConstants {
+    /// Validates `p` and builds the constants. `v_half` = (slow, fast) V₀.₅ in L₀/s
+    /// (positive magnitudes), or `None` for the coefficient set's templates.
+    pub fn new(name: &str, p: &MuscleParams, set: &Coefficients, v_half: Option<(f64, f64)>) -> Result<Self, MuscleError> {
+        check(name, "mass_kg", p.mass_kg, p.mass_kg > 0.0, "> 0 kg")?;
+        check(name, "tendon_length_m", p.tendon_length_m, p.tendon_length_m > 0.0, "> 0 m")?;
+        check(name, "optimal_fascicle_length_m", p.optimal_fascicle_length_m, p.optimal_fascicle_length_m > 0.0, "> 0 m")?;
+        check(name, "pcsa_m2", p.pcsa_m2, p.pcsa_m2 >= 0.0, ">= 0 m^2")?;
+        check(name, "phi0_n", p.phi0_n, p.phi0_n > 0.0, "> 0 N")?;
+        check(name, "x_path_m", p.x_path_m, p.x_path_m >= 0.0, ">= 0 m")?;
+        check(name, "x_max_rel", p.x_max_rel, p.x_max_rel > 0.0, "> 0 (optimal fascicle lengths)")?;
+        check(name, "u_r", p.u_r, p.u_r > 0.0 && p.u_r <= 1.0, "in (0, 1]")?;
+        check(name, "slow_fraction", p.slow_fraction, (0.0..=1.0).contains(&p.slow_fraction), "in [0, 1]")?;
+        check(name, "fast_fraction", p.fast_fraction, (0.0..=1.0).contains(&p.fast_fraction), "in [0, 1]")?;
+        let sum = p.slow_fraction + p.fast_fraction;
+        check(name, "slow_fraction + fast_fraction", sum, (sum - 1.0).abs() <= 1e-6, "1 within 1e-6")?;
+        check(name, "pennation_rad", p.pennation_rad, (0.0..1.5).contains(&p.pennation_rad), "in [0, 1.5) rad")?;
+        let mut fibres = [set.slow, set.fast];
+        if let Some((vs, vf)) = v_half {
+            check(name, "v_half_slow", vs, vs > 0.0, "> 0 L0/s")?;
+            check(name, "v_half_fast", vf, vf > 0.0, "> 0 L0/s")?;
+            for (c, v) in fibres.iter_mut().zip([vs, vf]) {
+                // virtual_muscle.md: V_max and b_V scale with the muscle's V₀.₅.
+                let scale = v / c.v_half().abs();
+                c.v_max *= scale;
+                c.b_v *= scale;
+            }
+        }
+        let cos_pennation = p.pennation_rad.cos();
+        let x0 = p.optimal_fascicle_length_m;
+        Ok(UnitConstants {
+            phi0_n: p.phi0_n,
+            x0_m: x0,
+            x0t_m: p.tendon_length_m,
+            cos_pennation,
+            mass_kg: p.mass_kg,
+            l_max: p.x_max_rel,
+            fractions: [p.slow_fraction, p.fast_fraction],
+            fibres,
+            recruitment: Recruitment::pools(p.u_r, p.slow_fraction),
+            general: set.general,
+            l_eff_limit: l_eff_limit(&fibres[0]).min(l_eff_limit(&fibres[1])),
+            accel_per_force: p.phi0_n / (p.mass_kg * x0 * cos_pennation),
+        })
+    }
+
+    /// Tendon length (L₀ᵀ) at path length `x` (m) and fascicle length `l` (L₀).
+    #[inline]
+    pub fn tendon_length(&self, x: f64, l: f64) -> f64 {
+        (x - l * self.x0_m * self.cos_pennation) / self.x0t_m
+    }
+}
+
+/// Fibre force F_M (φ₀) with its partials, at one state.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct FibreForce {
+    pub value: f64,
+    /// ∂F_M/∂L, φ₀ per L₀.
+    pub d_length: f64,
+    /// ∂F_M/∂V, φ₀ per L₀/s.
+    pub d_velocity: f64,
+}
+
+/// State of one activation case of one muscle.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct CaseState {
+    /// Fascicle length L, L₀.
+    pub l: f64,
+    /// Fascicle velocity V, L₀/s (positive = lengthening).
+    pub v: f64,
+    /// Slow and fast activation states.
+    pub fibres: [FibreActivation; 2],
+    /// Slow and fast A_f at the current state.
+    pub a_f: [f64; 2],
+    /// Slow and fast w_k·r_k·A_f,k (fibre fraction × recruited fraction × A_f).
+    pub drive: [f64; 2],
+    /// F_M and partials at (l, v, drive): reused by the next mechanical sub-step.
+    pub fibre_force: FibreForce,
+}
+
+/// F_M(L, V) with partials for the given drives w_k·r_k·A_f,k.
+#[inline]
+pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> FibreForce {
+    let p1 = pe1(&k.general, l, v, k.l_max);
+    let mut out = FibreForce { value: p1.value, d_length: p1.d_length, d_velocity: p1.d_velocity };
+    if drive[0] > 0.0 || drive[1] > 0.0 {
+        let p2 = pe2(&k.general, l);
+        for (c, &d) in k.fibres.iter().zip(drive) {
+            if d > 0.0 {
+                let fl = force_length(c, l);
+                let fv = force_velocity(c, l, v);
+                out.value += d * (fl.value * fv.value + p2.value);
+                out.d_length += d * (fl.d_length * fv.value + fl.value * fv.d_length + p2.d_length);
+                out.d_velocity += d * fl.value * fv.d_velocity;
+            }
+        }
+    }
+    out
+}
+
+impl CaseState {
+    fn refresh_drive(&mut self, k: &UnitConstants, shared: &SharedState) {
+        for i in 0..2 {
+            self.a_f[i] = shared.a_f(&k.fibres[i], self.fibres[i].f_eff);
+            self.drive[i] = k.fractions[i] * self.fibres[i].recruited * self.a_f[i];
+        }
+        self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
+    }
+
+    /// Equilibrium state at path length `x` (m), fascicle velocity `v` (L₀/s)
+    /// and constant excitation `u`, or from rest when `steady_activation` is false.
+    /// When `own_l_eff` is true the shared L_eff follows this case (L_eff = L).
+    pub fn equilibrium(
+        k: &UnitConstants,
+        name: &str,
+        x: f64,
+        v: f64,
+        u: f64,
+        steady_activation: bool,
+        shared: &mut SharedState,
+        own_l_eff: bool,
+    ) -> Result<CaseState, MuscleError> {
+        let mut st = CaseState { l: 1.0, v, ..Default::default() };
+        if steady_activation {
+            for i in 0..2 {
+                st.fibres[i] = FibreActivation::steady(&k.fibres[i], &k.recruitment[i], u);
+            }
+        }
+        let c = k.cos_pennation;
+        let residual = |l: f64, st: &mut CaseState, shared: &mut SharedState| {
+            st.l = l;
+            if own_l_eff {
+                shared.l_eff = l.min(k.l_eff_limit * 0.999);
+            }
+            st.refresh_drive(k, shared);
+            series_elastic(&k.general, k.tendon_length(x, l)).value - c * st.fibre_force.value
+        };
+        // F_SE falls and F_M grows with L over the bracket, so bisection finds the root.
+        let mut hi = x / (k.x0_m * c);
+        let mut lo = 0.05_f64.min(hi * 0.5);
+        if residual(lo, &mut st, shared) <= 0.0 || residual(hi, &mut st, shared) >= 0.0 {
+            return Err(MuscleError::NoEquilibrium { muscle: name.to_string(), path_length_m: x });
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if residual(mid, &mut st, shared) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 1e-15 * hi {
+                break;
+            }
+        }
+        residual(0.5 * (lo + hi), &mut st, shared);
+        Ok(st)
+    }
+
+    /// One sub-step of length dt (s): mechanics to path length `x_end` (m), then
+    /// activation at excitation `u` (already in [0, 1]) with the shared states.
+    #[inline]
+    pub fn substep(&mut self, k: &UnitConstants, name: &str, x_end: f64, u: f64, shared: &SharedState, dt: f64) -> Result<(), MuscleError> {
+        self.mechanics(k, name, x_end, dt)?;
+        for i in 0..2 {
+            self.fibres[i].advance(&k.fibres[i], &k.recruitment[i], u, self.a_f[i], shared.l_eff, dt);
+        }
+        self.refresh_drive(k, shared);
+        Ok(())
+    }
+
+    /// Linearly implicit Euler for (L, V): with a(L, V) the acceleration and its
+    /// partials a_L, a_V at the start, ΔV(1 − dt·a_V − dt²·a_L) = dt(a + dt·a_L·V).
+    /// A denominator below ½ (a locally unstable, e.g. descending-limb state with
+    /// a long step) halves the step instead.
+    fn mechanics(&mut self, k: &UnitConstants, name: &str, x_end: f64, dt: f64) -> Result<(), MuscleError> {
+        let c = k.cos_pennation;
+        let se = series_elastic(&k.general, k.tendon_length(x_end, self.l));
+        let fm = self.fibre_force;
+        let a = k.accel_per_force * (se.value - c * fm.value);
+        let a_l = -k.accel_per_force * (se.d_length * k.x0_m * c / k.x0t_m + c * fm.d_length);
+        let a_v = -k.accel_per_force * c * fm.d_velocity;
+        let den = 1.0 - dt * a_v - dt * dt * a_l;
+        if den < 0.5 {
+            if dt < 1e-9 {
+                return Err(MuscleError::StateOutOfRange { muscle: name.to_string(), state: "sub-step (s)", value: dt, limit: 1e-9 });
+            }
+            // Both halves see the end-of-interval path length (implicit in x as well).
+            let half = 0.5 * dt;
+            self.mechanics(k, name, x_end, half)?;
+            self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
+            return self.mechanics(k, name, x_end, half);
+        }
+        let dv = dt * (a + dt * a_l * self.v) / den;
+        self.v += dv;
+        self.l += dt * self.v;
+        if !(self.l.is_finite() && self.v.is_finite()) || self.l <= 0.0 {
+            return Err(MuscleError::StateOutOfRange { muscle: name.to_string(), state: "fascicle length (L0)", value: self.l, limit: 0.0 });
+        }
+        Ok(())
+    }
+
+    /// Tendon force (φ₀) and its slope (φ₀ per L₀ᵀ) at path length `x` (m).
+    #[inline]
+    pub fn tendon(&self, k: &UnitConstants, x: f64) -> (f64, f64) {
+        let se = series_elastic(&k.general, k.tendon_length(x, self.l));
+        (se.value, se.d_length)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::muscle::coefficients::VIRTUAL_MUSCLE;
+
+    fn biceps() -> MuscleParams {
+        // Seed 001 Table C, long head of biceps brachii.
+        MuscleParams {
+            mass_kg: 0.060,
+            tendon_length_m: 0.180,
+            optimal_fascicle_length_m: 0.136,
+            pcsa_m2: 4.2e-4,
+            phi0_n: 132.35,
+            x_path_m: 0.339,
+            x_max_rel: 1.23,
+            u_r: 0.8,
+            slow_fraction: 0.423,
+            fast_fraction: 0.577,
+            pennation_rad: 0.0,
+        }
+    }
+
+    #[test]
+    fn equilibrium_balances_tendon_and_fibres() {
+        let k = UnitConstants::new("b", &biceps(), &VIRTUAL_MUSCLE, None).unwrap();
+        for u in [0.0, 0.3, 1.0] {
+            let mut sh = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, 0.0, 0.0);
+            let x = 0.136 + 0.18;
+            let st = CaseState::equilibrium(&k, "b", x, 0.0, u, true, &mut sh, true).unwrap();
+            let (se, _) = st.tendon(&k, x);
+            assert!((se - st.fibre_force.value).abs() < 1e-9, "u={u}: {se} vs {}", st.fibre_force.value);
+        }
+    }
+
+    #[test]
+    fn invalid_parameters_are_named() {
+        let mut p = biceps();
+        p.phi0_n = f64::NAN;
+        let e = UnitConstants::new("biceps", &p, &VIRTUAL_MUSCLE, None).unwrap_err();
+        assert!(e.to_string().contains("phi0_n") && e.to_string().contains("biceps"), "{e}");
+        let mut p = biceps();
+        p.slow_fraction = 0.9;
+        assert!(UnitConstants::new("biceps", &p, &VIRTUAL_MUSCLE, None).is_err());
+    }
+
+    #[test]
+    fn implicit_step_jacobian_matches_central_differences() {
+        let k = UnitConstants::new("b", &biceps(), &VIRTUAL_MUSCLE, None).unwrap();
+        let drive = [0.3, 0.2];
+        for &(l, v) in &[(0.8, -0.5), (1.0, 0.2), (1.15, -2.0)] {
+            let f = fibre_force(&k, l, v, &drive);
+            let h = 1e-6;
+            let dl = (fibre_force(&k, l + h, v, &drive).value - fibre_force(&k, l - h, v, &drive).value) / (2.0 * h);
+            let dv = (fibre_force(&k, l, v + h, &drive).value - fibre_force(&k, l, v - h, &drive).value) / (2.0 * h);
+            assert!((f.d_length - dl).abs() < 1e-6 * (1.0 + dl.abs()), "{} vs {dl}", f.d_length);
+            assert!((f.d_velocity - dv).abs() < 1e-6 * (1.0 + dv.abs()), "{} vs {dv}", f.d_velocity);
+        }
+    }
+}
