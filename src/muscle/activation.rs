@@ -248,7 +248,7 @@ mod tests {
     fn sag_lowers_fast_force_during_tetanus() {
         // Brown & Loeb 2000: sag a_S1 = 1.76 → a_S2 = 0.96 with T_S = 43 ms. At f_env = 2 the
         // force first overshoots (S high) and then settles: with S = 1.76, A_f(2) ≈ 1; with S = 0.96
-        // A_f = 1 − exp(−(0.96·2/(0.56·2.1))^2.1) = 0.932.
+        // A_f = 1 − exp(−(0.96·2/(0.56·2.1))^2.1) = 1 − e^{−2.800} = 0.9392.
         let c = VIRTUAL_MUSCLE.fast;
         let s0 = SharedState::steady(&VIRTUAL_MUSCLE.slow, &c, 1.0, 0.0, 0.0);
         assert_eq!(s0.sag, 1.76);
@@ -264,7 +264,7 @@ mod tests {
         }
         assert!((sh.sag - 0.96).abs() < 1e-5);
         let sagged = sh.a_f(&c, 2.0);
-        assert!((sagged - 0.9322).abs() < 5e-4, "sagged A_f {sagged}");
+        assert!((sagged - 0.9392).abs() < 5e-4, "sagged A_f {sagged}");
         assert!(s0.a_f(&c, 2.0) > 0.999);
     }
 
