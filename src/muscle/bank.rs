@@ -61,11 +61,19 @@ pub struct StepReport {
     pub substeps: usize,
     /// True when this call set the initial equilibrium instead of advancing time.
     pub initialised: bool,
+    /// Muscles where the u = 0 case's own force exceeded Φ_emg, or the u = 1 case's
+    /// fell below it, so that the bound was taken as Φ_emg (see `MuscleBank::force_min`).
+    pub bound_adjustments: usize,
+    /// Largest such crossing in this step, in units of the muscle's φ₀.
+    pub max_bound_adjustment_rel: f64,
 }
 
 /// Per-muscle outputs of one activation case.
 #[derive(Clone, Debug, Default)]
 struct CaseOutputs {
+    /// Tendon force of the case itself, N.
+    raw_force_n: Vec<f64>,
+    /// Reported force, N: the raw force, or for a bound case its envelope with Φ_emg.
     force_n: Vec<f64>,
     fascicle_length_m: Vec<f64>,
     k_m_n_per_m: Vec<f64>,
@@ -116,7 +124,7 @@ impl MuscleBank {
             .map(|(name, p)| UnitConstants::new(name, p, set, options.v_half_l0_per_s))
             .collect::<Result<Vec<_>, _>>()?;
         let n = units.len();
-        let case_out = || CaseOutputs { force_n: vec![0.0; n], fascicle_length_m: vec![0.0; n], k_m_n_per_m: vec![0.0; n] };
+        let case_out = || CaseOutputs { raw_force_n: vec![0.0; n], force_n: vec![0.0; n], fascicle_length_m: vec![0.0; n], k_m_n_per_m: vec![0.0; n] };
         Ok(MuscleBank {
             names: muscles.iter().map(|(name, _)| name.to_string()).collect(),
             units,
@@ -213,7 +221,7 @@ impl MuscleBank {
         self.prev_length_m.copy_from_slice(lengths_m);
         self.prev_velocity_m_s.copy_from_slice(velocities_m_s);
         self.initialised = true;
-        self.update_outputs();
+        self.update_outputs(&mut report);
         Ok(report)
     }
 
@@ -270,7 +278,7 @@ impl MuscleBank {
         Ok(())
     }
 
-    fn update_outputs(&mut self) {
+    fn update_outputs(&mut self, report: &mut StepReport) {
         let gamma = self.options.gamma;
         for i in 0..self.len() {
             let k = &self.units[i];
@@ -278,12 +286,11 @@ impl MuscleBank {
             for c in 0..3 {
                 let case = &self.cases[i][c];
                 let (se, se_slope) = case.tendon(k, x);
-                let force = k.phi0_n * se;
                 let out = &mut self.out[c];
-                out.force_n[i] = force;
+                out.raw_force_n[i] = k.phi0_n * se;
                 out.fascicle_length_m[i] = case.l * k.x0_m;
-                out.k_m_n_per_m[i] = gamma * force / k.x0_m;
                 if c == CASE_EMG {
+                    let force = out.raw_force_n[i];
                     let k_s = k.phi0_n * se_slope / k.x0t_m;
                     // Fibre short-range stiffness γ·F_fibre/x₀ with F_fibre = Φ/cos α; with a
                     // constant pennation angle it maps unchanged onto the path.
@@ -298,18 +305,48 @@ impl MuscleBank {
                     self.oscillatory[i] = lin.oscillatory;
                 }
             }
+            // The activation map is order preserving (activation.rs), but the fascicle mass
+            // and the fibre damping in series with the tendon are not: while the path
+            // shortens, a weakly active fascicle moves less than a passive one, so its tendon
+            // force can dip a little below the passive case's. The actual (EMG) history is
+            // itself a feasible history, so each bound is the envelope of its case and Φ_emg,
+            // and every crossing is counted in the report.
+            let emg = self.out[CASE_EMG].raw_force_n[i];
+            let raw_min = self.out[CASE_MIN].raw_force_n[i];
+            let raw_max = self.out[CASE_MAX].raw_force_n[i];
+            for crossing in [raw_min - emg, emg - raw_max] {
+                if crossing > 0.0 {
+                    report.bound_adjustments += 1;
+                    report.max_bound_adjustment_rel = report.max_bound_adjustment_rel.max(crossing / k.phi0_n);
+                }
+            }
+            self.out[CASE_EMG].force_n[i] = emg;
+            self.out[CASE_MIN].force_n[i] = raw_min.min(emg);
+            self.out[CASE_MAX].force_n[i] = raw_max.max(emg);
+            for c in 0..3 {
+                let out = &mut self.out[c];
+                out.k_m_n_per_m[i] = gamma * out.force_n[i] / k.x0_m;
+            }
         }
+    }
+
+    /// Tendon force of one case's own state (`CASE_EMG`, `CASE_MIN`, `CASE_MAX`), N,
+    /// before the bounds take their envelope with Φ_emg.
+    pub fn case_force(&self, case: usize) -> &[f64] {
+        &self.out[case.min(2)].raw_force_n
     }
 
     /// Φ_emg, N: tendon force at the input excitation.
     pub fn force(&self) -> &[f64] {
         &self.out[CASE_EMG].force_n
     }
-    /// Φ_min, N: tendon force of the case at u = 0.
+    /// Φ_min, N: tendon force of the case at u = 0, or Φ_emg where that is lower
+    /// (counted in `StepReport::bound_adjustments`).
     pub fn force_min(&self) -> &[f64] {
         &self.out[CASE_MIN].force_n
     }
-    /// Φ_max, N: tendon force of the case at u = 1.
+    /// Φ_max, N: tendon force of the case at u = 1, or Φ_emg where that is higher
+    /// (counted in `StepReport::bound_adjustments`).
     pub fn force_max(&self) -> &[f64] {
         &self.out[CASE_MAX].force_n
     }
