@@ -1,0 +1,2 @@
+//! Subcommands of the `armstiff` binary, one module each.
+pub mod muscle;
