@@ -137,6 +137,7 @@ fn step_size_independence_h_versus_h_over_4() {
             }
         }
     }
+    eprintln!("h vs h/4: largest difference {worst} φ₀");
     assert!(worst < 0.01, "h vs h/4 differ by {worst} φ₀");
 }
 
