@@ -75,6 +75,10 @@ pub fn pe1(g: &GeneralCoefficients, l: f64, v: f64, l_max: f64) -> Curve {
 /// PE2 (thick-filament compression): c2·(exp(k2(L − L_r2)) − 1), only where negative.
 #[inline]
 pub fn pe2(g: &GeneralCoefficients, l: f64) -> Curve {
+    // With c2 < 0 and k2 < 0 (both published sets) the element is slack for L ≥ L_r2.
+    if g.c2 < 0.0 && g.k2 < 0.0 && l >= g.l_r2 {
+        return Curve { value: 0.0, d_length: 0.0, d_velocity: 0.0 };
+    }
     let e = (g.k2 * (l - g.l_r2)).exp();
     let value = g.c2 * (e - 1.0);
     if value < 0.0 {
