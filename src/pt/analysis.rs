@@ -83,3 +83,82 @@ impl PtAnalysis {
         self.roots[0].re
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pt::critical_damping;
+
+    #[test]
+    fn discriminant_from_roots_equals_q3_plus_r2_and_eq15() {
+        // Well-conditioned cases, where Q³ + R² has no severe cancellation.
+        for p in [
+            PtParams::new(0.002, 18.9, 50.1, 0.1).unwrap(),
+            PtParams::new(0.002, 18.9, 189.0, 0.37).unwrap(),
+            PtParams::new(0.12, 178.0, 864.8, 8.8).unwrap(),
+        ] {
+            let a = analyse(&p);
+            let d = a.q.powi(3) + a.r * a.r;
+            let terms = a.q.abs().powi(3) + a.r * a.r;
+            assert!((a.discriminant - d).abs() <= 1e-10 * terms, "{} vs {d}", a.discriminant);
+            assert_eq!(a.discriminant > 0.0, a.oscillatory);
+        }
+    }
+
+    #[test]
+    fn eq25_and_eq26_give_the_same_quadratic_factor() {
+        // 2ξω_n = A/C^P + r1, ω_n² = B/M + (A/C^P)·r1 + r1² (Eq. 25), and
+        // r2,3 = −(a2 + r1)/2 ± ½√(a2² − 2a2·r1 − 4a1 − 3r1²) (Eq. 26).
+        let p = PtParams::new(0.12, 178.0, 864.8, 5.0).unwrap();
+        let a = analyse(&p);
+        let c = p.char_poly();
+        let r1 = a.real_root();
+        let wn = a.natural_frequency;
+        assert!((2.0 * a.damping_ratio * wn - (c.a2 + r1)).abs() <= 1e-10 * c.a2);
+        assert!((wn * wn - (c.a1 + c.a2 * r1 + r1 * r1)).abs() <= 1e-9 * c.a1);
+        let rad = Complex::new(c.a2 * c.a2 - 2.0 * c.a2 * r1 - 4.0 * c.a1 - 3.0 * r1 * r1, 0.0).sqrt();
+        let r2 = -(c.a2 + r1) / 2.0 + rad / 2.0;
+        assert!((r2 - a.roots[1]).norm() <= 1e-9 * a.roots[1].norm(), "{r2} vs {}", a.roots[1]);
+        assert!((a.damped_frequency - a.roots[1].im).abs() <= 1e-12 * a.damped_frequency);
+        assert!((a.decay_rate + a.damping_ratio * wn).abs() <= 1e-9 * wn);
+    }
+
+    #[test]
+    fn interval_matches_analyse_and_regimes_follow_it() {
+        let p = PtParams::new(0.12, 178.0, 1780.0, 8.8).unwrap();
+        let a = analyse(&p);
+        assert_eq!(a.critical_damping, critical_damping(0.12, 178.0, 1780.0).unwrap());
+        let (lo, hi) = a.critical_damping.unwrap();
+        assert!(lo < 8.8 && 8.8 < hi && !a.oscillatory && a.damping_ratio >= 1.0);
+        for c in [lo / 2.0, hi * 2.0] {
+            let b = analyse(&PtParams { c_p: c, ..p });
+            assert!(b.oscillatory && b.damping_ratio < 1.0, "C^P = {c}");
+        }
+    }
+
+    #[test]
+    fn the_seed_joints_stay_stable_at_any_damping() {
+        // Seed 000 (Numerical Examples) says damping above the minimum of Δ
+        // eventually makes the real root positive. For positive M, K^P, K^S,
+        // C^P that cannot happen: every coefficient of Eq. 13 is positive and
+        // a2·a1 − a0 = (A·B − C)/(M·C^P) = (K^S)²/(M·C^P) > 0 (Routh–Hurwitz).
+        // r1 instead rises towards −K^P/C^P → 0⁻, and Eq. 27 always holds.
+        for (m, kp, ks) in [(0.002, 18.9, 50.1), (0.12, 178.0, 864.8), (0.002, 18.9, 189.0)] {
+            let mut last_r1 = f64::NEG_INFINITY;
+            for i in 0..60 {
+                let cp = 10f64.powf(-3.0 + 0.1 * i as f64);
+                let p = PtParams::new(m, kp, ks, cp).unwrap();
+                let a = analyse(&p);
+                let c = p.char_poly();
+                assert!(a.stable && a.roots.iter().all(|z| z.re < 0.0), "{p:?}");
+                let r1 = a.real_root();
+                assert!(-c.a2 <= r1 && r1 < 0.0, "Eq. 27 at {p:?}: r1 = {r1}");
+                if p.kappa() < 8.0 {
+                    // Fig. 3a: r1 increases monotonically with C^P.
+                    assert!(r1 > last_r1, "{p:?}: r1 = {r1} after {last_r1}");
+                    last_r1 = r1;
+                }
+            }
+        }
+    }
+}

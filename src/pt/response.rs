@@ -262,6 +262,21 @@ mod tests {
     }
 
     #[test]
+    fn exact_at_the_repeated_root_of_the_critical_edge() {
+        // At C^P = C_low two roots coincide: modal sums divide by r_i − r_j,
+        // the Padé exponential does not care.
+        let (lo, _) = crate::pt::critical_damping(0.002, 18.9, 189.0).unwrap().unwrap();
+        let p = PtParams::new(0.002, 18.9, 189.0, lo).unwrap();
+        let s0 = PtState::new(0.1, -0.5, 0.02);
+        let exact = free_response(&p, &s0, 0.05).unwrap();
+        let num = rk4(&p, s0, 0.0, 0.0, 0.05, 20_000);
+        assert!(close(exact, num, 1e-9), "{exact:?} vs {num:?}");
+        let big = Propagator::new(&p, 1e-3).unwrap();
+        let half = Propagator::new(&p, 5e-4).unwrap();
+        assert!(close(big.step(&s0, 0.2, 0.0), half.step(&half.step(&s0, 0.2, 0.0), 0.2, 0.0), 1e-12));
+    }
+
+    #[test]
     fn bad_step_and_state_are_named() {
         let p = params()[0];
         for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
