@@ -92,6 +92,13 @@ proptest! {
     fn discriminant_sign_gives_root_types(m in log_uniform(), kp in log_uniform(), ks in log_uniform(), cp in log_uniform()) {
         let p = PtParams::new(m, kp, ks, cp).unwrap();
         let a = analyse(&p);
+        // Where Eq. 14's Q³ + R² is resolved above its rounding error, its
+        // sign must give the same regime as the roots.
+        let eq14 = a.q.powi(3) + a.r * a.r;
+        if eq14.abs() > 1e-8 * (a.q.abs().powi(3) + a.r * a.r) {
+            prop_assert_eq!(eq14 > 0.0, a.oscillatory, "Q³+R² = {:e}, {:?}", eq14, a.roots);
+            prop_assert!((eq14 - a.discriminant).abs() <= 1e-6 * eq14.abs(), "{eq14:e} vs {:e}", a.discriminant);
+        }
         match a.kind {
             RootKind::RealAndComplexPair => {
                 prop_assert!(a.discriminant > 0.0);
