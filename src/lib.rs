@@ -5,3 +5,4 @@
 
 pub mod muscle;
 pub mod plot;
+pub mod pt;
