@@ -73,9 +73,28 @@ pub fn omega_poly(p: &PtParams) -> [f64; 3] {
     [4.0 * b * b * b, -m * (a * a * b * b + 18.0 * a * b * c - 27.0 * c * c), 4.0 * m * m * a * a * a * c]
 }
 
+/// Δ_Ω = M²(AB − 9C)³(AB − C) (Eq. 17a), the discriminant c1² − 4c2c0 of
+/// Ω(v), (kg·m²)²(N·m/rad)⁸; ≥ 0 iff κ ≥ 8.
+pub fn omega_discriminant(p: &PtParams) -> f64 {
+    let (a, b, c) = p.abc();
+    p.inertia * p.inertia * (a * b - 9.0 * c).powi(3) * (a * b - c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn eq17a_is_the_discriminant_of_omega() {
+        for k in [2.64, 7.9, 8.0, 10.0, 300.0] {
+            let p = PtParams::new(0.12, 178.0, k * 178.0, 1.0).unwrap();
+            let [c2, c1, c0] = omega_poly(&p);
+            let d = c1 * c1 - 4.0 * c2 * c0;
+            let eq17a = omega_discriminant(&p);
+            assert!((d - eq17a).abs() <= 1e-9 * c1 * c1, "κ={k}: {d:e} vs {eq17a:e}");
+            assert_eq!(eq17a >= 0.0, k >= KAPPA_THRESHOLD, "κ={k}");
+        }
+    }
 
     #[test]
     fn kappa_below_threshold_has_no_interval() {
