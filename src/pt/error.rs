@@ -8,9 +8,12 @@ pub enum PtError {
     NotFinite { name: &'static str, value: f64 },
     /// A parameter that must be strictly positive was zero or negative.
     NotPositive { name: &'static str, value: f64 },
+    /// A parameter that must be zero or positive was negative.
+    Negative { name: &'static str, value: f64 },
     /// The parameters are finite and positive, but so far apart in scale that
-    /// the characteristic polynomial (Eq. 13) or Δ = Q³ + R² (Eq. 14) is not
-    /// representable in `f64`. `value` is the offending root scale, 1/s.
+    /// a derived quantity (`what`: a coefficient of Eq. 13, the root scale,
+    /// Δ = Q³ + R², a lumped stiffness, the state exponential) is not
+    /// representable in `f64`; `value` is that quantity.
     OutOfScale { what: &'static str, value: f64 },
     /// `lump_joint` / `lump_stiffnesses` were given no muscle–tendon unit.
     NoUnits,
@@ -23,8 +26,9 @@ impl fmt::Display for PtError {
         match self {
             PtError::NotFinite { name, value } => write!(f, "parameter `{name}` must be finite, got {value}"),
             PtError::NotPositive { name, value } => write!(f, "parameter `{name}` must be positive, got {value}"),
+            PtError::Negative { name, value } => write!(f, "parameter `{name}` must not be negative, got {value}"),
             PtError::OutOfScale { what, value } => {
-                write!(f, "{what} is {value:e}, outside the range 1e-50..1e50 that the PT analysis can represent")
+                write!(f, "{what} is {value:e}: parameters too far apart in scale for f64 (root scales must stay within 1e-50..1e50 1/s)")
             }
             PtError::NoUnits => write!(f, "no muscle-tendon unit to lump (need at least one)"),
             PtError::InUnit { index, error } => write!(f, "muscle-tendon unit {}: {error}", index + 1),
@@ -38,7 +42,7 @@ impl PtError {
     /// The name of the offending parameter, if the error is about one.
     pub fn parameter(&self) -> Option<&'static str> {
         match self {
-            PtError::NotFinite { name, .. } | PtError::NotPositive { name, .. } => Some(name),
+            PtError::NotFinite { name, .. } | PtError::NotPositive { name, .. } | PtError::Negative { name, .. } => Some(name),
             PtError::InUnit { error, .. } => error.parameter(),
             PtError::OutOfScale { .. } | PtError::NoUnits => None,
         }

@@ -103,7 +103,7 @@ pub fn forced_response(p: &PtParams, s0: &PtState, tau_ext: f64, f_a: f64, t: f6
     finite("f_a", f_a)?;
     let t = finite("t", t)?;
     if t < 0.0 {
-        return Err(PtError::NotPositive { name: "t", value: t });
+        return Err(PtError::Negative { name: "t", value: t });
     }
     if t == 0.0 {
         return Ok(*s0);
