@@ -12,7 +12,8 @@
 //!   y± = [(κ² + 20κ − 8) ± √(κ(κ−8)³)] / (8κ).
 //! Three real roots (no oscillation) need Δ ≥ 0, i.e. C^P in [√y₋, √y₊]·√(K^P M).
 //! Check against seed 000: wrist κ = 10, M = 0.002 kg·m², K^P = 18.9 gives
-//! 0.366 < C^P < 0.377 as the seed reports (test below).
+//! 0.366 < C^P < 0.377 as the seed reports (test below), and agrees with
+//! `armstiff::pt::critical_damping`, which the verdict uses.
 
 /// The interval [C_low, C_high] (N·s/m) of fibre damping without oscillation,
 /// or `None` when κ < 8 (every C^P oscillates). Inputs must be finite and > 0.
@@ -49,7 +50,14 @@ impl Linearisation {
     pub fn new(k_s: f64, k_p: f64, c_p: f64, mass: f64) -> Self {
         let kappa = if k_p > 0.0 { k_s / k_p } else { f64::INFINITY };
         let oscillatory = if k_p > 0.0 && k_s > 0.0 && c_p > 0.0 {
-            match critical_damping_interval(mass, k_p, k_s) {
+            // The PT module's interval (seed 000 Eqs. 16-21); where it declines the scale
+            // (κ or C^P² beyond its range, e.g. K^P ≈ 0 at a slack muscle) the closed form
+            // above gives the same interval.
+            let interval = match crate::pt::critical_damping(mass, k_p, k_s) {
+                Ok(v) => v,
+                Err(_) => critical_damping_interval(mass, k_p, k_s),
+            };
+            match interval {
                 None => true,
                 Some((lo, hi)) => c_p < lo || c_p > hi,
             }
@@ -98,6 +106,17 @@ mod tests {
             assert!(!Linearisation::new(ks, kp, 0.5 * (lo + hi), m).oscillatory);
             assert!(Linearisation::new(ks, kp, 2.0 * hi, m).oscillatory);
         }
+    }
+
+    #[test]
+    fn closed_form_agrees_with_the_pt_module() {
+        for &(m, kp, kappa) in &[(0.06, 700.0, 30.0), (0.002, 18.9, 10.0), (0.236, 3.0e4, 8.01), (0.014, 50.0, 4000.0)] {
+            let ks = kappa * kp;
+            let (lo, hi) = critical_damping_interval(m, kp, ks).unwrap();
+            let (plo, phi) = crate::pt::critical_damping(m, kp, ks).unwrap().unwrap();
+            assert!((lo / plo - 1.0).abs() < 1e-6 && (hi / phi - 1.0).abs() < 1e-6, "{lo} {hi} vs pt {plo} {phi}");
+        }
+        assert_eq!(crate::pt::critical_damping(1.0, 1.0, 7.0).unwrap(), None);
     }
 
     #[test]
