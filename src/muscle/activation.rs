@@ -130,7 +130,8 @@ impl SharedState {
     /// Advances by dt (s) driven by the actual (EMG-driven) case's fascicle
     /// length `l`, velocity `v` and fast-fibre f_eff.
     #[inline]
-    pub fn advance(&mut self, slow: &FibreCoefficients, fast: &FibreCoefficients, t_l: f64, l: f64, v: f64, fast_f_eff: f64, dt: f64) {
+    pub fn advance(&mut self, fibres: &[FibreCoefficients; 2], t_l: f64, l: f64, v: f64, fast_f_eff: f64, dt: f64) {
+        let [slow, fast] = fibres;
         if let Some(y) = slow.yield_ {
             self.yield_ = lag(self.yield_, yield_target(slow, v), y.t_y_s, dt);
         }
@@ -254,13 +255,13 @@ mod tests {
         assert_eq!(s0.sag, 1.76);
         let mut sh = s0;
         for _ in 0..430 {
-            sh.advance(&VIRTUAL_MUSCLE.slow, &c, 0.088, 1.0, 0.0, 2.0, 1e-4);
+            sh.advance(&[VIRTUAL_MUSCLE.slow, c], 0.088, 1.0, 0.0, 2.0, 1e-4);
         }
         // One T_S: 1 − e^{−1} = 63 % of the way from 1.76 to 0.96.
         let want = 0.96 + 0.8 * (-1.0f64).exp();
         assert!((sh.sag - want).abs() < 2e-3, "S after 43 ms {} vs {want}", sh.sag);
         for _ in 0..5_000 {
-            sh.advance(&VIRTUAL_MUSCLE.slow, &c, 0.088, 1.0, 0.0, 2.0, 1e-4);
+            sh.advance(&[VIRTUAL_MUSCLE.slow, c], 0.088, 1.0, 0.0, 2.0, 1e-4);
         }
         assert!((sh.sag - 0.96).abs() < 1e-5);
         let sagged = sh.a_f(&c, 2.0);
@@ -277,7 +278,7 @@ mod tests {
         assert_eq!(sh.yield_, 1.0);
         let dt = 1e-4;
         for _ in 0..2_000 {
-            sh.advance(&slow, &VIRTUAL_MUSCLE.fast, 0.088, 1.0, 5.0, 0.0, dt);
+            sh.advance(&[slow, VIRTUAL_MUSCLE.fast], 0.088, 1.0, 5.0, 0.0, dt);
         }
         let want = 1.0 - 0.35 * (1.0 - (-50.0f64).exp()) * (1.0 - (-1.0f64).exp());
         assert!((sh.yield_ - want).abs() < 2e-3, "Y after 200 ms {} vs {want}", sh.yield_);

@@ -236,9 +236,10 @@ impl MuscleBank {
             let fast_f_eff = if steady { k.recruitment[1].f_env(&k.fibres[1], u) } else { 0.0 };
             let mut shared = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, v0, fast_f_eff);
             let x = lengths_m[i];
-            let emg = CaseState::equilibrium(k, name, x, v0, u, steady, &mut shared, true)?;
-            let min = CaseState::equilibrium(k, name, x, v0, 0.0, steady, &mut shared, false)?;
-            let max = CaseState::equilibrium(k, name, x, v0, 1.0, steady, &mut shared, false)?;
+            let at = |u: f64| if steady { Some(u) } else { None };
+            let emg = CaseState::equilibrium(k, name, x, v0, at(u), &mut shared, true)?;
+            let min = CaseState::equilibrium(k, name, x, v0, at(0.0), &mut shared, false)?;
+            let max = CaseState::equilibrium(k, name, x, v0, at(1.0), &mut shared, false)?;
             self.cases[i] = [emg, min, max];
             self.shared[i] = shared;
         }
@@ -265,7 +266,7 @@ impl MuscleBank {
                 case.substep(k, name, x_end, u_c, shared, dt)?;
             }
             let emg = &cases[CASE_EMG];
-            shared.advance(&k.fibres[0], &k.fibres[1], k.general.t_l_s, emg.l, emg.v, emg.fibres[1].f_eff, dt);
+            shared.advance(&k.fibres, k.general.t_l_s, emg.l, emg.v, emg.fibres[1].f_eff, dt);
             if shared.l_eff >= k.l_eff_limit {
                 return Err(MuscleError::StateOutOfRange {
                     muscle: name.clone(),

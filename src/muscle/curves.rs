@@ -216,6 +216,6 @@ mod tests {
         let (v, s) = softplus(800.0);
         assert_eq!((v, s), (800.0, 1.0));
         let (v, s) = softplus(-800.0);
-        assert!(v >= 0.0 && v < 1e-300 && s >= 0.0);
+        assert!((0.0..1e-300).contains(&v) && s >= 0.0);
     }
 }

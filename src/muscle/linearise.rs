@@ -19,7 +19,7 @@
 /// or `None` when κ < 8 (every C^P oscillates). Inputs must be finite and > 0.
 pub fn critical_damping_interval(mass: f64, k_p: f64, k_s: f64) -> Option<(f64, f64)> {
     let kappa = k_s / k_p;
-    if !(kappa >= 8.0) {
+    if kappa.is_nan() || kappa < 8.0 {
         return None;
     }
     let b = kappa * kappa + 20.0 * kappa - 8.0;

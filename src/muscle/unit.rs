@@ -162,21 +162,20 @@ impl CaseState {
         self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
     }
 
-    /// Equilibrium state at path length `x` (m), fascicle velocity `v` (L₀/s)
-    /// and constant excitation `u`, or from rest when `steady_activation` is false.
+    /// Equilibrium state at path length `x` (m) and fascicle velocity `v` (L₀/s),
+    /// with the activation at its steady state for `Some(u)` or at rest for `None`.
     /// When `own_l_eff` is true the shared L_eff follows this case (L_eff = L).
     pub fn equilibrium(
         k: &UnitConstants,
         name: &str,
         x: f64,
         v: f64,
-        u: f64,
-        steady_activation: bool,
+        steady_excitation: Option<f64>,
         shared: &mut SharedState,
         own_l_eff: bool,
     ) -> Result<CaseState, MuscleError> {
         let mut st = CaseState { l: 1.0, v, ..Default::default() };
-        if steady_activation {
+        if let Some(u) = steady_excitation {
             for i in 0..2 {
                 st.fibres[i] = FibreActivation::steady(&k.fibres[i], &k.recruitment[i], u);
             }
@@ -290,7 +289,7 @@ mod tests {
         for u in [0.0, 0.3, 1.0] {
             let mut sh = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, 0.0, 0.0);
             let x = 0.136 + 0.18;
-            let st = CaseState::equilibrium(&k, "b", x, 0.0, u, true, &mut sh, true).unwrap();
+            let st = CaseState::equilibrium(&k, "b", x, 0.0, Some(u), &mut sh, true).unwrap();
             let (se, _) = st.tendon(&k, x);
             assert!((se - st.fibre_force.value).abs() < 1e-9, "u={u}: {se} vs {}", st.fibre_force.value);
         }
