@@ -1,6 +1,6 @@
 //! Behaviour of the Virtual Muscle bank on the 39 Table C muscles.
 use armstiff::muscle::table_c::table_c;
-use armstiff::muscle::{MuscleBank, MuscleError, MuscleOptions, MuscleParams, CASE_MAX, CASE_MIN};
+use armstiff::muscle::{Case, MuscleBank, MuscleError, MuscleOptions, MuscleParams};
 use proptest::prelude::*;
 
 fn bank_of(muscles: &[(&'static str, MuscleParams)], options: MuscleOptions) -> MuscleBank {
@@ -281,7 +281,7 @@ fn ordered_run(which: usize, h: f64, amp_rel: f64, freq: f64, offset_rel: f64, u
         let (lo, mid, hi) = (bank.force_min()[0], bank.force()[0], bank.force_max()[0]);
         prop_assert!(lo <= mid && mid <= hi, "t={t}: {lo} ≤ {mid} ≤ {hi} fails");
         prop_assert!(lo >= 0.0);
-        let raw = (bank.case_force(CASE_MIN)[0], bank.case_force(CASE_MAX)[0]);
+        let raw = (bank.case_force(Case::Min)[0], bank.case_force(Case::Max)[0]);
         prop_assert_eq!(r.bound_adjustments, usize::from(raw.0 > mid) + usize::from(raw.1 < mid));
         prop_assert!(lo == raw.0.min(mid) && hi == raw.1.max(mid));
         worst = worst.max(r.max_bound_adjustment_rel);

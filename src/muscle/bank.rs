@@ -12,12 +12,22 @@ use super::linearise::Linearisation;
 use super::params::MuscleParams;
 use super::unit::{CaseState, UnitConstants};
 
-/// Index of the activation cases in the per-case outputs.
-pub const CASE_EMG: usize = 0;
-pub const CASE_MIN: usize = 1;
-pub const CASE_MAX: usize = 2;
-/// Excitation of the bound cases.
-const CASE_EXCITATION: [f64; 3] = [f64::NAN, 0.0, 1.0];
+/// The three activation cases of every muscle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// At the input excitation (Φ_emg).
+    Emg = 0,
+    /// At u = 0 (Φ_min).
+    Min = 1,
+    /// At u = 1 (Φ_max).
+    Max = 2,
+}
+
+const CASE_EMG: usize = Case::Emg as usize;
+const CASE_MIN: usize = Case::Min as usize;
+const CASE_MAX: usize = Case::Max as usize;
+/// Excitation of the bound cases (the EMG case uses the input).
+const BOUND_EXCITATION: [f64; 3] = [0.0, 0.0, 1.0];
 
 /// Options of a `MuscleBank`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -262,7 +272,7 @@ impl MuscleBank {
                 + (3.0 * t2 - 2.0 * t3) * x1
                 + (t3 - t2) * h * v1;
             for (c, case) in cases.iter_mut().enumerate() {
-                let u_c = if c == CASE_EMG { u } else { CASE_EXCITATION[c] };
+                let u_c = if c == CASE_EMG { u } else { BOUND_EXCITATION[c] };
                 case.substep(k, name, x_end, u_c, shared, dt)?;
             }
             let emg = &cases[CASE_EMG];
@@ -331,10 +341,10 @@ impl MuscleBank {
         }
     }
 
-    /// Tendon force of one case's own state (`CASE_EMG`, `CASE_MIN`, `CASE_MAX`), N,
-    /// before the bounds take their envelope with Φ_emg.
-    pub fn case_force(&self, case: usize) -> &[f64] {
-        &self.out[case.min(2)].raw_force_n
+    /// Tendon force of one case's own state, N, before the bounds take their
+    /// envelope with Φ_emg.
+    pub fn case_force(&self, case: Case) -> &[f64] {
+        &self.out[case as usize].raw_force_n
     }
 
     /// Φ_emg, N: tendon force at the input excitation.
@@ -355,9 +365,9 @@ impl MuscleBank {
     pub fn fascicle_length(&self) -> &[f64] {
         &self.out[CASE_EMG].fascicle_length_m
     }
-    /// Fascicle length of case `CASE_EMG`, `CASE_MIN` or `CASE_MAX`, m.
-    pub fn fascicle_length_case(&self, case: usize) -> &[f64] {
-        &self.out[case.min(2)].fascicle_length_m
+    /// Fascicle length of one case, m.
+    pub fn fascicle_length_case(&self, case: Case) -> &[f64] {
+        &self.out[case as usize].fascicle_length_m
     }
     /// K_M = γΦ_emg/x₀, N/m (seed 001 Eq. 7).
     pub fn k_m(&self) -> &[f64] {

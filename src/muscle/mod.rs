@@ -14,7 +14,7 @@ pub mod single;
 pub mod table_c;
 pub mod unit;
 
-pub use bank::{MuscleBank, MuscleOptions, StepReport, CASE_EMG, CASE_MAX, CASE_MIN};
+pub use bank::{Case, MuscleBank, MuscleOptions, StepReport};
 pub use coefficients::CoefficientSet;
 pub use error::MuscleError;
 pub use linearise::{critical_damping_interval, Linearisation};

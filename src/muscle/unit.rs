@@ -206,7 +206,18 @@ impl CaseState {
                 break;
             }
         }
-        residual(0.5 * (lo + hi), &mut st, shared);
+        let l = 0.5 * (lo + hi);
+        residual(l, &mut st, shared);
+        // The bracket's trial points may lie beyond the L_eff range (hence the cap inside
+        // `residual`); the equilibrium itself must not.
+        if own_l_eff && l >= k.l_eff_limit {
+            return Err(MuscleError::StateOutOfRange {
+                muscle: name.to_string(),
+                state: "effective fascicle length L_eff (L0) at equilibrium",
+                value: l,
+                limit: k.l_eff_limit,
+            });
+        }
         Ok(st)
     }
 
@@ -219,6 +230,15 @@ impl CaseState {
             self.fibres[i].advance(&k.fibres[i], &k.recruitment[i], u, self.a_f[i], shared.l_eff, dt);
         }
         self.refresh_drive(k, shared);
+        let f = self.fibre_force;
+        if !(f.value.is_finite() && f.d_length.is_finite() && f.d_velocity.is_finite()) {
+            return Err(MuscleError::StateOutOfRange {
+                muscle: name.to_string(),
+                state: "fibre force (phi0), outside the force-velocity curve's domain",
+                value: f.value,
+                limit: f64::MAX,
+            });
+        }
         Ok(())
     }
 
