@@ -66,6 +66,7 @@ fn tetanic_rise_and_relaxation_times_of_a_mixed_muscle() {
         }
     }
     let (rise, fall) = (half_rise.unwrap(), half_fall.unwrap());
+    eprintln!("biceps long head: half rise {rise} s, half relaxation {fall} s");
     assert!((0.048..=0.16).contains(&rise), "half rise {rise} s");
     assert!((0.028..=0.142).contains(&fall), "half relaxation {fall} s");
 }

@@ -20,9 +20,15 @@
 //! - L in T_f, and Y, S, L_eff inside A_f, are states of the muscle shared by the
 //!   three activation cases (driven by the actual, EMG-driven case), so every
 //!   case sees the same A_f(f_eff) curve.
-//!   The recruited fraction r follows its target with constant rise/fall times
-//!   (VM's T_f at recruitment: T_f1 + T_f2·f_min rising, T_f3 falling), standing in for
-//!   the activation dynamics of newly recruited units.
+//!
+//! The recruited fraction r stands in for the activation dynamics of individual
+//! units: it rises with VM's T_f at recruitment (T_f1·L² + T_f2·f_min) and, when
+//! part of the pool is derecruited, falls with twice the fall constant (a single
+//! lag with the half-time of VM's two cascaded fall lags); when the whole pool is
+//! derecruited it holds, the f cascade alone then carrying the decay as in VM.
+//! Both constants are increasing in the case's own A_f or shared, so the map stays
+//! order preserving; and the bound cases (u ≡ 0: r ≡ 0, f ≡ 0; u ≡ 1: r, f rise
+//! to their maxima) bracket every other excitation history.
 //!
 //! Each first-order lag is advanced by x ← x + dt·(target − x)/(T + dt), the
 //! semi-implicit Euler step: stable for any dt, and increasing in both x and
@@ -104,8 +110,10 @@ impl FibreActivation {
         self.f_int = lag(self.f_int, f_env, t_int, dt);
         let t_eff = if self.f_int >= self.f_eff { rise_base + c.t_f2_s * self.f_int } else { fall };
         self.f_eff = lag(self.f_eff, self.f_int, t_eff, dt);
-        let target = rec.recruited(u);
-        let t_rec = if target >= self.recruited { c.t_f1_s + c.t_f2_s * c.f_min } else { c.t_f3_s };
+        // With the whole pool derecruited (f_env = 0) its force decays through the f cascade
+        // alone, as each unit's does in VM, so r holds instead of decaying a second time.
+        let target = if f_env > 0.0 { rec.recruited(u) } else { self.recruited };
+        let t_rec = if target >= self.recruited { rise_base + c.t_f2_s * c.f_min } else { 2.0 * fall };
         self.recruited = lag(self.recruited, target, t_rec, dt);
     }
 }
@@ -202,34 +210,53 @@ mod tests {
     }
 
     #[test]
-    fn slow_fibre_rise_and_fall_times_at_tetanus() {
-        // Expected from the VM rise constant at f_env = 2, L = 1: T_f = 34.3 + 22.7·2 = 79.7 ms for
-        // each of the two cascaded lags (Cheng, Brown & Loeb 2000; VM set). A 2nd-order cascade of
-        // equal lags reaches 1 − (1 + t/T)e^{−t/T} of f_max; A_f(2)·0.5 ≈ half tetanus needs f_eff ≈ 1.
+    fn rise_and_fall_follow_the_vm_time_constants() {
+        // VM set (virtual_muscle.md, Cheng, Brown & Loeb 2000): at L_eff = 1 and constant
+        // f_env = 2 the f_int rise constant is T_f1 + 2·T_f2 = 34.3 + 45.4 = 79.7 ms (slow) and
+        // 20.6 + 27.2 = 47.8 ms (fast), so f_int(T) = 2(1 − e^{−1}) = 1.2642 after one constant.
+        for (c, t_rise_ms) in [(VIRTUAL_MUSCLE.slow, 79.7f64), (VIRTUAL_MUSCLE.fast, 47.8)] {
+            let rec = Recruitment { u_start: 0.0, u_end: 0.4 };
+            let mut st = FibreActivation::default();
+            let dt = 1e-5;
+            let n = (t_rise_ms * 1e-3 / dt).round() as usize;
+            for _ in 0..n {
+                st.advance(&c, &rec, 1.0, 0.0, 1.0, dt);
+            }
+            let want = 2.0 * (1.0 - (-1.0f64).exp());
+            assert!((st.f_int - want).abs() < 2e-4, "f_int after {t_rise_ms} ms: {} vs {want}", st.f_int);
+            // Recruitment lag: T_f1 + T_f2·f_min = 34.3 + 11.35 = 45.65 ms (slow), 27.4 ms (fast).
+            let t_rec = c.t_f1_s + c.t_f2_s * c.f_min;
+            let want_r = 1.0 - (-(n as f64 * dt) / t_rec).exp();
+            assert!((st.recruited - want_r).abs() < 1e-4, "recruited {} vs {want_r}", st.recruited);
+        }
+        // Fall from tetanus (f = 2, A_f = 0.95264): T_f = (T_f3 + T_f4·A_f)/L = 47.0 + 25.2·0.95264
+        // = 71.0 ms (slow), so the first 0.1 ms takes f_int down by 2·0.1/(71.0 + 0.1).
         let c = VIRTUAL_MUSCLE.slow;
-        let shared = SharedState { yield_: 1.0, sag: 1.0, l_eff: 1.0 };
-        let dt = 1e-4;
-        let a = run(&c, 1.0, &shared, dt, 10_000);
-        let t_half = a.iter().position(|&x| x >= 0.5 * 0.95264).unwrap() as f64 * dt;
-        // Recruitment lag (T_f1 + T_f2·f_min = 45.7 ms) and the two lags put half force near 0.1 s;
-        // Cheng et al. 2000 (Fig. 5) show slow-twitch tetanic half rise of order 100 ms.
-        assert!(t_half > 0.06 && t_half < 0.16, "half rise {t_half} s");
-        assert!((a[9_999] - 0.95264).abs() < 0.01, "plateau {}", a[9_999]);
-        // Fall from tetanus: T_f = (T_f3 + T_f4·A_f)/L ≈ 47 + 25.2·0.95 = 71 ms at the start.
-        let mut st = FibreActivation::steady(&c, &Recruitment { u_start: 0.0, u_end: 0.4 }, 1.0);
         let rec = Recruitment { u_start: 0.0, u_end: 0.4 };
-        let mut af = shared.a_f(&c, st.f_eff);
-        let mut t_fall = None;
-        for i in 0..20_000 {
-            st.advance(&c, &rec, 0.0, af, 1.0, dt);
+        let mut st = FibreActivation::steady(&c, &rec, 1.0);
+        let shared = SharedState { yield_: 1.0, sag: 1.0, l_eff: 1.0 };
+        let af = shared.a_f(&c, st.f_eff);
+        assert!((af - 0.95264).abs() < 1e-5);
+        st.advance(&c, &rec, 0.0, af, 1.0, 1e-4);
+        let t_fall = 0.0470 + 0.0252 * af;
+        let want = 2.0 - 2.0 * 1e-4 / (t_fall + 1e-4);
+        assert!((st.f_int - want).abs() < 1e-12, "{} vs {want}", st.f_int);
+        // Half relaxation of A_f from tetanus with the whole pool derecruited (r holds): the
+        // f_int → f_eff cascade with 71 ms lags (shortening to 47 ms as A_f drops); A_f halves
+        // when f_eff ≈ 0.96, within one to two fall constants (47–142 ms).
+        let mut af = af;
+        let mut t_half = None;
+        for i in 1..=20_000 {
+            st.advance(&c, &rec, 0.0, af, 1.0, 1e-4);
             af = shared.a_f(&c, st.f_eff) * st.recruited;
             if af < 0.5 * 0.95264 {
-                t_fall = Some(i as f64 * dt);
+                t_half = Some(i as f64 * 1e-4);
                 break;
             }
         }
-        let t_fall = t_fall.unwrap();
-        assert!(t_fall > 0.03 && t_fall < 0.15, "half fall {t_fall} s");
+        let t_half = t_half.unwrap();
+        eprintln!("slow A_f half relaxation {t_half} s");
+        assert!((0.047..=0.142).contains(&t_half), "half relaxation {t_half} s");
     }
 
     #[test]
