@@ -236,6 +236,9 @@ fn outputs_are_consistent_with_seed_001_eq_7_and_the_tendon_curve() {
     }
     let l = bank.fascicle_length()[0];
     assert!(l > 0.5 * p.optimal_fascicle_length_m && l < 1.5 * p.optimal_fascicle_length_m);
+    // Same path: the stronger case has the longer tendon, so the shorter fascicle.
+    assert!(bank.fascicle_length_max()[0] < l && l < bank.fascicle_length_min()[0]);
+    assert_eq!(bank.fascicle_length_case(Case::Emg), bank.fascicle_length());
 }
 
 #[test]

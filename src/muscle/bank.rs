@@ -365,6 +365,14 @@ impl MuscleBank {
     pub fn fascicle_length(&self) -> &[f64] {
         &self.out[CASE_EMG].fascicle_length_m
     }
+    /// Fascicle length of the u = 0 case, m.
+    pub fn fascicle_length_min(&self) -> &[f64] {
+        &self.out[CASE_MIN].fascicle_length_m
+    }
+    /// Fascicle length of the u = 1 case, m.
+    pub fn fascicle_length_max(&self) -> &[f64] {
+        &self.out[CASE_MAX].fascicle_length_m
+    }
     /// Fascicle length of one case, m.
     pub fn fascicle_length_case(&self, case: Case) -> &[f64] {
         &self.out[case as usize].fascicle_length_m
