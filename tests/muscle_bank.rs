@@ -242,6 +242,24 @@ fn outputs_are_consistent_with_seed_001_eq_7_and_the_tendon_curve() {
 }
 
 #[test]
+fn explicit_initialise_equals_the_first_step() {
+    let muscles: Vec<_> = table_c().into_iter().take(4).collect();
+    let x: Vec<f64> = muscles.iter().map(|(_, p)| optimal_path(p)).collect();
+    let (v, u) = ([0.02; 4], [0.1, 0.5, 0.9, 0.3]);
+    let mut a = bank_of(&muscles, MuscleOptions::default());
+    let mut b = bank_of(&muscles, MuscleOptions::default());
+    assert!(a.initialise(&x, &v, &u).unwrap().initialised);
+    assert!(b.step(&x, &v, &u, 4e-4).unwrap().initialised);
+    assert_eq!(a.force(), b.force());
+    let x2: Vec<f64> = x.iter().map(|xi| xi + 0.02 * 4e-4).collect();
+    let ra = a.step(&x2, &v, &u, 4e-4).unwrap();
+    b.step(&x2, &v, &u, 4e-4).unwrap();
+    assert!(!ra.initialised && ra.substeps == 1);
+    assert_eq!(a.force(), b.force());
+    assert_eq!(a.force_max(), b.force_max());
+}
+
+#[test]
 fn steady_start_has_no_transient() {
     // Equilibrium initialisation (F_SE = F_CE + F_PE at the first length, activation at its
     // steady state): holding the inputs keeps the force within 0.5 % φ₀ over 0.2 s. The small

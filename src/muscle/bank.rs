@@ -183,7 +183,7 @@ impl MuscleBank {
     /// Advances every muscle by `h` seconds to path lengths `lengths_m` (m) and
     /// lengthening velocities `velocities_m_s` (m/s) under `excitations` (0…1).
     ///
-    /// The first call (and the first after `reset`) does not advance time: it
+    /// The first call (and the first after `reset`), unless `initialise` was called, does not advance time: it
     /// sets each case at force equilibrium at these inputs (F_SE = F_CE + F_PE
     /// solved for the fascicle length, activation per `steady_initial_activation`).
     /// Between two calls the path follows the cubic Hermite curve through both
@@ -191,14 +191,49 @@ impl MuscleBank {
     /// state leaves the model's range mid-step the error says so and the bank
     /// should be `reset`.
     pub fn step(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64], h: f64) -> Result<StepReport, MuscleError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(MuscleError::InvalidStep { h });
+        }
+        let mut report = self.check_inputs(lengths_m, velocities_m_s, excitations)?;
+        if !self.initialised {
+            self.set_equilibrium(lengths_m, velocities_m_s, excitations)?;
+            report.initialised = true;
+        } else {
+            let substeps = (h / self.options.max_substep_s).ceil().max(1.0);
+            report.substeps = substeps as usize;
+            let dt = h / substeps;
+            for i in 0..self.len() {
+                self.advance_muscle(i, lengths_m[i], velocities_m_s[i], excitations[i].clamp(0.0, 1.0), h, report.substeps, dt)?;
+            }
+        }
+        self.finish(lengths_m, velocities_m_s, &mut report);
+        Ok(report)
+    }
+
+    /// Sets the initial equilibrium at these inputs now (what the first `step` does),
+    /// e.g. when an FMU leaves initialisation mode; later `step`s advance from here.
+    pub fn initialise(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<StepReport, MuscleError> {
+        let mut report = self.check_inputs(lengths_m, velocities_m_s, excitations)?;
+        self.set_equilibrium(lengths_m, velocities_m_s, excitations)?;
+        report.initialised = true;
+        self.finish(lengths_m, velocities_m_s, &mut report);
+        Ok(report)
+    }
+
+    fn finish(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], report: &mut StepReport) {
+        self.prev_length_m.copy_from_slice(lengths_m);
+        self.prev_velocity_m_s.copy_from_slice(velocities_m_s);
+        self.initialised = true;
+        self.update_outputs(report);
+    }
+
+    /// Checks every input before any state changes; counts excitations to clamp.
+    fn check_inputs(&self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<StepReport, MuscleError> {
         let n = self.len();
         for (input, got) in [("lengths", lengths_m.len()), ("velocities", velocities_m_s.len()), ("excitations", excitations.len())] {
             if got != n {
                 return Err(MuscleError::LengthMismatch { input, expected: n, got });
             }
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(MuscleError::InvalidStep { h });
         }
         let mut report = StepReport::default();
         for i in 0..n {
@@ -217,25 +252,10 @@ impl MuscleBank {
                 report.first_clamped.get_or_insert((i, u));
             }
         }
-        if !self.initialised {
-            self.initialise(lengths_m, velocities_m_s, excitations)?;
-            report.initialised = true;
-        } else {
-            let substeps = (h / self.options.max_substep_s).ceil().max(1.0);
-            report.substeps = substeps as usize;
-            let dt = h / substeps;
-            for i in 0..n {
-                self.advance_muscle(i, lengths_m[i], velocities_m_s[i], excitations[i].clamp(0.0, 1.0), h, report.substeps, dt)?;
-            }
-        }
-        self.prev_length_m.copy_from_slice(lengths_m);
-        self.prev_velocity_m_s.copy_from_slice(velocities_m_s);
-        self.initialised = true;
-        self.update_outputs(&mut report);
         Ok(report)
     }
 
-    fn initialise(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<(), MuscleError> {
+    fn set_equilibrium(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<(), MuscleError> {
         let steady = self.options.steady_initial_activation;
         for i in 0..self.len() {
             let k = &self.units[i];
