@@ -1,6 +1,6 @@
 //! Behaviour of the Virtual Muscle bank on the 39 Table C muscles.
 use armstiff::muscle::table_c::table_c;
-use armstiff::muscle::{Case, MuscleBank, MuscleError, MuscleOptions, MuscleParams};
+use armstiff::muscle::{Case, CoefficientSet, MuscleBank, MuscleError, MuscleOptions, MuscleParams};
 use proptest::prelude::*;
 
 fn bank_of(muscles: &[(&'static str, MuscleParams)], options: MuscleOptions) -> MuscleBank {
@@ -34,6 +34,24 @@ fn isometric_tetanus_at_optimal_length_reaches_85_to_102_percent_of_phi0() {
         let r = bank.force()[i] / p.phi0_n;
         assert!((0.85..=1.02).contains(&r), "{name}: tetanus {r} of φ₀");
         assert!((bank.force_max()[i] - bank.force()[i]).abs() < 1e-9 * p.phi0_n, "{name}: u = 1 equals the max case");
+    }
+}
+
+#[test]
+fn brown_1999_set_reaches_tetanus_too() {
+    // Brown 1999 cat set: A_f(2) = 0.95196 (virtual_muscle.md), with its narrower fast-fibre
+    // velocity range and different PE2.
+    let muscles: Vec<_> = table_c().into_iter().step_by(5).collect();
+    let opts = MuscleOptions { coefficients: CoefficientSet::Brown1999, ..from_rest() };
+    let mut bank = bank_of(&muscles, opts);
+    let n = muscles.len();
+    let x: Vec<f64> = muscles.iter().map(|(_, p)| optimal_path(p)).collect();
+    for _ in 0..=2500 {
+        bank.step(&x, &vec![0.0; n], &vec![1.0; n], 4e-4).unwrap();
+    }
+    for (i, (name, p)) in muscles.iter().enumerate() {
+        let r = bank.force()[i] / p.phi0_n;
+        assert!((0.85..=1.02).contains(&r), "{name}: Brown 1999 tetanus {r} of φ₀");
     }
 }
 
