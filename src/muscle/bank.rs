@@ -313,10 +313,9 @@ impl MuscleBank {
         let gamma = self.options.gamma;
         for i in 0..self.len() {
             let k = &self.units[i];
-            let x = self.prev_length_m[i];
             for c in 0..3 {
                 let case = &self.cases[i][c];
-                let (se, se_slope) = case.tendon(k, x);
+                let (se, se_slope) = case.tendon();
                 let out = &mut self.out[c];
                 out.raw_force_n[i] = k.phi0_n * se;
                 out.fascicle_length_m[i] = case.l * k.x0_m;

@@ -10,8 +10,9 @@
 //! with w_k the Table C fibre fractions and r_k the recruited fraction.
 //! The stiff tendon–mass pair (ω up to ≈ 4000 rad/s for the arm's short tendons,
 //! FV damping time m/c ≈ 0.1 ms at full activation) is advanced by the
-//! linearly implicit Euler step, L-stable, so any step is stable; activation
-//! enters explicitly (its time constants are ≥ 14 ms).
+//! linearly implicit Euler step (the path length entering as a linearised
+//! input), L-stable, so any step is stable; activation enters explicitly (its
+//! time constants are ≥ 14 ms).
 use super::activation::{FibreActivation, Recruitment, SharedState};
 use super::coefficients::{Coefficients, FibreCoefficients, GeneralCoefficients};
 use super::curves::{force_length, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
@@ -131,6 +132,11 @@ pub struct CaseState {
     pub drive: [f64; 2],
     /// F_M and partials at (l, v, drive): reused by the next mechanical sub-step.
     pub fibre_force: FibreForce,
+    /// Path length (m) of the last update, and F_SE (φ₀) with its slope (φ₀ per L₀ᵀ)
+    /// at that path length and `l`: the output force and the next sub-step's start.
+    pub path_m: f64,
+    pub tendon_force: f64,
+    pub tendon_slope: f64,
 }
 
 /// F_M(L, V) with partials for the given drives w_k·r_k·A_f,k.
@@ -208,6 +214,7 @@ impl CaseState {
         }
         let l = 0.5 * (lo + hi);
         residual(l, &mut st, shared);
+        st.set_tendon(k, x);
         // The bracket's trial points may lie beyond the L_eff range (hence the cap inside
         // `residual`); the equilibrium itself must not.
         if own_l_eff && l >= k.l_eff_limit {
@@ -242,42 +249,51 @@ impl CaseState {
         Ok(())
     }
 
-    /// Linearly implicit Euler for (L, V): with a(L, V) the acceleration and its
-    /// partials a_L, a_V at the start, ΔV(1 − dt·a_V − dt²·a_L) = dt(a + dt·a_L·V).
-    /// A denominator below ½ (a locally unstable, e.g. descending-limb state with
-    /// a long step) halves the step instead.
+    /// Linearly implicit Euler for (L, V) with the path length as a linearised
+    /// input: with a(L, V, x) the acceleration and its partials a_L, a_V, a_x at the
+    /// start (L_n, V_n, x_n), ΔV(1 − dt·a_V − dt²·a_L) = dt(a + a_x·Δx + dt·a_L·V_n).
+    /// The tendon is then evaluated once, at the new state, for the output and the
+    /// next sub-step. A denominator below ½ (a locally unstable, e.g. descending-limb
+    /// state with a long step) halves the step instead.
     fn mechanics(&mut self, k: &UnitConstants, name: &str, x_end: f64, dt: f64) -> Result<(), MuscleError> {
         let c = k.cos_pennation;
-        let se = series_elastic(&k.general, k.tendon_length(x_end, self.l));
         let fm = self.fibre_force;
-        let a = k.accel_per_force * (se.value - c * fm.value);
-        let a_l = -k.accel_per_force * (se.d_length * k.x0_m * c / k.x0t_m + c * fm.d_length);
+        let a = k.accel_per_force * (self.tendon_force - c * fm.value);
+        let a_l = -k.accel_per_force * (self.tendon_slope * k.x0_m * c / k.x0t_m + c * fm.d_length);
         let a_v = -k.accel_per_force * c * fm.d_velocity;
+        let a_x = k.accel_per_force * self.tendon_slope / k.x0t_m;
         let den = 1.0 - dt * a_v - dt * dt * a_l;
         if den < 0.5 {
             if dt < 1e-9 {
                 return Err(MuscleError::StateOutOfRange { muscle: name.to_string(), state: "sub-step (s)", value: dt, limit: 1e-9 });
             }
-            // Both halves see the end-of-interval path length (implicit in x as well).
             let half = 0.5 * dt;
-            self.mechanics(k, name, x_end, half)?;
+            self.mechanics(k, name, 0.5 * (self.path_m + x_end), half)?;
             self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
             return self.mechanics(k, name, x_end, half);
         }
-        let dv = dt * (a + dt * a_l * self.v) / den;
+        let dv = dt * (a + a_x * (x_end - self.path_m) + dt * a_l * self.v) / den;
         self.v += dv;
         self.l += dt * self.v;
         if !(self.l.is_finite() && self.v.is_finite()) || self.l <= 0.0 {
             return Err(MuscleError::StateOutOfRange { muscle: name.to_string(), state: "fascicle length (L0)", value: self.l, limit: 0.0 });
         }
+        self.set_tendon(k, x_end);
         Ok(())
     }
 
-    /// Tendon force (φ₀) and its slope (φ₀ per L₀ᵀ) at path length `x` (m).
     #[inline]
-    pub fn tendon(&self, k: &UnitConstants, x: f64) -> (f64, f64) {
+    fn set_tendon(&mut self, k: &UnitConstants, x: f64) {
         let se = series_elastic(&k.general, k.tendon_length(x, self.l));
-        (se.value, se.d_length)
+        self.path_m = x;
+        self.tendon_force = se.value;
+        self.tendon_slope = se.d_length;
+    }
+
+    /// Tendon force (φ₀) and its slope (φ₀ per L₀ᵀ) at the current state.
+    #[inline]
+    pub fn tendon(&self) -> (f64, f64) {
+        (self.tendon_force, self.tendon_slope)
     }
 }
 
@@ -310,7 +326,7 @@ mod tests {
             let mut sh = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, 0.0, 0.0);
             let x = 0.136 + 0.18;
             let st = CaseState::equilibrium(&k, "b", x, 0.0, Some(u), &mut sh, true).unwrap();
-            let (se, _) = st.tendon(&k, x);
+            let (se, _) = st.tendon();
             assert!((se - st.fibre_force.value).abs() < 1e-9, "u={u}: {se} vs {}", st.fibre_force.value);
         }
     }
