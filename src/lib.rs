@@ -4,6 +4,7 @@
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
 pub mod muscle;
+pub mod plot;
 pub mod pt;
 pub mod cosim;
 pub mod fmi;

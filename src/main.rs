@@ -11,12 +11,15 @@ enum Cli {
     Pt(cli::pt::PtArgs),
     /// Muscle–tendon stiffness from a muscle table, lumped into one joint (seed 000).
     Lump(cli::lump::LumpArgs),
+    /// Run one muscle of a model from rest and print its forces and PT linearisation.
+    Muscle(cli::muscle::MuscleArgs),
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse() {
         Cli::Pt(args) => cli::pt::run(&args),
         Cli::Lump(args) => cli::lump::run(&args),
+        Cli::Muscle(args) => cli::muscle::run(&args).map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
