@@ -4,3 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 cargo build --release
+# The FMUs: target/fmu/PTJoint.fmu (FMI 2.0) and target/fmu/PTJoint_fmi3.fmu (FMI 3.0).
+cargo run --release -q -p fmu_build
