@@ -160,4 +160,43 @@ mod tests {
         assert!(e.completed >= 0.0 && e.completed < 0.01);
         assert!(e.reason.contains("non-finite"));
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        /// Any sequence of communication steps reaches the exact free response.
+        #[test]
+        fn any_step_sequence_follows_the_exact_free_response(steps in proptest::collection::vec(1e-4f64..0.03, 1..40), x0 in -0.5f64..0.5) {
+            let p = wrist();
+            let s0 = PtState::new(x0, 0.0, 0.0);
+            let mut j = PtJoint::new(p, DEFAULT_H_MAX).unwrap();
+            let mut s = s0;
+            let mut t = 0.0;
+            for h in &steps {
+                j.advance(&mut s, *h, &PtInputs::default()).unwrap();
+                t += h;
+            }
+            let e = free_response(&p, &s0, t).unwrap();
+            let scale = x0.abs().max(1e-12);
+            proptest::prop_assert!((s.x - e.x).abs() <= 1e-9 * scale, "x {} vs {}", s.x, e.x);
+            proptest::prop_assert!((s.z - e.z).abs() <= 1e-9 * scale, "z {} vs {}", s.z, e.z);
+        }
+    }
+
+    #[test]
+    fn ramp_inputs_converge_as_the_sub_step_shrinks() {
+        // Input derivatives are held at sub-step midpoints (second order in h_max).
+        let p = wrist();
+        let u = PtInputs { tau_ext: 0.1, f_a: 0.0, dtau_ext: 2.0, df_a: -1.0 };
+        let run = |h_max: f64| {
+            let mut j = PtJoint::new(p, h_max).unwrap();
+            let mut s = PtState::default();
+            j.advance(&mut s, 0.2, &u).unwrap();
+            s
+        };
+        let reference = run(1e-5);
+        let err = |h_max: f64| (run(h_max).x - reference.x).abs();
+        let (e1, e2) = (err(4e-3), err(2e-3));
+        assert!(e1 > 0.0 && e2 < e1 / 3.0, "halving h_max must cut the error ~4x: {e1} -> {e2}");
+        assert!(err(1e-3) < 1e-6 * reference.x.abs(), "{}", err(1e-3));
+    }
 }
