@@ -56,7 +56,7 @@ pub fn variable_table() -> VariableTable {
         Variable::float64("v", Output, Continuous, "Joint angular velocity").unit("rad/s").depends_on(&[]),
         Variable::float64("z", Output, Continuous, "Muscle-tendon interface position").unit("rad").depends_on(&[]),
         Variable::float64("sigma", Output, Continuous, "Tendon torque K^S (x - z)").unit("N.m").depends_on(&[]),
-        Variable::float64("kappa", Output, Discrete, "Stiffness ratio K^S/K^P (seed 000 Eq. 12)").depends_on(&[]),
+        Variable::float64("kappa", Output, Discrete, "Stiffness ratio K^S/K^P (seed 000, K^S = kappa K^P after Eq. 20)").depends_on(&[]),
         Variable::float64("c_crit_low", Output, Discrete, "Lower critical damping (0 when kappa < 8: no interval)")
             .unit("N.m.s/rad")
             .depends_on(&[]),
