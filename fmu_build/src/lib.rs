@@ -8,7 +8,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use armstiff::cosim::{Causality, Kind, VariableTable};
+use armstiff::cosim::{Causality, Kind, Start, VariableTable};
 use armstiff::fmi::model_description::{fmi2_xml, fmi3_xml, FmuInfo};
 use armstiff::fmu_models::{self, FmuConfig, ModelKind, RegistryError, CONFIG_FILE};
 use zip::write::SimpleFileOptions;
@@ -107,6 +107,16 @@ fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
+fn start_text(s: &Start) -> String {
+    let parts: Vec<String> = match s {
+        Start::Float64(v) => v.iter().map(|x| x.to_string()).collect(),
+        Start::Int32(v) => v.iter().map(|x| x.to_string()).collect(),
+        Start::Boolean(v) => v.iter().map(|x| x.to_string()).collect(),
+        Start::String(v) => v.iter().map(|x| format!("\"{x}\"")).collect(),
+    };
+    parts.join(" ")
+}
+
 /// `documentation/index.html`: description and the variable list.
 pub fn documentation_html(info: &FmuInfo, table: &VariableTable, fmi: FmiVersion) -> String {
     let mut rows = String::new();
@@ -118,7 +128,7 @@ pub fn documentation_html(info: &FmuInfo, table: &VariableTable, fmi: FmiVersion
             Kind::String => "String",
         };
         let dims = if v.dims.is_empty() { String::new() } else { format!("{:?}", v.dims) };
-        let start = v.start.as_ref().map(|s| format!("{s:?}")).unwrap_or_default();
+        let start = v.start.as_ref().map(start_text).unwrap_or_default();
         let causality = match v.causality {
             Causality::Parameter => "parameter",
             Causality::CalculatedParameter => "calculated parameter",
@@ -241,4 +251,40 @@ pub fn write_model_descriptions(dir: &Path) -> Result<Vec<PathBuf>, BuildError> 
         written.push(path);
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documentation_lists_every_variable_with_unit_and_start() {
+        let spec = PackageSpec::builtin(ModelKind::PtJoint, FmiVersion::Fmi2, PathBuf::new());
+        let (_, info) = model_description(&spec).unwrap();
+        let table = table_of(&spec).unwrap();
+        let html = documentation_html(&info, &table, FmiVersion::Fmi2);
+        for v in table.iter() {
+            assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+        }
+        assert!(html.contains("<td>N.m/rad</td><td>50.1</td>"));
+        assert!(html.contains("FMI 2.0 co-simulation"));
+    }
+
+    #[test]
+    fn package_refuses_a_missing_binary_and_writes_a_zip_otherwise() {
+        let dir = std::env::temp_dir().join(format!("fmu_build_test_{}", std::process::id()));
+        let spec = PackageSpec::builtin(ModelKind::PtJoint, FmiVersion::Fmi3, dir.join("x.fmu"));
+        assert!(matches!(package(&dir.join("missing.so"), &spec), Err(BuildError::MissingCdylib(_))));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fake = dir.join("lib.so");
+        std::fs::write(&fake, b"\x7fELF").unwrap();
+        package(&fake, &spec).unwrap();
+        let bytes = std::fs::read(dir.join("x.fmu")).unwrap();
+        assert_eq!(&bytes[..2], b"PK");
+        let text = String::from_utf8_lossy(&bytes);
+        for name in ["modelDescription.xml", "binaries/x86_64-linux/PTJoint.so", "resources/fmu.json", "documentation/index.html"] {
+            assert!(text.contains(name), "{name} missing from the archive");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
