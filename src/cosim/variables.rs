@@ -279,6 +279,7 @@ pub struct VariableTable {
     n_scalars: u32,
     by_name: HashMap<String, usize>,
     units: UnitDefinitions,
+    independent: usize,
 }
 
 impl VariableTable {
@@ -288,10 +289,12 @@ impl VariableTable {
         let mut fmi2_offsets = Vec::with_capacity(vars.len());
         let mut next = 0u32;
         let mut independents = 0;
+        let mut independent = 0;
         for (i, v) in vars.iter().enumerate() {
             validate(v, &units)?;
             if v.causality == Causality::Independent {
                 independents += 1;
+                independent = i;
             }
             if by_name.insert(v.name.clone(), i).is_some() {
                 return Err(TableError::DuplicateName(v.name.clone()));
@@ -311,7 +314,7 @@ impl VariableTable {
                 }
             }
         }
-        Ok(VariableTable { vars, fmi2_offsets, n_scalars: next, by_name, units })
+        Ok(VariableTable { vars, fmi2_offsets, n_scalars: next, by_name, units, independent })
     }
 
     /// Number of variables (arrays count once).
@@ -346,7 +349,7 @@ impl VariableTable {
 
     /// Index of the independent variable.
     pub fn independent_index(&self) -> usize {
-        self.vars.iter().position(|v| v.causality == Causality::Independent).unwrap_or(0)
+        self.independent
     }
 
     /// The unit table the variables refer to.
