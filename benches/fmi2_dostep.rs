@@ -9,7 +9,14 @@ use armstiff::fmu_models::{token, ModelKind};
 use armstiff::pt_joint::cosim::idx;
 use criterion::{criterion_group, criterion_main, Criterion};
 
-unsafe extern "C" fn quiet_logger(_env: *mut c_void, _name: *const c_char, _status: Fmi2Status, _cat: *const c_char, _msg: *const c_char) {}
+unsafe extern "C" fn quiet_logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: Fmi2Status,
+    _cat: *const c_char,
+    _msg: *const c_char,
+) {
+}
 
 fn bench(c: &mut Criterion) {
     let model = ModelKind::PtJoint.build_default().unwrap();
@@ -18,29 +25,53 @@ fn bench(c: &mut Criterion) {
     let callbacks = Fmi2CallbackFunctions {
         // SAFETY: on x86_64 SysV a non-variadic callee may be called through a variadic
         // pointer (the extra argument is ignored); stable Rust cannot define a variadic fn.
-        logger: unsafe { std::mem::transmute::<*const (), Fmi2CallbackLogger>(quiet_logger as *const ()) },
+        logger: unsafe {
+            std::mem::transmute::<*const (), Fmi2CallbackLogger>(quiet_logger as *const ())
+        },
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
         component_environment: std::ptr::null_mut(),
     };
     unsafe {
-        let comp = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let comp = fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(!comp.is_null());
-        assert_eq!(fmi2SetupExperiment(comp, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2SetupExperiment(comp, 0, 0.0, 0.0, 0, 0.0),
+            Fmi2Status::Ok
+        );
         let vr = [idx::X0 as u32];
-        assert_eq!(fmi2SetReal(comp, vr.as_ptr(), 1, [0.1].as_ptr()), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2SetReal(comp, vr.as_ptr(), 1, [0.1].as_ptr()),
+            Fmi2Status::Ok
+        );
         assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
         assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
         let h = 1e-3;
         let mut t = 0.0;
         let tau = [idx::TAU_EXT as u32];
-        let outs = [idx::X as u32, idx::V as u32, idx::Z as u32, idx::SIGMA as u32];
+        let outs = [
+            idx::X as u32,
+            idx::V as u32,
+            idx::Z as u32,
+            idx::SIGMA as u32,
+        ];
         let mut y = [0.0; 4];
         // A constant torque keeps the state at a normal-range equilibrium: an
         // unforced response decays into subnormal numbers, whose arithmetic is
         // several times slower and not what a running co-simulation sees.
-        assert_eq!(fmi2SetReal(comp, tau.as_ptr(), 1, [0.01].as_ptr()), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2SetReal(comp, tau.as_ptr(), 1, [0.01].as_ptr()),
+            Fmi2Status::Ok
+        );
         c.bench_function("fmi2DoStep PTJoint h=1ms", |b| {
             b.iter(|| {
                 let s = fmi2DoStep(comp, black_box(t), h, 1);
@@ -48,15 +79,18 @@ fn bench(c: &mut Criterion) {
                 black_box(s)
             })
         });
-        c.bench_function("fmi2SetReal + fmi2DoStep + fmi2GetReal(4) PTJoint h=1ms", |b| {
-            b.iter(|| {
-                fmi2SetReal(comp, tau.as_ptr(), 1, [0.01].as_ptr());
-                let s = fmi2DoStep(comp, black_box(t), h, 1);
-                t += h;
-                fmi2GetReal(comp, outs.as_ptr(), 4, y.as_mut_ptr());
-                black_box((s, y[0]))
-            })
-        });
+        c.bench_function(
+            "fmi2SetReal + fmi2DoStep + fmi2GetReal(4) PTJoint h=1ms",
+            |b| {
+                b.iter(|| {
+                    fmi2SetReal(comp, tau.as_ptr(), 1, [0.01].as_ptr());
+                    let s = fmi2DoStep(comp, black_box(t), h, 1);
+                    t += h;
+                    fmi2GetReal(comp, outs.as_ptr(), 4, y.as_mut_ptr());
+                    black_box((s, y[0]))
+                })
+            },
+        );
         fmi2FreeInstance(comp);
     }
 }

@@ -75,12 +75,21 @@ impl ModelKind {
 #[derive(Debug, Clone, PartialEq)]
 pub enum RegistryError {
     /// `resources/fmu.json` exists but cannot be read or parsed.
-    Config { path: PathBuf, reason: String },
+    Config {
+        path: PathBuf,
+        reason: String,
+    },
     UnknownModel(String),
     /// The model does not take a model file, or its file cannot be used.
-    ModelFile { model: String, reason: String },
+    ModelFile {
+        model: String,
+        reason: String,
+    },
     /// The token/GUID passed by the importer is not the one of this FMU.
-    TokenMismatch { expected: String, got: String },
+    TokenMismatch {
+        expected: String,
+        got: String,
+    },
     /// No resources, and no built-in model has this token.
     NoModelForToken(String),
 }
@@ -88,11 +97,18 @@ pub enum RegistryError {
 impl fmt::Display for RegistryError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            RegistryError::Config { path, reason } => write!(f, "cannot use {}: {reason}", path.display()),
-            RegistryError::UnknownModel(m) => write!(f, "unknown model kind `{m}` in {CONFIG_FILE}"),
+            RegistryError::Config { path, reason } => {
+                write!(f, "cannot use {}: {reason}", path.display())
+            }
+            RegistryError::UnknownModel(m) => {
+                write!(f, "unknown model kind `{m}` in {CONFIG_FILE}")
+            }
             RegistryError::ModelFile { model, reason } => write!(f, "model `{model}`: {reason}"),
             RegistryError::TokenMismatch { expected, got } => {
-                write!(f, "GUID / instantiation token `{got}` does not match this FMU's `{expected}`")
+                write!(
+                    f,
+                    "GUID / instantiation token `{got}` does not match this FMU's `{expected}`"
+                )
             }
             RegistryError::NoModelForToken(t) => {
                 write!(f, "no resource location given and no built-in model has GUID / instantiation token `{t}`")
@@ -107,16 +123,27 @@ impl std::error::Error for RegistryError {}
 /// table and model data, as a UUID.
 pub fn token(kind: ModelKind, model: &dyn CoSimModel) -> String {
     let table = model.variables().canonical_text();
-    uuid_string(fnv1a_128(&[kind.name().as_bytes(), table.as_bytes(), model.model_data()]))
+    uuid_string(fnv1a_128(&[
+        kind.name().as_bytes(),
+        table.as_bytes(),
+        model.model_data(),
+    ]))
 }
 
 /// Builds the model described by `config` (model files relative to `resources`).
-pub fn build(config: &FmuConfig, resources: &Path) -> Result<(ModelKind, Box<dyn CoSimModel>), RegistryError> {
-    let kind = ModelKind::from_name(&config.model).ok_or_else(|| RegistryError::UnknownModel(config.model.clone()))?;
+pub fn build(
+    config: &FmuConfig,
+    resources: &Path,
+) -> Result<(ModelKind, Box<dyn CoSimModel>), RegistryError> {
+    let kind = ModelKind::from_name(&config.model)
+        .ok_or_else(|| RegistryError::UnknownModel(config.model.clone()))?;
     match (kind, &config.model_file) {
         (ModelKind::PtJoint, Some(f)) => Err(RegistryError::ModelFile {
             model: kind.name().into(),
-            reason: format!("takes no model file, but {CONFIG_FILE} names `{}`", resources.join(f).display()),
+            reason: format!(
+                "takes no model file, but {CONFIG_FILE} names `{}`",
+                resources.join(f).display()
+            ),
         }),
         (_, None) => Ok((kind, kind.build_default()?)),
     }
@@ -125,17 +152,31 @@ pub fn build(config: &FmuConfig, resources: &Path) -> Result<(ModelKind, Box<dyn
 /// The model for an instantiation: from `resources/fmu.json` when a resource
 /// directory is given, else the built-in model whose token matches; the
 /// token must match either way.
-pub fn instantiate(resources: Option<&Path>, requested_token: &str) -> Result<Box<dyn CoSimModel>, RegistryError> {
-    let config_path = resources.map(|r| r.join(CONFIG_FILE)).filter(|p| p.is_file());
+pub fn instantiate(
+    resources: Option<&Path>,
+    requested_token: &str,
+) -> Result<Box<dyn CoSimModel>, RegistryError> {
+    let config_path = resources
+        .map(|r| r.join(CONFIG_FILE))
+        .filter(|p| p.is_file());
     match (resources, config_path) {
         (Some(dir), Some(path)) => {
-            let text = std::fs::read_to_string(&path).map_err(|e| RegistryError::Config { path: path.clone(), reason: e.to_string() })?;
+            let text = std::fs::read_to_string(&path).map_err(|e| RegistryError::Config {
+                path: path.clone(),
+                reason: e.to_string(),
+            })?;
             let config: FmuConfig =
-                serde_json::from_str(&text).map_err(|e| RegistryError::Config { path: path.clone(), reason: e.to_string() })?;
+                serde_json::from_str(&text).map_err(|e| RegistryError::Config {
+                    path: path.clone(),
+                    reason: e.to_string(),
+                })?;
             let (kind, model) = build(&config, dir)?;
             let expected = token(kind, model.as_ref());
             if expected != requested_token {
-                return Err(RegistryError::TokenMismatch { expected, got: requested_token.to_string() });
+                return Err(RegistryError::TokenMismatch {
+                    expected,
+                    got: requested_token.to_string(),
+                });
             }
             Ok(model)
         }
@@ -170,16 +211,28 @@ mod tests {
         let model = ModelKind::PtJoint.build_default().unwrap();
         let t = token(ModelKind::PtJoint, model.as_ref());
         assert!(instantiate(None, &t).is_ok());
-        assert_eq!(instantiate(None, "{nope}").err(), Some(RegistryError::NoModelForToken("{nope}".into())));
+        assert_eq!(
+            instantiate(None, "{nope}").err(),
+            Some(RegistryError::NoModelForToken("{nope}".into()))
+        );
         let dir = std::env::temp_dir().join(format!("armstiff_registry_{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join(CONFIG_FILE), r#"{"model": "pt_joint"}"#).unwrap();
         assert!(instantiate(Some(&dir), &t).is_ok());
-        assert!(matches!(instantiate(Some(&dir), "{x}"), Err(RegistryError::TokenMismatch { .. })));
+        assert!(matches!(
+            instantiate(Some(&dir), "{x}"),
+            Err(RegistryError::TokenMismatch { .. })
+        ));
         std::fs::write(dir.join(CONFIG_FILE), r#"{"model": "elephant"}"#).unwrap();
-        assert_eq!(instantiate(Some(&dir), &t).err(), Some(RegistryError::UnknownModel("elephant".into())));
+        assert_eq!(
+            instantiate(Some(&dir), &t).err(),
+            Some(RegistryError::UnknownModel("elephant".into()))
+        );
         std::fs::write(dir.join(CONFIG_FILE), "not json").unwrap();
-        assert!(matches!(instantiate(Some(&dir), &t), Err(RegistryError::Config { .. })));
+        assert!(matches!(
+            instantiate(Some(&dir), &t),
+            Err(RegistryError::Config { .. })
+        ));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -67,7 +67,11 @@ impl PtJoint {
     pub fn new(params: PtParams, h_max: f64) -> Result<Self, PtError> {
         // Built once here so a bad h_max (or an unrepresentable e^{A·h}) is reported at initialisation.
         let p = Propagator::new(&params, h_max)?;
-        Ok(PtJoint { params, h_max, cache: Some(p) })
+        Ok(PtJoint {
+            params,
+            h_max,
+            cache: Some(p),
+        })
     }
 
     fn propagator(&mut self, dt: f64) -> Result<Propagator, PtError> {
@@ -90,7 +94,10 @@ impl PtJoint {
         let n = (h / self.h_max).ceil().max(1.0);
         let dt = h / n;
         let n = n as u64;
-        let prop = self.propagator(dt).map_err(|e| StepFailure { completed: 0.0, reason: e.to_string() })?;
+        let prop = self.propagator(dt).map_err(|e| StepFailure {
+            completed: 0.0,
+            reason: e.to_string(),
+        })?;
         for k in 0..n {
             let t_mid = (k as f64 + 0.5) * dt;
             let tau = u.tau_ext + u.dtau_ext * t_mid;
@@ -130,7 +137,10 @@ mod tests {
                 j.advance(&mut s, h, &PtInputs::default()).unwrap();
             }
             for (a, b) in [(s.x, exact.x), (s.v, exact.v), (s.z, exact.z)] {
-                assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "h = {h}: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+                    "h = {h}: {a} vs {b}"
+                );
             }
         }
     }
@@ -141,7 +151,10 @@ mod tests {
         let p = wrist();
         let mut j = PtJoint::new(p, DEFAULT_H_MAX).unwrap();
         let mut s = PtState::default();
-        let u = PtInputs { tau_ext: 1.0, ..PtInputs::default() };
+        let u = PtInputs {
+            tau_ext: 1.0,
+            ..PtInputs::default()
+        };
         for _ in 0..200 {
             j.advance(&mut s, 0.1, &u).unwrap();
         }
@@ -154,7 +167,11 @@ mod tests {
     fn overflowing_inputs_fail_and_keep_the_last_finite_state() {
         let mut j = PtJoint::new(wrist(), DEFAULT_H_MAX).unwrap();
         let mut s = PtState::new(0.1, 0.0, 0.0);
-        let u = PtInputs { tau_ext: f64::MAX, f_a: -f64::MAX, ..PtInputs::default() };
+        let u = PtInputs {
+            tau_ext: f64::MAX,
+            f_a: -f64::MAX,
+            ..PtInputs::default()
+        };
         let e = j.advance(&mut s, 0.01, &u).unwrap_err();
         assert!(s.x.is_finite() && s.v.is_finite() && s.z.is_finite());
         assert!(e.completed >= 0.0 && e.completed < 0.01);
@@ -186,7 +203,12 @@ mod tests {
     fn ramp_inputs_converge_as_the_sub_step_shrinks() {
         // Input derivatives are held at sub-step midpoints (second order in h_max).
         let p = wrist();
-        let u = PtInputs { tau_ext: 0.1, f_a: 0.0, dtau_ext: 2.0, df_a: -1.0 };
+        let u = PtInputs {
+            tau_ext: 0.1,
+            f_a: 0.0,
+            dtau_ext: 2.0,
+            df_a: -1.0,
+        };
         let run = |h_max: f64| {
             let mut j = PtJoint::new(p, h_max).unwrap();
             let mut s = PtState::default();
@@ -196,7 +218,10 @@ mod tests {
         let reference = run(1e-5);
         let err = |h_max: f64| (run(h_max).x - reference.x).abs();
         let (e1, e2) = (err(4e-3), err(2e-3));
-        assert!(e1 > 0.0 && e2 < e1 / 3.0, "halving h_max must cut the error ~4x: {e1} -> {e2}");
+        assert!(
+            e1 > 0.0 && e2 < e1 / 3.0,
+            "halving h_max must cut the error ~4x: {e1} -> {e2}"
+        );
         assert!(err(1e-3) < 1e-6 * reference.x.abs(), "{}", err(1e-3));
     }
 }

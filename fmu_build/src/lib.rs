@@ -34,8 +34,14 @@ impl FmiVersion {
 /// Why an FMU could not be written.
 #[derive(Debug)]
 pub enum BuildError {
-    Io { path: PathBuf, source: std::io::Error },
-    Zip { path: PathBuf, reason: String },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    Zip {
+        path: PathBuf,
+        reason: String,
+    },
     Model(RegistryError),
     Cargo(String),
     MissingCdylib(PathBuf),
@@ -62,7 +68,10 @@ impl From<RegistryError> for BuildError {
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {
-    move |source| BuildError::Io { path: path.to_path_buf(), source }
+    move |source| BuildError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
 }
 
 /// One FMU to write: which model (as in `resources/fmu.json`), an optional
@@ -79,13 +88,25 @@ pub struct PackageSpec {
 impl PackageSpec {
     /// A built-in model with its default data.
     pub fn builtin(kind: ModelKind, fmi: FmiVersion, out: PathBuf) -> Self {
-        PackageSpec { config: FmuConfig { model: kind.name().into(), model_file: None }, model_file_src: None, fmi, out }
+        PackageSpec {
+            config: FmuConfig {
+                model: kind.name().into(),
+                model_file: None,
+            },
+            model_file_src: None,
+            fmi,
+            out,
+        }
     }
 }
 
 /// The generated modelDescription.xml of `spec`'s model, and its metadata.
 pub fn model_description(spec: &PackageSpec) -> Result<(String, FmuInfo), BuildError> {
-    let resources = spec.model_file_src.as_deref().and_then(Path::parent).unwrap_or(Path::new("."));
+    let resources = spec
+        .model_file_src
+        .as_deref()
+        .and_then(Path::parent)
+        .unwrap_or(Path::new("."));
     let (kind, model) = fmu_models::build(&spec.config, resources)?;
     let info = kind.info();
     let token = fmu_models::token(kind, model.as_ref());
@@ -98,13 +119,20 @@ pub fn model_description(spec: &PackageSpec) -> Result<(String, FmuInfo), BuildE
 
 /// The model's variable table (for documentation).
 fn table_of(spec: &PackageSpec) -> Result<VariableTable, BuildError> {
-    let resources = spec.model_file_src.as_deref().and_then(Path::parent).unwrap_or(Path::new("."));
+    let resources = spec
+        .model_file_src
+        .as_deref()
+        .and_then(Path::parent)
+        .unwrap_or(Path::new("."));
     let (_, model) = fmu_models::build(&spec.config, resources)?;
     Ok(model.variables().clone())
 }
 
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn start_text(s: &Start) -> String {
@@ -127,7 +155,11 @@ pub fn documentation_html(info: &FmuInfo, table: &VariableTable, fmi: FmiVersion
             Kind::Boolean => "Boolean",
             Kind::String => "String",
         };
-        let dims = if v.dims.is_empty() { String::new() } else { format!("{:?}", v.dims) };
+        let dims = if v.dims.is_empty() {
+            String::new()
+        } else {
+            format!("{:?}", v.dims)
+        };
         let start = v.start.as_ref().map(start_text).unwrap_or_default();
         let causality = match v.causality {
             Causality::Parameter => "parameter",
@@ -172,22 +204,44 @@ pub fn package(cdylib: &Path, spec: &PackageSpec) -> Result<(), BuildError> {
     let (xml, info) = model_description(spec)?;
     let table = table_of(spec)?;
     let binary = std::fs::read(cdylib).map_err(io(cdylib))?;
-    let config_json = serde_json::to_string_pretty(&spec.config).map_err(|e| BuildError::Zip { path: spec.out.clone(), reason: e.to_string() })?;
+    let config_json = serde_json::to_string_pretty(&spec.config).map_err(|e| BuildError::Zip {
+        path: spec.out.clone(),
+        reason: e.to_string(),
+    })?;
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-        (format!("{}/{}.so", spec.fmi.platform_dir(), info.model_identifier), binary, 0o755),
-        (format!("resources/{CONFIG_FILE}"), (config_json + "\n").into_bytes(), 0o644),
-        ("documentation/index.html".into(), documentation_html(&info, &table, spec.fmi).into_bytes(), 0o644),
+        (
+            format!("{}/{}.so", spec.fmi.platform_dir(), info.model_identifier),
+            binary,
+            0o755,
+        ),
+        (
+            format!("resources/{CONFIG_FILE}"),
+            (config_json + "\n").into_bytes(),
+            0o644,
+        ),
+        (
+            "documentation/index.html".into(),
+            documentation_html(&info, &table, spec.fmi).into_bytes(),
+            0o644,
+        ),
     ];
     if let (Some(src), Some(name)) = (&spec.model_file_src, &spec.config.model_file) {
-        entries.push((format!("resources/{name}"), std::fs::read(src).map_err(io(src))?, 0o644));
+        entries.push((
+            format!("resources/{name}"),
+            std::fs::read(src).map_err(io(src))?,
+            0o644,
+        ));
     }
     if let Some(dir) = spec.out.parent() {
         std::fs::create_dir_all(dir).map_err(io(dir))?;
     }
     let file = File::create(&spec.out).map_err(io(&spec.out))?;
     let mut zip = ZipWriter::new(file);
-    let zerr = |e: &dyn fmt::Display| BuildError::Zip { path: spec.out.clone(), reason: e.to_string() };
+    let zerr = |e: &dyn fmt::Display| BuildError::Zip {
+        path: spec.out.clone(),
+        reason: e.to_string(),
+    };
     for (name, data, mode) in entries {
         // Fixed timestamps so the same inputs give the same FMU bytes.
         let opts = SimpleFileOptions::default()
@@ -203,12 +257,17 @@ pub fn package(cdylib: &Path, spec: &PackageSpec) -> Result<(), BuildError> {
 
 /// The workspace root (parent of this crate).
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
 }
 
 /// The cargo target directory (`CARGO_TARGET_DIR` or `<root>/target`).
 pub fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("target"))
 }
 
 /// Runs `cargo build --release --lib -p armstiff` and returns the cdylib path.
@@ -232,12 +291,18 @@ pub fn build_release_cdylib() -> Result<PathBuf, BuildError> {
 
 /// The built-in FMUs of the main job: (kind, version, file name).
 pub fn builtin_fmus() -> Vec<(ModelKind, FmiVersion, &'static str)> {
-    vec![(ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint.fmu"), (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.fmu")]
+    vec![
+        (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint.fmu"),
+        (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.fmu"),
+    ]
 }
 
 /// Checked-in modelDescription files: (kind, version, path under `modelDescription/`).
 pub fn checked_in_model_descriptions() -> Vec<(ModelKind, FmiVersion, &'static str)> {
-    vec![(ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint_fmi2.xml"), (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.xml")]
+    vec![
+        (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint_fmi2.xml"),
+        (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.xml"),
+    ]
 }
 
 /// Writes every checked-in modelDescription file into `dir`.
@@ -264,7 +329,11 @@ mod tests {
         let table = table_of(&spec).unwrap();
         let html = documentation_html(&info, &table, FmiVersion::Fmi2);
         for v in table.iter() {
-            assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+            assert!(
+                html.contains(&format!("<code>{}</code>", v.name)),
+                "{}",
+                v.name
+            );
         }
         assert!(html.contains("<td>N.m/rad</td><td>50.1</td>"));
         assert!(html.contains("FMI 2.0 co-simulation"));
@@ -274,7 +343,10 @@ mod tests {
     fn package_refuses_a_missing_binary_and_writes_a_zip_otherwise() {
         let dir = std::env::temp_dir().join(format!("fmu_build_test_{}", std::process::id()));
         let spec = PackageSpec::builtin(ModelKind::PtJoint, FmiVersion::Fmi3, dir.join("x.fmu"));
-        assert!(matches!(package(&dir.join("missing.so"), &spec), Err(BuildError::MissingCdylib(_))));
+        assert!(matches!(
+            package(&dir.join("missing.so"), &spec),
+            Err(BuildError::MissingCdylib(_))
+        ));
         std::fs::create_dir_all(&dir).unwrap();
         let fake = dir.join("lib.so");
         std::fs::write(&fake, b"\x7fELF").unwrap();
@@ -282,7 +354,12 @@ mod tests {
         let bytes = std::fs::read(dir.join("x.fmu")).unwrap();
         assert_eq!(&bytes[..2], b"PK");
         let text = String::from_utf8_lossy(&bytes);
-        for name in ["modelDescription.xml", "binaries/x86_64-linux/PTJoint.so", "resources/fmu.json", "documentation/index.html"] {
+        for name in [
+            "modelDescription.xml",
+            "binaries/x86_64-linux/PTJoint.so",
+            "resources/fmu.json",
+            "documentation/index.html",
+        ] {
             assert!(text.contains(name), "{name} missing from the archive");
         }
         std::fs::remove_dir_all(&dir).unwrap();

@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
-use fmu_build::{build_release_cdylib, builtin_fmus, package, target_dir, workspace_root, write_model_descriptions, PackageSpec};
+use fmu_build::{
+    build_release_cdylib, builtin_fmus, package, target_dir, workspace_root,
+    write_model_descriptions, PackageSpec,
+};
 
 /// Packages the armstiff cdylib into FMI 2.0 and FMI 3.0 co-simulation FMUs.
 #[derive(Parser, Debug)]
@@ -32,7 +35,10 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         Some(p) => p.clone(),
         None => build_release_cdylib()?,
     };
-    let out_dir = args.out_dir.clone().unwrap_or_else(|| target_dir().join("fmu"));
+    let out_dir = args
+        .out_dir
+        .clone()
+        .unwrap_or_else(|| target_dir().join("fmu"));
     for (kind, fmi, name) in builtin_fmus() {
         let spec = PackageSpec::builtin(kind, fmi, out_dir.join(name));
         package(&cdylib, &spec)?;

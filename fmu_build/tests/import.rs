@@ -13,15 +13,30 @@ use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
 use fmu_build::{package, target_dir, FmiVersion, PackageSpec};
 
-/// The cdylib cargo built next to this test (debug, or release under `--release`).
+/// The cdylib cargo built with this test: the newest `libarmstiff.so` of the
+/// debug/release output and deps folders (`deps/` holds the copy built as this
+/// test's dependency; the uplifted one beside it can be older).
 fn cdylib() -> PathBuf {
+    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
     for profile in ["debug", "release"] {
-        let p = target_dir().join(profile).join("libarmstiff.so");
-        if p.is_file() {
-            return p;
+        for dir in [
+            target_dir().join(profile).join("deps"),
+            target_dir().join(profile),
+        ] {
+            let p = dir.join("libarmstiff.so");
+            if let Ok(t) = std::fs::metadata(&p).and_then(|m| m.modified()) {
+                found.push((t, p));
+            }
         }
     }
-    panic!("libarmstiff.so not found under {}: build the armstiff cdylib first", target_dir().display());
+    found.sort();
+    match found.pop() {
+        Some((_, p)) => p,
+        None => panic!(
+            "libarmstiff.so not found under {}: build the armstiff cdylib first",
+            target_dir().display()
+        ),
+    }
 }
 
 fn packaged(fmi: FmiVersion, dir: &tempfile::TempDir) -> PathBuf {
@@ -29,7 +44,11 @@ fn packaged(fmi: FmiVersion, dir: &tempfile::TempDir) -> PathBuf {
         FmiVersion::Fmi2 => "PTJoint.fmu",
         FmiVersion::Fmi3 => "PTJoint_fmi3.fmu",
     });
-    package(&cdylib(), &PackageSpec::builtin(ModelKind::PtJoint, fmi, out.clone())).expect("packaging");
+    package(
+        &cdylib(),
+        &PackageSpec::builtin(ModelKind::PtJoint, fmi, out.clone()),
+    )
+    .expect("packaging");
     out
 }
 
@@ -44,22 +63,30 @@ fn exact(t: f64) -> PtState {
 }
 
 fn assert_close(a: f64, b: f64, what: &str) {
-    assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{what}: FMU {a} vs exact {b}");
+    assert!(
+        (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+        "{what}: FMU {a} vs exact {b}"
+    );
 }
 
 fn run_fmi2() -> Vec<f64> {
     let dir = tempfile::tempdir().unwrap();
-    let import: Fmi2Import = fmi::import::from_path(packaged(FmiVersion::Fmi2, &dir)).expect("import FMI 2");
-    let mut cs = import.instantiate_cs("pt2", false, true).expect("instantiate FMI 2");
+    let import: Fmi2Import =
+        fmi::import::from_path(packaged(FmiVersion::Fmi2, &dir)).expect("import FMI 2");
+    let mut cs = import
+        .instantiate_cs("pt2", false, true)
+        .expect("instantiate FMI 2");
     cs.setup_experiment(None, 0.0, None).unwrap();
-    cs.set_real(&[idx::X0 as u32, idx::Z0 as u32], &[X0, Z0]).unwrap();
+    cs.set_real(&[idx::X0 as u32, idx::Z0 as u32], &[X0, Z0])
+        .unwrap();
     cs.enter_initialization_mode().unwrap();
     cs.exit_initialization_mode().unwrap();
     let mut xs = Vec::new();
     let mut out = [0.0; 3];
     for k in 0..STEPS {
         cs.do_step(k as f64 * H, H, true).unwrap();
-        cs.get_real(&[idx::X as u32, idx::V as u32, idx::Z as u32], &mut out).unwrap();
+        cs.get_real(&[idx::X as u32, idx::V as u32, idx::Z as u32], &mut out)
+            .unwrap();
         let e = exact((k + 1) as f64 * H);
         assert_close(out[0], e.x, "x");
         assert_close(out[1], e.v, "v");
@@ -67,7 +94,8 @@ fn run_fmi2() -> Vec<f64> {
         xs.push(out[0]);
     }
     let mut osc = [0];
-    cs.get_boolean(&[idx::OSCILLATORY as u32], &mut osc).unwrap();
+    cs.get_boolean(&[idx::OSCILLATORY as u32], &mut osc)
+        .unwrap();
     assert_eq!(osc[0], 1, "the wrist joint (kappa = 2.65) oscillates");
     assert!((cs.last_successful_time().unwrap() - STEPS as f64 * H).abs() < 1e-12);
     cs.terminate().unwrap();
@@ -76,19 +104,33 @@ fn run_fmi2() -> Vec<f64> {
 
 fn run_fmi3() -> Vec<f64> {
     let dir = tempfile::tempdir().unwrap();
-    let import: Fmi3Import = fmi::import::from_path(packaged(FmiVersion::Fmi3, &dir)).expect("import FMI 3");
-    let mut cs = import.instantiate_cs("pt3", false, true, false, false, &[]).expect("instantiate FMI 3");
-    cs.set_float64(&[idx::X0 as u32, idx::Z0 as u32], &[X0, Z0]).unwrap();
+    let import: Fmi3Import =
+        fmi::import::from_path(packaged(FmiVersion::Fmi3, &dir)).expect("import FMI 3");
+    let mut cs = import
+        .instantiate_cs("pt3", false, true, false, false, &[])
+        .expect("instantiate FMI 3");
+    cs.set_float64(&[idx::X0 as u32, idx::Z0 as u32], &[X0, Z0])
+        .unwrap();
     cs.enter_initialization_mode(None, 0.0, None).unwrap();
     cs.exit_initialization_mode().unwrap();
     let mut xs = Vec::new();
     let mut out = [0.0; 3];
     let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
     for k in 0..STEPS {
-        cs.do_step(k as f64 * H, H, true, &mut ev, &mut term, &mut early, &mut last).unwrap();
+        cs.do_step(
+            k as f64 * H,
+            H,
+            true,
+            &mut ev,
+            &mut term,
+            &mut early,
+            &mut last,
+        )
+        .unwrap();
         assert!(!ev && !term && !early);
         assert!((last - (k + 1) as f64 * H).abs() < 1e-12);
-        cs.get_float64(&[idx::X as u32, idx::V as u32, idx::Z as u32], &mut out).unwrap();
+        cs.get_float64(&[idx::X as u32, idx::V as u32, idx::Z as u32], &mut out)
+            .unwrap();
         let e = exact((k + 1) as f64 * H);
         assert_close(out[0], e.x, "x");
         assert_close(out[1], e.v, "v");
@@ -107,5 +149,8 @@ fn fmi2_and_fmi3_ptjoint_follow_the_exact_free_response_identically() {
     let a = run_fmi2();
     let b = run_fmi3();
     assert_eq!(a.len(), STEPS);
-    assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "FMI 2 and FMI 3 results differ");
+    assert!(
+        a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+        "FMI 2 and FMI 3 results differ"
+    );
 }

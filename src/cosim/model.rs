@@ -10,7 +10,11 @@ pub enum ModelError {
     /// The variable index or element does not exist (or has another type).
     UnknownVariable { var: usize, element: usize },
     /// A value the model cannot accept (NaN, infinite, out of range, non-positive).
-    InvalidValue { name: String, value: String, reason: String },
+    InvalidValue {
+        name: String,
+        value: String,
+        reason: String,
+    },
     /// A parameter combination rejected at initialisation.
     InvalidParameters { name: String, reason: String },
     /// The variable cannot be set (output, calculated parameter, constant).
@@ -24,9 +28,17 @@ pub enum ModelError {
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ModelError::UnknownVariable { var, element } => write!(f, "no variable #{var} element {element} of this type"),
-            ModelError::InvalidValue { name, value, reason } => write!(f, "{name} = {value} rejected: {reason}"),
-            ModelError::InvalidParameters { name, reason } => write!(f, "parameter {name}: {reason}"),
+            ModelError::UnknownVariable { var, element } => {
+                write!(f, "no variable #{var} element {element} of this type")
+            }
+            ModelError::InvalidValue {
+                name,
+                value,
+                reason,
+            } => write!(f, "{name} = {value} rejected: {reason}"),
+            ModelError::InvalidParameters { name, reason } => {
+                write!(f, "parameter {name}: {reason}")
+            }
             ModelError::NotSettable { name } => write!(f, "{name} cannot be set"),
             ModelError::BadState(d) => write!(f, "bad FMU state: {d}"),
             ModelError::Unsupported(d) => write!(f, "unsupported: {d}"),
@@ -52,7 +64,11 @@ pub struct StepError {
 
 impl fmt::Display for StepError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "step failed at t = {} s: {}", self.last_successful_time, self.reason)
+        write!(
+            f,
+            "step failed at t = {} s: {}",
+            self.last_successful_time, self.reason
+        )
     }
 }
 
@@ -72,6 +88,14 @@ pub trait CoSimModel: Send {
     }
 
     fn get_float64(&self, var: usize, element: usize) -> Result<f64, ModelError>;
+
+    /// Whether `set_float64(var, element, value)` would be accepted, without
+    /// changing anything: the layer checks a whole set call first, so a
+    /// rejected call leaves every variable as it was.
+    fn check_float64(&self, _var: usize, _element: usize, _value: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     fn set_float64(&mut self, var: usize, element: usize, value: f64) -> Result<(), ModelError>;
 
     fn get_int32(&self, var: usize, element: usize) -> Result<i32, ModelError> {
@@ -118,7 +142,15 @@ pub trait CoSimModel: Send {
 
     /// Sets the `order`-th time derivative of an input (unit per s^order),
     /// valid from the next communication point on.
-    fn set_input_derivative(&mut self, var: usize, element: usize, order: u32, _value: f64) -> Result<(), ModelError> {
-        Err(ModelError::Unsupported(format!("input derivative of order {order} for variable #{var}[{element}]")))
+    fn set_input_derivative(
+        &mut self,
+        var: usize,
+        element: usize,
+        order: u32,
+        _value: f64,
+    ) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(format!(
+            "input derivative of order {order} for variable #{var}[{element}]"
+        )))
     }
 }

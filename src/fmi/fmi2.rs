@@ -30,7 +30,12 @@ fn status(s: Severity) -> Fmi2Status {
     }
 }
 
-unsafe fn run(c: Fmi2Component, fname: &str, call: Option<Call>, f: impl FnOnce(&mut Instance) -> Severity) -> Fmi2Status {
+unsafe fn run(
+    c: Fmi2Component,
+    fname: &str,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Instance) -> Severity,
+) -> Fmi2Status {
     status(with_instance(c, V, fname, call, f))
 }
 
@@ -55,22 +60,33 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n_categories: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    run(c, "fmi2SetDebugLogging", Some(Call::SetDebugLogging), |inst| {
-        let Some(cats) = slice(categories, n_categories) else {
-            return null_arg(inst, "fmi2SetDebugLogging", "categories");
-        };
-        let mut names = Vec::with_capacity(cats.len());
-        for &p in cats {
-            match from_c(p) {
-                Some(s) => names.push(s),
-                None => return null_arg(inst, "fmi2SetDebugLogging", "a category name"),
+    run(
+        c,
+        "fmi2SetDebugLogging",
+        Some(Call::SetDebugLogging),
+        |inst| {
+            let Some(cats) = slice(categories, n_categories) else {
+                return null_arg(inst, "fmi2SetDebugLogging", "categories");
+            };
+            let mut names = Vec::with_capacity(cats.len());
+            for &p in cats {
+                match from_c(p) {
+                    Some(s) => names.push(s),
+                    None => return null_arg(inst, "fmi2SetDebugLogging", "a category name"),
+                }
             }
-        }
-        match inst.logger.set_debug_logging(logging_on != FMI2_FALSE, &names) {
-            Ok(()) => Severity::Ok,
-            Err(e) => inst.fail(Severity::Error, &format!("fmi2SetDebugLogging: unknown log category `{}`", e.0)),
-        }
-    })
+            match inst
+                .logger
+                .set_debug_logging(logging_on != FMI2_FALSE, &names)
+            {
+                Ok(()) => Severity::Ok,
+                Err(e) => inst.fail(
+                    Severity::Error,
+                    &format!("fmi2SetDebugLogging: unknown log category `{}`", e.0),
+                ),
+            }
+        },
+    )
 }
 
 #[no_mangle]
@@ -91,7 +107,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let cb = unsafe { &*functions };
         // SAFETY: NUL-terminated strings from the importer (or NULL).
         let name = unsafe { from_c(instance_name) };
-        let logger = Logger::fmi2(cb.logger, cb.component_environment, name.unwrap_or("(unnamed)"), logging_on != FMI2_FALSE);
+        let logger = Logger::fmi2(
+            cb.logger,
+            cb.component_environment,
+            name.unwrap_or("(unnamed)"),
+            logging_on != FMI2_FALSE,
+        );
         if !logger.has_callback() {
             // FMI 2.0 requires a logger; without one nothing could be reported.
             return ptr::null_mut();
@@ -104,7 +125,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return fail("instanceName is NULL or empty");
         };
         if fmu_type != FMI2_CO_SIMULATION {
-            return fail(&format!("fmuType {fmu_type} requested, but this FMU supports co-simulation (1) only"));
+            return fail(&format!(
+                "fmuType {fmu_type} requested, but this FMU supports co-simulation (1) only"
+            ));
         }
         // SAFETY: as above.
         let Some(guid) = (unsafe { from_c(fmu_guid) }) else {
@@ -159,24 +182,44 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: Fmi2Boolean,
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
-    run(c, "fmi2SetupExperiment", Some(Call::SetupExperiment), |inst| {
-        inst.setup_experiment(start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time))
-    })
+    run(
+        c,
+        "fmi2SetupExperiment",
+        Some(Call::SetupExperiment),
+        |inst| {
+            inst.setup_experiment(
+                start_time,
+                (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+            )
+        },
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2EnterInitializationMode", Some(Call::EnterInitializationMode), |inst| inst.enter_initialization_mode())
+    run(
+        c,
+        "fmi2EnterInitializationMode",
+        Some(Call::EnterInitializationMode),
+        |inst| inst.enter_initialization_mode(),
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2ExitInitializationMode", Some(Call::ExitInitializationMode), |inst| inst.exit_initialization_mode())
+    run(
+        c,
+        "fmi2ExitInitializationMode",
+        Some(Call::ExitInitializationMode),
+        |inst| inst.exit_initialization_mode(),
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2Terminate", Some(Call::Terminate), |inst| inst.terminate())
+    run(c, "fmi2Terminate", Some(Call::Terminate), |inst| {
+        inst.terminate()
+    })
 }
 
 #[no_mangle]
@@ -185,84 +228,148 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Real) -> Fmi2Status {
-    run(c, "fmi2GetReal", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-        (Some(vrs), Some(out)) => inst.get_float64(vrs, out),
-        _ => null_arg(inst, "fmi2GetReal", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Integer) -> Fmi2Status {
-    run(c, "fmi2GetInteger", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-        (Some(vrs), Some(out)) => inst.get_int32(vrs, out),
-        _ => null_arg(inst, "fmi2GetInteger", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Boolean) -> Fmi2Status {
-    run(c, "fmi2GetBoolean", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-        (Some(vrs), Some(out)) => inst.get_bool(vrs, nvr, |k, b| out[k] = if b { FMI2_TRUE } else { FMI2_FALSE }),
-        _ => null_arg(inst, "fmi2GetBoolean", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
-    run(c, "fmi2GetString", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-        (Some(vrs), Some(out)) => match inst.get_string(vrs, nvr) {
-            Ok(strings) => {
-                for (o, s) in out.iter_mut().zip(strings) {
-                    *o = s.as_ptr();
-                }
-                Severity::Ok
-            }
-            Err(s) => s,
-        },
-        _ => null_arg(inst, "fmi2GetString", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Real) -> Fmi2Status {
-    run(c, "fmi2SetReal", Some(Call::Set), |inst| match (slice(vr, nvr), slice(value, nvr)) {
-        (Some(vrs), Some(values)) => inst.set_float64(vrs, values),
-        _ => null_arg(inst, "fmi2SetReal", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Integer) -> Fmi2Status {
-    run(c, "fmi2SetInteger", Some(Call::Set), |inst| match (slice(vr, nvr), slice(value, nvr)) {
-        (Some(vrs), Some(values)) => inst.set_int32(vrs, values),
-        _ => null_arg(inst, "fmi2SetInteger", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Boolean) -> Fmi2Status {
-    run(c, "fmi2SetBoolean", Some(Call::Set), |inst| match (slice(vr, nvr), slice(value, nvr)) {
-        (Some(vrs), Some(values)) => inst.set_bool(vrs, nvr, |k| values[k] != FMI2_FALSE),
-        _ => null_arg(inst, "fmi2SetBoolean", "vr or value"),
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2String) -> Fmi2Status {
-    run(c, "fmi2SetString", Some(Call::Set), |inst| match (slice(vr, nvr), slice(value, nvr)) {
-        (Some(vrs), Some(values)) => {
-            let mut strings = Vec::with_capacity(values.len());
-            for &p in values {
-                // SAFETY: NUL-terminated strings from the importer (or NULL).
-                match unsafe { from_c(p) } {
-                    Some(s) => strings.push(s),
-                    None => return null_arg(inst, "fmi2SetString", "a string value (or it is not UTF-8)"),
-                }
-            }
-            inst.set_string(vrs, &strings)
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    run(c, "fmi2GetReal", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get_float64(vrs, out),
+            _ => null_arg(inst, "fmi2GetReal", "vr or value"),
         }
-        _ => null_arg(inst, "fmi2SetString", "vr or value"),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    run(c, "fmi2GetInteger", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get_int32(vrs, out),
+            _ => null_arg(inst, "fmi2GetInteger", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    run(c, "fmi2GetBoolean", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get_bool(vrs, nvr, |k, b| {
+                out[k] = if b { FMI2_TRUE } else { FMI2_FALSE }
+            }),
+            _ => null_arg(inst, "fmi2GetBoolean", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    run(c, "fmi2GetString", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => match inst.get_string(vrs, nvr) {
+                Ok(strings) => {
+                    for (o, s) in out.iter_mut().zip(strings) {
+                        *o = s.as_ptr();
+                    }
+                    Severity::Ok
+                }
+                Err(s) => s,
+            },
+            _ => null_arg(inst, "fmi2GetString", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    run(c, "fmi2SetReal", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set_float64(vrs, values),
+            _ => null_arg(inst, "fmi2SetReal", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    run(c, "fmi2SetInteger", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set_int32(vrs, values),
+            _ => null_arg(inst, "fmi2SetInteger", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    run(c, "fmi2SetBoolean", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set_bool(vrs, nvr, |k| values[k] != FMI2_FALSE),
+            _ => null_arg(inst, "fmi2SetBoolean", "vr or value"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    run(c, "fmi2SetString", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(value, nvr)) {
+            (Some(vrs), Some(values)) => {
+                let mut strings = Vec::with_capacity(values.len());
+                for &p in values {
+                    // SAFETY: NUL-terminated strings from the importer (or NULL).
+                    match unsafe { from_c(p) } {
+                        Some(s) => strings.push(s),
+                        None => {
+                            return null_arg(
+                                inst,
+                                "fmi2SetString",
+                                "a string value (or it is not UTF-8)",
+                            )
+                        }
+                    }
+                }
+                inst.set_string(vrs, &strings)
+            }
+            _ => null_arg(inst, "fmi2SetString", "vr or value"),
+        }
     })
 }
 
@@ -298,7 +405,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     run(c, "fmi2FreeFMUstate", Some(Call::FreeFmuState), |inst| {
         if state.is_null() {
             return null_arg(inst, "fmi2FreeFMUstate", "FMUstate pointer");
@@ -315,57 +425,96 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
-    run(c, "fmi2SerializedFMUstateSize", Some(Call::SerializeFmuState), |inst| {
-        if state.is_null() || size.is_null() {
-            return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
-        }
-        // SAFETY: our state; valid out-pointer.
-        unsafe { *size = inst.serialize(&*(state as *const SavedState)).len() };
-        Severity::Ok
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
-    run(c, "fmi2SerializeFMUstate", Some(Call::SerializeFmuState), |inst| {
-        if state.is_null() {
-            return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate");
-        }
-        // SAFETY: our state.
-        let data = inst.serialize(unsafe { &*(state as *const SavedState) });
-        if size < data.len() {
-            return inst.fail(Severity::Error, &format!("fmi2SerializeFMUstate: buffer of {size} bytes, {} needed", data.len()));
-        }
-        let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
-            return null_arg(inst, "fmi2SerializeFMUstate", "serializedState");
-        };
-        out.copy_from_slice(&data);
-        Severity::Ok
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
-    run(c, "fmi2DeSerializeFMUstate", Some(Call::DeserializeFmuState), |inst| {
-        let (Some(data), false) = (slice(bytes as *const u8, size), state.is_null()) else {
-            return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState or FMUstate");
-        };
-        match inst.deserialize(data) {
-            Ok(saved) => {
-                // SAFETY: valid out-pointer; a non-NULL value is a state we allocated.
-                unsafe {
-                    if (*state).is_null() {
-                        *state = Box::into_raw(Box::new(saved)) as Fmi2FmuState;
-                    } else {
-                        *((*state) as *mut SavedState) = saved;
-                    }
-                }
-                Severity::Ok
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    run(
+        c,
+        "fmi2SerializedFMUstateSize",
+        Some(Call::SerializeFmuState),
+        |inst| {
+            if state.is_null() || size.is_null() {
+                return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
             }
-            Err(e) => inst.fail(Severity::Error, &format!("fmi2DeSerializeFMUstate: {e}")),
-        }
-    })
+            // SAFETY: our state; valid out-pointer.
+            unsafe { *size = inst.serialize(&*(state as *const SavedState)).len() };
+            Severity::Ok
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    run(
+        c,
+        "fmi2SerializeFMUstate",
+        Some(Call::SerializeFmuState),
+        |inst| {
+            if state.is_null() {
+                return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate");
+            }
+            // SAFETY: our state.
+            let data = inst.serialize(unsafe { &*(state as *const SavedState) });
+            if size < data.len() {
+                return inst.fail(
+                    Severity::Error,
+                    &format!(
+                        "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed",
+                        data.len()
+                    ),
+                );
+            }
+            let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
+                return null_arg(inst, "fmi2SerializeFMUstate", "serializedState");
+            };
+            out.copy_from_slice(&data);
+            Severity::Ok
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    run(
+        c,
+        "fmi2DeSerializeFMUstate",
+        Some(Call::DeserializeFmuState),
+        |inst| {
+            let (Some(data), false) = (slice(bytes as *const u8, size), state.is_null()) else {
+                return null_arg(
+                    inst,
+                    "fmi2DeSerializeFMUstate",
+                    "serializedState or FMUstate",
+                );
+            };
+            match inst.deserialize(data) {
+                Ok(saved) => {
+                    // SAFETY: valid out-pointer; a non-NULL value is a state we allocated.
+                    unsafe {
+                        if (*state).is_null() {
+                            *state = Box::into_raw(Box::new(saved)) as Fmi2FmuState;
+                        } else {
+                            *((*state) as *mut SavedState) = saved;
+                        }
+                    }
+                    Severity::Ok
+                }
+                Err(e) => inst.fail(Severity::Error, &format!("fmi2DeSerializeFMUstate: {e}")),
+            }
+        },
+    )
 }
 
 #[no_mangle]
@@ -378,7 +527,9 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
-    run(c, "fmi2GetDirectionalDerivative", None, |inst| unsupported(inst, "fmi2GetDirectionalDerivative"))
+    run(c, "fmi2GetDirectionalDerivative", None, |inst| {
+        unsupported(inst, "fmi2GetDirectionalDerivative")
+    })
 }
 
 #[no_mangle]
@@ -389,12 +540,17 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const Fmi2Integer,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    run(c, "fmi2SetRealInputDerivatives", Some(Call::SetInputDerivatives), |inst| {
-        match (slice(vr, nvr), slice(order, nvr), slice(value, nvr)) {
-            (Some(vrs), Some(orders), Some(values)) => inst.set_input_derivatives(vrs, orders, values),
+    run(
+        c,
+        "fmi2SetRealInputDerivatives",
+        Some(Call::SetInputDerivatives),
+        |inst| match (slice(vr, nvr), slice(order, nvr), slice(value, nvr)) {
+            (Some(vrs), Some(orders), Some(values)) => {
+                inst.set_input_derivatives(vrs, orders, values)
+            }
             _ => null_arg(inst, "fmi2SetRealInputDerivatives", "vr, order or value"),
-        }
-    })
+        },
+    )
 }
 
 #[no_mangle]
@@ -405,9 +561,17 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    run(c, "fmi2GetRealOutputDerivatives", Some(Call::GetOutputDerivatives), |inst| {
-        unsupported(inst, "fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder = 0)")
-    })
+    run(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        Some(Call::GetOutputDerivatives),
+        |inst| {
+            unsupported(
+                inst,
+                "fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder = 0)",
+            )
+        },
+    )
 }
 
 #[no_mangle]
@@ -417,16 +581,27 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: Fmi2Real,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
 ) -> Fmi2Status {
-    run(c, "fmi2DoStep", Some(Call::DoStep), |inst| inst.do_step(current_communication_point, communication_step_size))
+    run(c, "fmi2DoStep", Some(Call::DoStep), |inst| {
+        inst.do_step(current_communication_point, communication_step_size)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2CancelStep", None, |inst| inst.fail(Severity::Error, "fmi2CancelStep: steps are never asynchronous (no pending step)"))
+    run(c, "fmi2CancelStep", None, |inst| {
+        inst.fail(
+            Severity::Error,
+            "fmi2CancelStep: steps are never asynchronous (no pending step)",
+        )
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
     run(c, "fmi2GetStatus", Some(Call::GetStatus), |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetStatus", "value");
@@ -436,13 +611,20 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: Fmi2StatusKind, v
             unsafe { *value = status(inst.last_step) };
             Severity::Ok
         } else {
-            inst.fail(Severity::Discard, &format!("fmi2GetStatus: status kind {kind} not available"))
+            inst.fail(
+                Severity::Discard,
+                &format!("fmi2GetStatus: status kind {kind} not available"),
+            )
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
     run(c, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetRealStatus", "value");
@@ -452,20 +634,34 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKin
             unsafe { *value = inst.last_successful_time };
             Severity::Ok
         } else {
-            inst.fail(Severity::Discard, &format!("fmi2GetRealStatus: status kind {kind} not available"))
+            inst.fail(
+                Severity::Discard,
+                &format!("fmi2GetRealStatus: status kind {kind} not available"),
+            )
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: Fmi2StatusKind, _value: *mut Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2Integer,
+) -> Fmi2Status {
     run(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |inst| {
-        inst.fail(Severity::Discard, &format!("fmi2GetIntegerStatus: status kind {kind} not available"))
+        inst.fail(
+            Severity::Discard,
+            &format!("fmi2GetIntegerStatus: status kind {kind} not available"),
+        )
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
     run(c, "fmi2GetBooleanStatus", Some(Call::GetStatus), |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetBooleanStatus", "value");
@@ -475,16 +671,30 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: Fmi2Status
             unsafe { *value = FMI2_FALSE };
             Severity::Ok
         } else {
-            inst.fail(Severity::Discard, &format!("fmi2GetBooleanStatus: status kind {kind} not available"))
+            inst.fail(
+                Severity::Discard,
+                &format!("fmi2GetBooleanStatus: status kind {kind} not available"),
+            )
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: Fmi2StatusKind, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
     run(c, "fmi2GetStringStatus", Some(Call::GetStatus), |inst| {
-        let what = if kind == FMI2_PENDING_STATUS { "pending status (steps are never asynchronous)" } else { "this status kind" };
-        inst.fail(Severity::Discard, &format!("fmi2GetStringStatus: {what} not available (kind {kind})"))
+        let what = if kind == FMI2_PENDING_STATUS {
+            "pending status (steps are never asynchronous)"
+        } else {
+            "this status kind"
+        };
+        inst.fail(
+            Severity::Discard,
+            &format!("fmi2GetStringStatus: {what} not available (kind {kind})"),
+        )
     })
 }
 
@@ -493,17 +703,26 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: Fmi2StatusK
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2EnterEventMode", None, |inst| unsupported(inst, "fmi2EnterEventMode (model exchange)"))
+    run(c, "fmi2EnterEventMode", None, |inst| {
+        unsupported(inst, "fmi2EnterEventMode (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Fmi2Component, _event_info: *mut Fmi2EventInfo) -> Fmi2Status {
-    run(c, "fmi2NewDiscreteStates", None, |inst| unsupported(inst, "fmi2NewDiscreteStates (model exchange)"))
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: Fmi2Component,
+    _event_info: *mut Fmi2EventInfo,
+) -> Fmi2Status {
+    run(c, "fmi2NewDiscreteStates", None, |inst| {
+        unsupported(inst, "fmi2NewDiscreteStates (model exchange)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
-    run(c, "fmi2EnterContinuousTimeMode", None, |inst| unsupported(inst, "fmi2EnterContinuousTimeMode (model exchange)"))
+    run(c, "fmi2EnterContinuousTimeMode", None, |inst| {
+        unsupported(inst, "fmi2EnterContinuousTimeMode (model exchange)")
+    })
 }
 
 #[no_mangle]
@@ -513,35 +732,69 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     _enter_event_mode: *mut Fmi2Boolean,
     _terminate_simulation: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    run(c, "fmi2CompletedIntegratorStep", None, |inst| unsupported(inst, "fmi2CompletedIntegratorStep (model exchange)"))
+    run(c, "fmi2CompletedIntegratorStep", None, |inst| {
+        unsupported(inst, "fmi2CompletedIntegratorStep (model exchange)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, _time: Fmi2Real) -> Fmi2Status {
-    run(c, "fmi2SetTime", None, |inst| unsupported(inst, "fmi2SetTime (model exchange)"))
+    run(c, "fmi2SetTime", None, |inst| {
+        unsupported(inst, "fmi2SetTime (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetContinuousStates(c: Fmi2Component, _x: *const Fmi2Real, _nx: usize) -> Fmi2Status {
-    run(c, "fmi2SetContinuousStates", None, |inst| unsupported(inst, "fmi2SetContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: Fmi2Component,
+    _x: *const Fmi2Real,
+    _nx: usize,
+) -> Fmi2Status {
+    run(c, "fmi2SetContinuousStates", None, |inst| {
+        unsupported(inst, "fmi2SetContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetDerivatives(c: Fmi2Component, _dx: *mut Fmi2Real, _nx: usize) -> Fmi2Status {
-    run(c, "fmi2GetDerivatives", None, |inst| unsupported(inst, "fmi2GetDerivatives (model exchange)"))
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: Fmi2Component,
+    _dx: *mut Fmi2Real,
+    _nx: usize,
+) -> Fmi2Status {
+    run(c, "fmi2GetDerivatives", None, |inst| {
+        unsupported(inst, "fmi2GetDerivatives (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetEventIndicators(c: Fmi2Component, _ei: *mut Fmi2Real, _ni: usize) -> Fmi2Status {
-    run(c, "fmi2GetEventIndicators", None, |inst| unsupported(inst, "fmi2GetEventIndicators (model exchange)"))
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: Fmi2Component,
+    _ei: *mut Fmi2Real,
+    _ni: usize,
+) -> Fmi2Status {
+    run(c, "fmi2GetEventIndicators", None, |inst| {
+        unsupported(inst, "fmi2GetEventIndicators (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetContinuousStates(c: Fmi2Component, _x: *mut Fmi2Real, _nx: usize) -> Fmi2Status {
-    run(c, "fmi2GetContinuousStates", None, |inst| unsupported(inst, "fmi2GetContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: Fmi2Component,
+    _x: *mut Fmi2Real,
+    _nx: usize,
+) -> Fmi2Status {
+    run(c, "fmi2GetContinuousStates", None, |inst| {
+        unsupported(inst, "fmi2GetContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: Fmi2Component, _x_nominal: *mut Fmi2Real, _nx: usize) -> Fmi2Status {
-    run(c, "fmi2GetNominalsOfContinuousStates", None, |inst| unsupported(inst, "fmi2GetNominalsOfContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: Fmi2Component,
+    _x_nominal: *mut Fmi2Real,
+    _nx: usize,
+) -> Fmi2Status {
+    run(c, "fmi2GetNominalsOfContinuousStates", None, |inst| {
+        unsupported(inst, "fmi2GetNominalsOfContinuousStates (model exchange)")
+    })
 }

@@ -32,7 +32,12 @@ fn status(s: Severity) -> Fmi3Status {
     }
 }
 
-unsafe fn run(i: Fmi3Instance, fname: &str, call: Option<Call>, f: impl FnOnce(&mut Instance) -> Severity) -> Fmi3Status {
+unsafe fn run(
+    i: Fmi3Instance,
+    fname: &str,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Instance) -> Severity,
+) -> Fmi3Status {
     status(with_instance(i, V, fname, call, f))
 }
 
@@ -42,10 +47,22 @@ fn null_arg(inst: &Instance, fname: &str, what: &str) -> Severity {
 
 /// A get/set of a type no variable of these FMUs has: fine for nvr = 0,
 /// otherwise an error naming the value reference.
-unsafe fn no_such_type(i: Fmi3Instance, fname: &str, call: Call, vr: *const Fmi3ValueReference, nvr: usize) -> Fmi3Status {
+unsafe fn no_such_type(
+    i: Fmi3Instance,
+    fname: &str,
+    call: Call,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+) -> Fmi3Status {
     run(i, fname, Some(call), |inst| match slice(vr, nvr) {
         Some([]) => Severity::Ok,
-        Some(vrs) => inst.fail(Severity::Error, &format!("{fname}: value reference {} is not a variable of this type", vrs[0])),
+        Some(vrs) => inst.fail(
+            Severity::Error,
+            &format!(
+                "{fname}: value reference {} is not a variable of this type",
+                vrs[0]
+            ),
+        ),
         None => null_arg(inst, fname, "valueReferences"),
     })
 }
@@ -62,22 +79,30 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     n_categories: usize,
     categories: *const Fmi3String,
 ) -> Fmi3Status {
-    run(i, "fmi3SetDebugLogging", Some(Call::SetDebugLogging), |inst| {
-        let Some(cats) = slice(categories, n_categories) else {
-            return null_arg(inst, "fmi3SetDebugLogging", "categories");
-        };
-        let mut names = Vec::with_capacity(cats.len());
-        for &p in cats {
-            match from_c(p) {
-                Some(s) => names.push(s),
-                None => return null_arg(inst, "fmi3SetDebugLogging", "a category name"),
+    run(
+        i,
+        "fmi3SetDebugLogging",
+        Some(Call::SetDebugLogging),
+        |inst| {
+            let Some(cats) = slice(categories, n_categories) else {
+                return null_arg(inst, "fmi3SetDebugLogging", "categories");
+            };
+            let mut names = Vec::with_capacity(cats.len());
+            for &p in cats {
+                match from_c(p) {
+                    Some(s) => names.push(s),
+                    None => return null_arg(inst, "fmi3SetDebugLogging", "a category name"),
+                }
             }
-        }
-        match inst.logger.set_debug_logging(logging_on, &names) {
-            Ok(()) => Severity::Ok,
-            Err(e) => inst.fail(Severity::Error, &format!("fmi3SetDebugLogging: unknown log category `{}`", e.0)),
-        }
-    })
+            match inst.logger.set_debug_logging(logging_on, &names) {
+                Ok(()) => Severity::Ok,
+                Err(e) => inst.fail(
+                    Severity::Error,
+                    &format!("fmi3SetDebugLogging: unknown log category `{}`", e.0),
+                ),
+            }
+        },
+    )
 }
 
 fn log_only(logger: &Logger, msg: &str) -> Fmi3Instance {
@@ -97,7 +122,10 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 ) -> Fmi3Instance {
     catch_unwind(AssertUnwindSafe(|| {
         let logger = Logger::fmi3(log_message, instance_environment, logging_on);
-        log_only(&logger, "fmi3InstantiateModelExchange: this FMU supports co-simulation only")
+        log_only(
+            &logger,
+            "fmi3InstantiateModelExchange: this FMU supports co-simulation only",
+        )
     }))
     .unwrap_or(ptr::null_mut())
 }
@@ -163,7 +191,10 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 ) -> Fmi3Instance {
     catch_unwind(AssertUnwindSafe(|| {
         let logger = Logger::fmi3(log_message, instance_environment, logging_on);
-        log_only(&logger, "fmi3InstantiateScheduledExecution: this FMU supports co-simulation only")
+        log_only(
+            &logger,
+            "fmi3InstantiateScheduledExecution: this FMU supports co-simulation only",
+        )
     }))
     .unwrap_or(ptr::null_mut())
 }
@@ -196,28 +227,42 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stop_time_defined: Fmi3Boolean,
     stop_time: Fmi3Float64,
 ) -> Fmi3Status {
-    run(i, "fmi3EnterInitializationMode", Some(Call::EnterInitializationMode), |inst| {
-        let s = inst.setup_experiment(start_time, stop_time_defined.then_some(stop_time));
-        if s >= Severity::Error {
-            return s;
-        }
-        inst.enter_initialization_mode()
-    })
+    run(
+        i,
+        "fmi3EnterInitializationMode",
+        Some(Call::EnterInitializationMode),
+        |inst| {
+            let s = inst.setup_experiment(start_time, stop_time_defined.then_some(stop_time));
+            if s >= Severity::Error {
+                return s;
+            }
+            inst.enter_initialization_mode()
+        },
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3ExitInitializationMode", Some(Call::ExitInitializationMode), |inst| inst.exit_initialization_mode())
+    run(
+        i,
+        "fmi3ExitInitializationMode",
+        Some(Call::ExitInitializationMode),
+        |inst| inst.exit_initialization_mode(),
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3EnterEventMode", None, |inst| unsupported(inst, "fmi3EnterEventMode (hasEventMode = false)"))
+    run(i, "fmi3EnterEventMode", None, |inst| {
+        unsupported(inst, "fmi3EnterEventMode (hasEventMode = false)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3Terminate", Some(Call::Terminate), |inst| inst.terminate())
+    run(i, "fmi3Terminate", Some(Call::Terminate), |inst| {
+        inst.terminate()
+    })
 }
 
 #[no_mangle]
@@ -233,9 +278,11 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut Fmi3Float64,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetFloat64", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(values, n_values)) {
-        (Some(vrs), Some(out)) => inst.get_float64(vrs, out),
-        _ => null_arg(inst, "fmi3GetFloat64", "valueReferences or values"),
+    run(i, "fmi3GetFloat64", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(values, n_values)) {
+            (Some(vrs), Some(out)) => inst.get_float64(vrs, out),
+            _ => null_arg(inst, "fmi3GetFloat64", "valueReferences or values"),
+        }
     })
 }
 
@@ -247,9 +294,11 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut i32,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetInt32", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(values, n_values)) {
-        (Some(vrs), Some(out)) => inst.get_int32(vrs, out),
-        _ => null_arg(inst, "fmi3GetInt32", "valueReferences or values"),
+    run(i, "fmi3GetInt32", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(values, n_values)) {
+            (Some(vrs), Some(out)) => inst.get_int32(vrs, out),
+            _ => null_arg(inst, "fmi3GetInt32", "valueReferences or values"),
+        }
     })
 }
 
@@ -261,9 +310,11 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut Fmi3Boolean,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetBoolean", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(values, n_values)) {
-        (Some(vrs), Some(out)) => inst.get_bool(vrs, n_values, |k, b| out[k] = b),
-        _ => null_arg(inst, "fmi3GetBoolean", "valueReferences or values"),
+    run(i, "fmi3GetBoolean", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(values, n_values)) {
+            (Some(vrs), Some(out)) => inst.get_bool(vrs, n_values, |k, b| out[k] = b),
+            _ => null_arg(inst, "fmi3GetBoolean", "valueReferences or values"),
+        }
     })
 }
 
@@ -275,17 +326,19 @@ pub unsafe extern "C" fn fmi3GetString(
     values: *mut Fmi3String,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetString", Some(Call::Get), |inst| match (slice(vr, nvr), slice_mut(values, n_values)) {
-        (Some(vrs), Some(out)) => match inst.get_string(vrs, n_values) {
-            Ok(strings) => {
-                for (o, s) in out.iter_mut().zip(strings) {
-                    *o = s.as_ptr();
+    run(i, "fmi3GetString", Some(Call::Get), |inst| {
+        match (slice(vr, nvr), slice_mut(values, n_values)) {
+            (Some(vrs), Some(out)) => match inst.get_string(vrs, n_values) {
+                Ok(strings) => {
+                    for (o, s) in out.iter_mut().zip(strings) {
+                        *o = s.as_ptr();
+                    }
+                    Severity::Ok
                 }
-                Severity::Ok
-            }
-            Err(s) => s,
-        },
-        _ => null_arg(inst, "fmi3GetString", "valueReferences or values"),
+                Err(s) => s,
+            },
+            _ => null_arg(inst, "fmi3GetString", "valueReferences or values"),
+        }
     })
 }
 
@@ -297,9 +350,11 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const Fmi3Float64,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3SetFloat64", Some(Call::Set), |inst| match (slice(vr, nvr), slice(values, n_values)) {
-        (Some(vrs), Some(v)) => inst.set_float64(vrs, v),
-        _ => null_arg(inst, "fmi3SetFloat64", "valueReferences or values"),
+    run(i, "fmi3SetFloat64", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(values, n_values)) {
+            (Some(vrs), Some(v)) => inst.set_float64(vrs, v),
+            _ => null_arg(inst, "fmi3SetFloat64", "valueReferences or values"),
+        }
     })
 }
 
@@ -311,9 +366,11 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const i32,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3SetInt32", Some(Call::Set), |inst| match (slice(vr, nvr), slice(values, n_values)) {
-        (Some(vrs), Some(v)) => inst.set_int32(vrs, v),
-        _ => null_arg(inst, "fmi3SetInt32", "valueReferences or values"),
+    run(i, "fmi3SetInt32", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(values, n_values)) {
+            (Some(vrs), Some(v)) => inst.set_int32(vrs, v),
+            _ => null_arg(inst, "fmi3SetInt32", "valueReferences or values"),
+        }
     })
 }
 
@@ -325,9 +382,11 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const Fmi3Boolean,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3SetBoolean", Some(Call::Set), |inst| match (slice(vr, nvr), slice(values, n_values)) {
-        (Some(vrs), Some(v)) => inst.set_bool(vrs, n_values, |k| v[k]),
-        _ => null_arg(inst, "fmi3SetBoolean", "valueReferences or values"),
+    run(i, "fmi3SetBoolean", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(values, n_values)) {
+            (Some(vrs), Some(v)) => inst.set_bool(vrs, n_values, |k| v[k]),
+            _ => null_arg(inst, "fmi3SetBoolean", "valueReferences or values"),
+        }
     })
 }
 
@@ -339,19 +398,27 @@ pub unsafe extern "C" fn fmi3SetString(
     values: *const Fmi3String,
     n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3SetString", Some(Call::Set), |inst| match (slice(vr, nvr), slice(values, n_values)) {
-        (Some(vrs), Some(v)) => {
-            let mut strings = Vec::with_capacity(v.len());
-            for &p in v {
-                // SAFETY: NUL-terminated strings from the importer (or NULL).
-                match unsafe { from_c(p) } {
-                    Some(s) => strings.push(s),
-                    None => return null_arg(inst, "fmi3SetString", "a string value (or it is not UTF-8)"),
+    run(i, "fmi3SetString", Some(Call::Set), |inst| {
+        match (slice(vr, nvr), slice(values, n_values)) {
+            (Some(vrs), Some(v)) => {
+                let mut strings = Vec::with_capacity(v.len());
+                for &p in v {
+                    // SAFETY: NUL-terminated strings from the importer (or NULL).
+                    match unsafe { from_c(p) } {
+                        Some(s) => strings.push(s),
+                        None => {
+                            return null_arg(
+                                inst,
+                                "fmi3SetString",
+                                "a string value (or it is not UTF-8)",
+                            )
+                        }
+                    }
                 }
+                inst.set_string(vrs, &strings)
             }
-            inst.set_string(vrs, &strings)
+            _ => null_arg(inst, "fmi3SetString", "valueReferences or values"),
         }
-        _ => null_arg(inst, "fmi3SetString", "valueReferences or values"),
     })
 }
 
@@ -359,12 +426,24 @@ pub unsafe extern "C" fn fmi3SetString(
 macro_rules! absent_type {
     ($get:ident, $set:ident, $t:ty) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $get(i: Fmi3Instance, vr: *const Fmi3ValueReference, nvr: usize, _values: *mut $t, _n_values: usize) -> Fmi3Status {
+        pub unsafe extern "C" fn $get(
+            i: Fmi3Instance,
+            vr: *const Fmi3ValueReference,
+            nvr: usize,
+            _values: *mut $t,
+            _n_values: usize,
+        ) -> Fmi3Status {
             no_such_type(i, stringify!($get), Call::Get, vr, nvr)
         }
 
         #[no_mangle]
-        pub unsafe extern "C" fn $set(i: Fmi3Instance, vr: *const Fmi3ValueReference, nvr: usize, _values: *const $t, _n_values: usize) -> Fmi3Status {
+        pub unsafe extern "C" fn $set(
+            i: Fmi3Instance,
+            vr: *const Fmi3ValueReference,
+            nvr: usize,
+            _values: *const $t,
+            _n_values: usize,
+        ) -> Fmi3Status {
             no_such_type(i, stringify!($set), Call::Set, vr, nvr)
         }
     };
@@ -404,24 +483,44 @@ pub unsafe extern "C" fn fmi3SetBinary(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetClock(i: Fmi3Instance, vr: *const Fmi3ValueReference, nvr: usize, _values: *mut Fmi3Clock) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3GetClock(
+    i: Fmi3Instance,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    _values: *mut Fmi3Clock,
+) -> Fmi3Status {
     no_such_type(i, "fmi3GetClock", Call::Get, vr, nvr)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetClock(i: Fmi3Instance, vr: *const Fmi3ValueReference, nvr: usize, _values: *const Fmi3Clock) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3SetClock(
+    i: Fmi3Instance,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    _values: *const Fmi3Clock,
+) -> Fmi3Status {
     no_such_type(i, "fmi3SetClock", Call::Set, vr, nvr)
 }
 
 /// Declared direct dependencies of `vr` (inputs, as table indices).
-fn dependencies_of(inst: &Instance, fname: &str, vr: Fmi3ValueReference) -> Result<Vec<usize>, Severity> {
+fn dependencies_of(
+    inst: &Instance,
+    fname: &str,
+    vr: Fmi3ValueReference,
+) -> Result<Vec<usize>, Severity> {
     let table = inst.model().variables();
     let Some(var) = table.from_fmi3_vr(vr).and_then(|i| table.get(i)) else {
-        return Err(inst.fail(Severity::Error, &format!("{fname}: unknown value reference {vr}")));
+        return Err(inst.fail(
+            Severity::Error,
+            &format!("{fname}: unknown value reference {vr}"),
+        ));
     };
     match &var.dependencies {
         Some(d) => Ok(d.clone()),
-        None => Err(inst.fail(Severity::Error, &format!("{fname}: no dependencies declared for {}", var.name))),
+        None => Err(inst.fail(
+            Severity::Error,
+            &format!("{fname}: no dependencies declared for {}", var.name),
+        )),
     }
 }
 
@@ -438,8 +537,15 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
         let table = inst.model().variables();
         match dependencies_of(inst, "fmi3GetNumberOfVariableDependencies", vr) {
             Ok(deps) => {
-                let dependent = table.from_fmi3_vr(vr).and_then(|i| table.get(i)).map(|v| v.element_count()).unwrap_or(1);
-                let n: usize = deps.iter().map(|&d| table.get(d).map(|v| v.element_count()).unwrap_or(0) * dependent).sum();
+                let dependent = table
+                    .from_fmi3_vr(vr)
+                    .and_then(|i| table.get(i))
+                    .map(|v| v.element_count())
+                    .unwrap_or(1);
+                let n: usize = deps
+                    .iter()
+                    .map(|&d| table.get(d).map(|v| v.element_count()).unwrap_or(0) * dependent)
+                    .sum();
                 // SAFETY: valid out-pointer.
                 unsafe { *n_dependencies = n };
                 Severity::Ok
@@ -466,7 +572,11 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
             Err(s) => return s,
         };
         let table = inst.model().variables();
-        let n_dep = table.from_fmi3_vr(dependent).and_then(|i| table.get(i)).map(|v| v.element_count()).unwrap_or(1);
+        let n_dep = table
+            .from_fmi3_vr(dependent)
+            .and_then(|i| table.get(i))
+            .map(|v| v.element_count())
+            .unwrap_or(1);
         let mut rows = Vec::new();
         for e in 0..n_dep {
             for &d in &deps {
@@ -480,7 +590,13 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
             }
         }
         if rows.len() != n_dependencies {
-            return inst.fail(Severity::Error, &format!("{fname}: nDependencies = {n_dependencies}, but there are {}", rows.len()));
+            return inst.fail(
+                Severity::Error,
+                &format!(
+                    "{fname}: nDependencies = {n_dependencies}, but there are {}",
+                    rows.len()
+                ),
+            );
         }
         let (Some(a), Some(b), Some(c), Some(k)) = (
             slice_mut(element_indices_of_dependent, n_dependencies),
@@ -548,57 +664,96 @@ pub unsafe extern "C" fn fmi3FreeFMUState(i: Fmi3Instance, state: *mut Fmi3FmuSt
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(i: Fmi3Instance, state: Fmi3FmuState, size: *mut usize) -> Fmi3Status {
-    run(i, "fmi3SerializedFMUStateSize", Some(Call::SerializeFmuState), |inst| {
-        if state.is_null() || size.is_null() {
-            return null_arg(inst, "fmi3SerializedFMUStateSize", "FMUState or size");
-        }
-        // SAFETY: our state; valid out-pointer.
-        unsafe { *size = inst.serialize(&*(state as *const SavedState)).len() };
-        Severity::Ok
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SerializeFMUState(i: Fmi3Instance, state: Fmi3FmuState, bytes: *mut Fmi3Byte, size: usize) -> Fmi3Status {
-    run(i, "fmi3SerializeFMUState", Some(Call::SerializeFmuState), |inst| {
-        if state.is_null() {
-            return null_arg(inst, "fmi3SerializeFMUState", "FMUState");
-        }
-        // SAFETY: our state.
-        let data = inst.serialize(unsafe { &*(state as *const SavedState) });
-        if size < data.len() {
-            return inst.fail(Severity::Error, &format!("fmi3SerializeFMUState: buffer of {size} bytes, {} needed", data.len()));
-        }
-        let Some(out) = slice_mut(bytes, data.len()) else {
-            return null_arg(inst, "fmi3SerializeFMUState", "serializedState");
-        };
-        out.copy_from_slice(&data);
-        Severity::Ok
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(i: Fmi3Instance, bytes: *const Fmi3Byte, size: usize, state: *mut Fmi3FmuState) -> Fmi3Status {
-    run(i, "fmi3DeserializeFMUState", Some(Call::DeserializeFmuState), |inst| {
-        let (Some(data), false) = (slice(bytes, size), state.is_null()) else {
-            return null_arg(inst, "fmi3DeserializeFMUState", "serializedState or FMUState");
-        };
-        match inst.deserialize(data) {
-            Ok(saved) => {
-                // SAFETY: valid out-pointer; a non-NULL value is a state we allocated.
-                unsafe {
-                    if (*state).is_null() {
-                        *state = Box::into_raw(Box::new(saved)) as Fmi3FmuState;
-                    } else {
-                        *((*state) as *mut SavedState) = saved;
-                    }
-                }
-                Severity::Ok
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    i: Fmi3Instance,
+    state: Fmi3FmuState,
+    size: *mut usize,
+) -> Fmi3Status {
+    run(
+        i,
+        "fmi3SerializedFMUStateSize",
+        Some(Call::SerializeFmuState),
+        |inst| {
+            if state.is_null() || size.is_null() {
+                return null_arg(inst, "fmi3SerializedFMUStateSize", "FMUState or size");
             }
-            Err(e) => inst.fail(Severity::Error, &format!("fmi3DeserializeFMUState: {e}")),
-        }
-    })
+            // SAFETY: our state; valid out-pointer.
+            unsafe { *size = inst.serialize(&*(state as *const SavedState)).len() };
+            Severity::Ok
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    i: Fmi3Instance,
+    state: Fmi3FmuState,
+    bytes: *mut Fmi3Byte,
+    size: usize,
+) -> Fmi3Status {
+    run(
+        i,
+        "fmi3SerializeFMUState",
+        Some(Call::SerializeFmuState),
+        |inst| {
+            if state.is_null() {
+                return null_arg(inst, "fmi3SerializeFMUState", "FMUState");
+            }
+            // SAFETY: our state.
+            let data = inst.serialize(unsafe { &*(state as *const SavedState) });
+            if size < data.len() {
+                return inst.fail(
+                    Severity::Error,
+                    &format!(
+                        "fmi3SerializeFMUState: buffer of {size} bytes, {} needed",
+                        data.len()
+                    ),
+                );
+            }
+            let Some(out) = slice_mut(bytes, data.len()) else {
+                return null_arg(inst, "fmi3SerializeFMUState", "serializedState");
+            };
+            out.copy_from_slice(&data);
+            Severity::Ok
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    i: Fmi3Instance,
+    bytes: *const Fmi3Byte,
+    size: usize,
+    state: *mut Fmi3FmuState,
+) -> Fmi3Status {
+    run(
+        i,
+        "fmi3DeserializeFMUState",
+        Some(Call::DeserializeFmuState),
+        |inst| {
+            let (Some(data), false) = (slice(bytes, size), state.is_null()) else {
+                return null_arg(
+                    inst,
+                    "fmi3DeserializeFMUState",
+                    "serializedState or FMUState",
+                );
+            };
+            match inst.deserialize(data) {
+                Ok(saved) => {
+                    // SAFETY: valid out-pointer; a non-NULL value is a state we allocated.
+                    unsafe {
+                        if (*state).is_null() {
+                            *state = Box::into_raw(Box::new(saved)) as Fmi3FmuState;
+                        } else {
+                            *((*state) as *mut SavedState) = saved;
+                        }
+                    }
+                    Severity::Ok
+                }
+                Err(e) => inst.fail(Severity::Error, &format!("fmi3DeserializeFMUState: {e}")),
+            }
+        },
+    )
 }
 
 #[no_mangle]
@@ -613,7 +768,9 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     _sensitivity: *mut Fmi3Float64,
     _n_sensitivity: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetDirectionalDerivative", None, |inst| unsupported(inst, "fmi3GetDirectionalDerivative"))
+    run(i, "fmi3GetDirectionalDerivative", None, |inst| {
+        unsupported(inst, "fmi3GetDirectionalDerivative")
+    })
 }
 
 #[no_mangle]
@@ -628,17 +785,26 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     _sensitivity: *mut Fmi3Float64,
     _n_sensitivity: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetAdjointDerivative", None, |inst| unsupported(inst, "fmi3GetAdjointDerivative"))
+    run(i, "fmi3GetAdjointDerivative", None, |inst| {
+        unsupported(inst, "fmi3GetAdjointDerivative")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3EnterConfigurationMode", None, |inst| unsupported(inst, "fmi3EnterConfigurationMode (no structural parameters)"))
+    run(i, "fmi3EnterConfigurationMode", None, |inst| {
+        unsupported(
+            inst,
+            "fmi3EnterConfigurationMode (no structural parameters)",
+        )
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3ExitConfigurationMode", None, |inst| unsupported(inst, "fmi3ExitConfigurationMode (no structural parameters)"))
+    run(i, "fmi3ExitConfigurationMode", None, |inst| {
+        unsupported(inst, "fmi3ExitConfigurationMode (no structural parameters)")
+    })
 }
 
 #[no_mangle]
@@ -649,7 +815,9 @@ pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     _intervals: *mut Fmi3Float64,
     _qualifiers: *mut Fmi3IntervalQualifier,
 ) -> Fmi3Status {
-    run(i, "fmi3GetIntervalDecimal", None, |inst| unsupported(inst, "fmi3GetIntervalDecimal (no clocks)"))
+    run(i, "fmi3GetIntervalDecimal", None, |inst| {
+        unsupported(inst, "fmi3GetIntervalDecimal (no clocks)")
+    })
 }
 
 #[no_mangle]
@@ -661,12 +829,21 @@ pub unsafe extern "C" fn fmi3GetIntervalFraction(
     _resolutions: *mut u64,
     _qualifiers: *mut Fmi3IntervalQualifier,
 ) -> Fmi3Status {
-    run(i, "fmi3GetIntervalFraction", None, |inst| unsupported(inst, "fmi3GetIntervalFraction (no clocks)"))
+    run(i, "fmi3GetIntervalFraction", None, |inst| {
+        unsupported(inst, "fmi3GetIntervalFraction (no clocks)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftDecimal(i: Fmi3Instance, _vr: *const Fmi3ValueReference, _nvr: usize, _shifts: *mut Fmi3Float64) -> Fmi3Status {
-    run(i, "fmi3GetShiftDecimal", None, |inst| unsupported(inst, "fmi3GetShiftDecimal (no clocks)"))
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    i: Fmi3Instance,
+    _vr: *const Fmi3ValueReference,
+    _nvr: usize,
+    _shifts: *mut Fmi3Float64,
+) -> Fmi3Status {
+    run(i, "fmi3GetShiftDecimal", None, |inst| {
+        unsupported(inst, "fmi3GetShiftDecimal (no clocks)")
+    })
 }
 
 #[no_mangle]
@@ -677,12 +854,21 @@ pub unsafe extern "C" fn fmi3GetShiftFraction(
     _counters: *mut u64,
     _resolutions: *mut u64,
 ) -> Fmi3Status {
-    run(i, "fmi3GetShiftFraction", None, |inst| unsupported(inst, "fmi3GetShiftFraction (no clocks)"))
+    run(i, "fmi3GetShiftFraction", None, |inst| {
+        unsupported(inst, "fmi3GetShiftFraction (no clocks)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalDecimal(i: Fmi3Instance, _vr: *const Fmi3ValueReference, _nvr: usize, _intervals: *const Fmi3Float64) -> Fmi3Status {
-    run(i, "fmi3SetIntervalDecimal", None, |inst| unsupported(inst, "fmi3SetIntervalDecimal (no clocks)"))
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+    i: Fmi3Instance,
+    _vr: *const Fmi3ValueReference,
+    _nvr: usize,
+    _intervals: *const Fmi3Float64,
+) -> Fmi3Status {
+    run(i, "fmi3SetIntervalDecimal", None, |inst| {
+        unsupported(inst, "fmi3SetIntervalDecimal (no clocks)")
+    })
 }
 
 #[no_mangle]
@@ -693,12 +879,21 @@ pub unsafe extern "C" fn fmi3SetIntervalFraction(
     _counters: *const u64,
     _resolutions: *const u64,
 ) -> Fmi3Status {
-    run(i, "fmi3SetIntervalFraction", None, |inst| unsupported(inst, "fmi3SetIntervalFraction (no clocks)"))
+    run(i, "fmi3SetIntervalFraction", None, |inst| {
+        unsupported(inst, "fmi3SetIntervalFraction (no clocks)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftDecimal(i: Fmi3Instance, _vr: *const Fmi3ValueReference, _nvr: usize, _shifts: *const Fmi3Float64) -> Fmi3Status {
-    run(i, "fmi3SetShiftDecimal", None, |inst| unsupported(inst, "fmi3SetShiftDecimal (no clocks)"))
+pub unsafe extern "C" fn fmi3SetShiftDecimal(
+    i: Fmi3Instance,
+    _vr: *const Fmi3ValueReference,
+    _nvr: usize,
+    _shifts: *const Fmi3Float64,
+) -> Fmi3Status {
+    run(i, "fmi3SetShiftDecimal", None, |inst| {
+        unsupported(inst, "fmi3SetShiftDecimal (no clocks)")
+    })
 }
 
 #[no_mangle]
@@ -709,12 +904,16 @@ pub unsafe extern "C" fn fmi3SetShiftFraction(
     _counters: *const u64,
     _resolutions: *const u64,
 ) -> Fmi3Status {
-    run(i, "fmi3SetShiftFraction", None, |inst| unsupported(inst, "fmi3SetShiftFraction (no clocks)"))
+    run(i, "fmi3SetShiftFraction", None, |inst| {
+        unsupported(inst, "fmi3SetShiftFraction (no clocks)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3EvaluateDiscreteStates", None, |inst| unsupported(inst, "fmi3EvaluateDiscreteStates (hasEventMode = false)"))
+    run(i, "fmi3EvaluateDiscreteStates", None, |inst| {
+        unsupported(inst, "fmi3EvaluateDiscreteStates (hasEventMode = false)")
+    })
 }
 
 #[no_mangle]
@@ -727,12 +926,16 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     _next_event_time_defined: *mut Fmi3Boolean,
     _next_event_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
-    run(i, "fmi3UpdateDiscreteStates", None, |inst| unsupported(inst, "fmi3UpdateDiscreteStates (hasEventMode = false)"))
+    run(i, "fmi3UpdateDiscreteStates", None, |inst| {
+        unsupported(inst, "fmi3UpdateDiscreteStates (hasEventMode = false)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3EnterContinuousTimeMode", None, |inst| unsupported(inst, "fmi3EnterContinuousTimeMode (model exchange)"))
+    run(i, "fmi3EnterContinuousTimeMode", None, |inst| {
+        unsupported(inst, "fmi3EnterContinuousTimeMode (model exchange)")
+    })
 }
 
 #[no_mangle]
@@ -742,52 +945,101 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     _enter_event_mode: *mut Fmi3Boolean,
     _terminate_simulation: *mut Fmi3Boolean,
 ) -> Fmi3Status {
-    run(i, "fmi3CompletedIntegratorStep", None, |inst| unsupported(inst, "fmi3CompletedIntegratorStep (model exchange)"))
+    run(i, "fmi3CompletedIntegratorStep", None, |inst| {
+        unsupported(inst, "fmi3CompletedIntegratorStep (model exchange)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetTime(i: Fmi3Instance, _time: Fmi3Float64) -> Fmi3Status {
-    run(i, "fmi3SetTime", None, |inst| unsupported(inst, "fmi3SetTime (model exchange)"))
+    run(i, "fmi3SetTime", None, |inst| {
+        unsupported(inst, "fmi3SetTime (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(i: Fmi3Instance, _x: *const Fmi3Float64, _n: usize) -> Fmi3Status {
-    run(i, "fmi3SetContinuousStates", None, |inst| unsupported(inst, "fmi3SetContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    i: Fmi3Instance,
+    _x: *const Fmi3Float64,
+    _n: usize,
+) -> Fmi3Status {
+    run(i, "fmi3SetContinuousStates", None, |inst| {
+        unsupported(inst, "fmi3SetContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(i: Fmi3Instance, _dx: *mut Fmi3Float64, _n: usize) -> Fmi3Status {
-    run(i, "fmi3GetContinuousStateDerivatives", None, |inst| unsupported(inst, "fmi3GetContinuousStateDerivatives (model exchange)"))
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    i: Fmi3Instance,
+    _dx: *mut Fmi3Float64,
+    _n: usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetContinuousStateDerivatives", None, |inst| {
+        unsupported(inst, "fmi3GetContinuousStateDerivatives (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(i: Fmi3Instance, _ei: *mut Fmi3Float64, _n: usize) -> Fmi3Status {
-    run(i, "fmi3GetEventIndicators", None, |inst| unsupported(inst, "fmi3GetEventIndicators (model exchange)"))
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    i: Fmi3Instance,
+    _ei: *mut Fmi3Float64,
+    _n: usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetEventIndicators", None, |inst| {
+        unsupported(inst, "fmi3GetEventIndicators (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(i: Fmi3Instance, _x: *mut Fmi3Float64, _n: usize) -> Fmi3Status {
-    run(i, "fmi3GetContinuousStates", None, |inst| unsupported(inst, "fmi3GetContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    i: Fmi3Instance,
+    _x: *mut Fmi3Float64,
+    _n: usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetContinuousStates", None, |inst| {
+        unsupported(inst, "fmi3GetContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(i: Fmi3Instance, _x: *mut Fmi3Float64, _n: usize) -> Fmi3Status {
-    run(i, "fmi3GetNominalsOfContinuousStates", None, |inst| unsupported(inst, "fmi3GetNominalsOfContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    i: Fmi3Instance,
+    _x: *mut Fmi3Float64,
+    _n: usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetNominalsOfContinuousStates", None, |inst| {
+        unsupported(inst, "fmi3GetNominalsOfContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(i: Fmi3Instance, _n: *mut usize) -> Fmi3Status {
-    run(i, "fmi3GetNumberOfEventIndicators", None, |inst| unsupported(inst, "fmi3GetNumberOfEventIndicators (model exchange)"))
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    i: Fmi3Instance,
+    _n: *mut usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetNumberOfEventIndicators", None, |inst| {
+        unsupported(inst, "fmi3GetNumberOfEventIndicators (model exchange)")
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(i: Fmi3Instance, _n: *mut usize) -> Fmi3Status {
-    run(i, "fmi3GetNumberOfContinuousStates", None, |inst| unsupported(inst, "fmi3GetNumberOfContinuousStates (model exchange)"))
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    i: Fmi3Instance,
+    _n: *mut usize,
+) -> Fmi3Status {
+    run(i, "fmi3GetNumberOfContinuousStates", None, |inst| {
+        unsupported(inst, "fmi3GetNumberOfContinuousStates (model exchange)")
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterStepMode(i: Fmi3Instance) -> Fmi3Status {
-    run(i, "fmi3EnterStepMode", None, |inst| unsupported(inst, "fmi3EnterStepMode (no event mode: step mode follows initialisation)"))
+    run(i, "fmi3EnterStepMode", None, |inst| {
+        unsupported(
+            inst,
+            "fmi3EnterStepMode (no event mode: step mode follows initialisation)",
+        )
+    })
 }
 
 #[no_mangle]
@@ -799,9 +1051,17 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
     _values: *mut Fmi3Float64,
     _n_values: usize,
 ) -> Fmi3Status {
-    run(i, "fmi3GetOutputDerivatives", Some(Call::GetOutputDerivatives), |inst| {
-        unsupported(inst, "fmi3GetOutputDerivatives (maxOutputDerivativeOrder = 0)")
-    })
+    run(
+        i,
+        "fmi3GetOutputDerivatives",
+        Some(Call::GetOutputDerivatives),
+        |inst| {
+            unsupported(
+                inst,
+                "fmi3GetOutputDerivatives (maxOutputDerivativeOrder = 0)",
+            )
+        },
+    )
 }
 
 #[no_mangle]
@@ -816,7 +1076,11 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
     run(i, "fmi3DoStep", Some(Call::DoStep), |inst| {
-        if event_handling_needed.is_null() || terminate_simulation.is_null() || early_return.is_null() || last_successful_time.is_null() {
+        if event_handling_needed.is_null()
+            || terminate_simulation.is_null()
+            || early_return.is_null()
+            || last_successful_time.is_null()
+        {
             return null_arg(inst, "fmi3DoStep", "an output argument");
         }
         let s = inst.do_step(current_communication_point, communication_step_size);
@@ -832,6 +1096,12 @@ pub unsafe extern "C" fn fmi3DoStep(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3ActivateModelPartition(i: Fmi3Instance, _clock_reference: Fmi3ValueReference, _activation_time: Fmi3Float64) -> Fmi3Status {
-    run(i, "fmi3ActivateModelPartition", None, |inst| unsupported(inst, "fmi3ActivateModelPartition (scheduled execution)"))
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    i: Fmi3Instance,
+    _clock_reference: Fmi3ValueReference,
+    _activation_time: Fmi3Float64,
+) -> Fmi3Status {
+    run(i, "fmi3ActivateModelPartition", None, |inst| {
+        unsupported(inst, "fmi3ActivateModelPartition (scheduled execution)")
+    })
 }

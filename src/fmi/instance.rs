@@ -53,7 +53,13 @@ pub struct Instance {
 }
 
 impl Instance {
-    pub fn new(version: FmiVersion, name: &str, token: &str, logger: Logger, model: Box<dyn CoSimModel>) -> Self {
+    pub fn new(
+        version: FmiVersion,
+        name: &str,
+        token: &str,
+        logger: Logger,
+        model: Box<dyn CoSimModel>,
+    ) -> Self {
         Instance {
             magic: MAGIC,
             version,
@@ -87,14 +93,19 @@ impl Instance {
 
     /// Logs and returns `severity`.
     pub fn fail(&self, severity: Severity, message: &str) -> Severity {
-        self.logger.log(severity, &format!("{}: {message}", self.name));
+        self.logger
+            .log(severity, &format!("{}: {message}", self.name));
         severity
     }
 
     /// Logs a debug event.
     pub fn event(&self, message: &str) {
-        if self.logger.is_enabled(Severity::Ok, super::logging::Category::Events) {
-            self.logger.log(Severity::Ok, &format!("{}: {message}", self.name));
+        if self
+            .logger
+            .is_enabled(Severity::Ok, super::logging::Category::Events)
+        {
+            self.logger
+                .log(Severity::Ok, &format!("{}: {message}", self.name));
         }
     }
 
@@ -103,18 +114,27 @@ impl Instance {
         if allowed(self.version, self.phase, call) {
             Ok(())
         } else {
-            Err(self.fail(Severity::Error, &format!("{fname} is not allowed in state {:?}", self.phase)))
+            Err(self.fail(
+                Severity::Error,
+                &format!("{fname} is not allowed in state {:?}", self.phase),
+            ))
         }
     }
 
     /// fmi2SetupExperiment / the time arguments of fmi3EnterInitializationMode.
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Severity {
         if !start_time.is_finite() {
-            return self.fail(Severity::Error, &format!("start time {start_time} s is not finite"));
+            return self.fail(
+                Severity::Error,
+                &format!("start time {start_time} s is not finite"),
+            );
         }
         if let Some(stop) = stop_time {
             if stop.is_nan() || stop < start_time {
-                return self.fail(Severity::Error, &format!("stop time {stop} s is before start time {start_time} s"));
+                return self.fail(
+                    Severity::Error,
+                    &format!("stop time {stop} s is before start time {start_time} s"),
+                );
             }
         }
         self.start_time = start_time;
@@ -173,12 +193,18 @@ impl Instance {
     /// One communication step from `t` to `t + h` (s).
     pub fn do_step(&mut self, t: f64, h: f64) -> Severity {
         if !t.is_finite() || !h.is_finite() || h < 0.0 {
-            return self.fail(Severity::Error, &format!("doStep(t = {t} s, h = {h} s): time and step must be finite, step >= 0"));
+            return self.fail(
+                Severity::Error,
+                &format!("doStep(t = {t} s, h = {h} s): time and step must be finite, step >= 0"),
+            );
         }
         if (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
             return self.fail(
                 Severity::Error,
-                &format!("doStep at t = {t} s, but the FMU is at t = {} s (steps must be contiguous)", self.time),
+                &format!(
+                    "doStep at t = {t} s, but the FMU is at t = {} s (steps must be contiguous)",
+                    self.time
+                ),
             );
         }
         if h == 0.0 {
@@ -189,6 +215,7 @@ impl Instance {
                 self.time = t + h;
                 self.last_successful_time = self.time;
                 self.last_step = Severity::Ok;
+                self.phase = Phase::StepMode;
                 Severity::Ok
             }
             Err(e) => {
@@ -213,7 +240,10 @@ impl Instance {
         let table = self.model.variables();
         match table.from_fmi2_vr(vr) {
             Some((var, e)) if table.get(var).map(|v| v.kind) == Some(kind) => Ok((var, e)),
-            Some(_) => Err(self.fail(Severity::Error, &format!("value reference {vr} is not a {kind:?} variable"))),
+            Some(_) => Err(self.fail(
+                Severity::Error,
+                &format!("value reference {vr} is not a {kind:?} variable"),
+            )),
             None => Err(self.fail(Severity::Error, &format!("unknown value reference {vr}"))),
         }
     }
@@ -221,9 +251,15 @@ impl Instance {
     /// Resolves and type-checks one FMI 3 value reference.
     fn variable3(&self, vr: u32, kind: Kind) -> Result<(usize, usize), Severity> {
         let table = self.model.variables();
-        match table.from_fmi3_vr(vr).and_then(|i| table.get(i).map(|v| (i, v))) {
+        match table
+            .from_fmi3_vr(vr)
+            .and_then(|i| table.get(i).map(|v| (i, v)))
+        {
             Some((i, v)) if v.kind == kind => Ok((i, v.element_count())),
-            Some(_) => Err(self.fail(Severity::Error, &format!("value reference {vr} is not a {kind:?} variable"))),
+            Some(_) => Err(self.fail(
+                Severity::Error,
+                &format!("value reference {vr} is not a {kind:?} variable"),
+            )),
             None => Err(self.fail(Severity::Error, &format!("unknown value reference {vr}"))),
         }
     }
@@ -250,7 +286,12 @@ impl Instance {
                     total += self.variable3(vr, kind)?.1;
                 }
                 if total != n_values {
-                    return Err(self.fail(Severity::Error, &format!("nValues = {n_values}, but the value references hold {total} values")));
+                    return Err(self.fail(
+                        Severity::Error,
+                        &format!(
+                            "nValues = {n_values}, but the value references hold {total} values"
+                        ),
+                    ));
                 }
                 let mut k = 0;
                 for &vr in vrs {
@@ -276,7 +317,11 @@ impl Instance {
         }
         let indep = self.model.variables().independent_index();
         let r = self.for_each_element(vrs, Kind::Float64, out.len(), |me, var, e, k| {
-            out[k] = if var == indep { me.time } else { me.model.get_float64(var, e).map_err(|x| me.model_err(x))? };
+            out[k] = if var == indep {
+                me.time
+            } else {
+                me.model.get_float64(var, e).map_err(|x| me.model_err(x))?
+            };
             Ok(())
         });
         r.err().unwrap_or(Severity::Ok)
@@ -294,7 +339,12 @@ impl Instance {
     }
 
     /// Boolean values, handed to `put(k, value)` (FMI 2 stores ints, FMI 3 bools).
-    pub fn get_bool(&mut self, vrs: &[u32], n_values: usize, mut put: impl FnMut(usize, bool)) -> Severity {
+    pub fn get_bool(
+        &mut self,
+        vrs: &[u32],
+        n_values: usize,
+        mut put: impl FnMut(usize, bool),
+    ) -> Severity {
         if let Err(s) = self.prepare_get() {
             return s;
         }
@@ -330,12 +380,19 @@ impl Instance {
     }
 
     fn check_settable(&self, var: usize, element: usize) -> Result<(), Severity> {
-        let v = self.model.variables().get(var).ok_or_else(|| self.fail(Severity::Error, &format!("no variable #{var}")))?;
+        let v = self
+            .model
+            .variables()
+            .get(var)
+            .ok_or_else(|| self.fail(Severity::Error, &format!("no variable #{var}")))?;
         if !may_set(self.phase, v) {
             let name = v.element_name(element);
             return Err(self.fail(
                 Severity::Error,
-                &format!("{name} ({:?}, {:?}) cannot be set in state {:?}", v.causality, v.variability, self.phase),
+                &format!(
+                    "{name} ({:?}, {:?}) cannot be set in state {:?}",
+                    v.causality, v.variability, self.phase
+                ),
             ));
         }
         Ok(())
@@ -343,7 +400,11 @@ impl Instance {
 
     /// Second pass of a set call, after every value reference and value
     /// was validated: hands each element to the model without allocating.
-    fn apply(&mut self, vrs: &[u32], mut f: impl FnMut(&mut dyn CoSimModel, usize, usize, usize) -> Result<(), ModelError>) -> Severity {
+    fn apply(
+        &mut self,
+        vrs: &[u32],
+        mut f: impl FnMut(&mut dyn CoSimModel, usize, usize, usize) -> Result<(), ModelError>,
+    ) -> Severity {
         let mut k = 0;
         for &vr in vrs {
             let table = self.model.variables();
@@ -371,20 +432,34 @@ impl Instance {
         Severity::Ok
     }
 
-    /// Sets Float64 variables: non-finite values and values outside the
-    /// declared [min, max] are rejected here, the rest by the model. The
-    /// whole call is validated first, so a rejected call changes nothing.
+    /// Sets Float64 variables: non-finite parameters and values outside the
+    /// declared [min, max] are rejected here, the rest by the model. Inputs
+    /// are left to the model, which may refuse them at once or fail (or skip)
+    /// the next step, naming the input. The whole call is validated first, so
+    /// a rejected call changes nothing.
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Severity {
         let r = self.for_each_element(vrs, Kind::Float64, values.len(), |me, var, e, k| {
             me.check_settable(var, e)?;
             let x = values[k];
             let v = me.model.variables().get(var).ok_or(Severity::Error)?;
-            if !x.is_finite() {
-                return Err(me.fail(Severity::Error, &format!("{} = {x} rejected: not a finite number", v.element_name(e))));
+            if !x.is_finite() && v.causality != Causality::Input {
+                return Err(me.fail(
+                    Severity::Error,
+                    &format!("{} = {x} rejected: not a finite number", v.element_name(e)),
+                ));
             }
+            me.model
+                .check_float64(var, e, x)
+                .map_err(|err| me.model_err(err))?;
             if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
-                let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
-                return Err(me.fail(Severity::Error, &format!("{} = {x} rejected: outside [{lo}, {hi}]", v.element_name(e))));
+                let (lo, hi) = (
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY),
+                );
+                return Err(me.fail(
+                    Severity::Error,
+                    &format!("{} = {x} rejected: outside [{lo}, {hi}]", v.element_name(e)),
+                ));
             }
             Ok(())
         });
@@ -400,7 +475,14 @@ impl Instance {
             let v = me.model.variables().get(var).ok_or(Severity::Error)?;
             let x = values[k] as f64;
             if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
-                return Err(me.fail(Severity::Error, &format!("{} = {} rejected: outside its declared range", v.element_name(e), values[k])));
+                return Err(me.fail(
+                    Severity::Error,
+                    &format!(
+                        "{} = {} rejected: outside its declared range",
+                        v.element_name(e),
+                        values[k]
+                    ),
+                ));
             }
             Ok(())
         });
@@ -411,22 +493,36 @@ impl Instance {
     }
 
     /// Sets Boolean variables; `value(k)` is the k-th value of the call.
-    pub fn set_bool(&mut self, vrs: &[u32], n_values: usize, value: impl Fn(usize) -> bool) -> Severity {
-        if let Err(s) = self.for_each_element(vrs, Kind::Boolean, n_values, |me, var, e, _| me.check_settable(var, e)) {
+    pub fn set_bool(
+        &mut self,
+        vrs: &[u32],
+        n_values: usize,
+        value: impl Fn(usize) -> bool,
+    ) -> Severity {
+        if let Err(s) = self.for_each_element(vrs, Kind::Boolean, n_values, |me, var, e, _| {
+            me.check_settable(var, e)
+        }) {
             return s;
         }
         self.apply(vrs, |m, var, e, k| m.set_bool(var, e, value(k)))
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Severity {
-        if let Err(s) = self.for_each_element(vrs, Kind::String, values.len(), |me, var, e, _| me.check_settable(var, e)) {
+        if let Err(s) = self.for_each_element(vrs, Kind::String, values.len(), |me, var, e, _| {
+            me.check_settable(var, e)
+        }) {
             return s;
         }
         self.apply(vrs, |m, var, e, k| m.set_string(var, e, values[k]))
     }
 
     /// FMI 2 `fmi2SetRealInputDerivatives`.
-    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Severity {
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Severity {
         let max = self.model.max_input_derivative_order();
         for (k, &vr) in vrs.iter().enumerate() {
             let (var, e) = match self.element2(vr, Kind::Float64) {
@@ -438,16 +534,35 @@ impl Instance {
                 None => return Severity::Error,
             };
             if v.causality != Causality::Input {
-                return self.fail(Severity::Error, &format!("{} is not an input: no input derivative", v.element_name(e)));
+                return self.fail(
+                    Severity::Error,
+                    &format!("{} is not an input: no input derivative", v.element_name(e)),
+                );
             }
             let order = orders[k];
             if order < 1 || order as u32 > max {
-                return self.fail(Severity::Error, &format!("input derivative order {order} of {} not in 1..={max}", v.element_name(e)));
+                return self.fail(
+                    Severity::Error,
+                    &format!(
+                        "input derivative order {order} of {} not in 1..={max}",
+                        v.element_name(e)
+                    ),
+                );
             }
             if !values[k].is_finite() {
-                return self.fail(Severity::Error, &format!("derivative of {} = {} rejected: not finite", v.element_name(e), values[k]));
+                return self.fail(
+                    Severity::Error,
+                    &format!(
+                        "derivative of {} = {} rejected: not finite",
+                        v.element_name(e),
+                        values[k]
+                    ),
+                );
             }
-            if let Err(err) = self.model.set_input_derivative(var, e, order as u32, values[k]) {
+            if let Err(err) = self
+                .model
+                .set_input_derivative(var, e, order as u32, values[k])
+            {
                 return self.model_err(err);
             }
         }
@@ -507,7 +622,11 @@ impl Instance {
         let n = r.u64()? as usize;
         let token = r.take(n)?;
         if token != self.token.as_bytes() {
-            return Err(format!("state belongs to FMU {}, not {}", String::from_utf8_lossy(token), self.token));
+            return Err(format!(
+                "state belongs to FMU {}, not {}",
+                String::from_utf8_lossy(token),
+                self.token
+            ));
         }
         let phase = Phase::from_byte(r.take(1)?[0]).ok_or("bad phase byte")?;
         let needs_init = r.take(1)?[0] != 0;
@@ -519,7 +638,14 @@ impl Instance {
         if r.pos != bytes.len() {
             return Err(format!("{} trailing bytes", bytes.len() - r.pos));
         }
-        Ok(SavedState { phase, time, start_time, last_successful_time, needs_init, model })
+        Ok(SavedState {
+            phase,
+            time,
+            start_time,
+            last_successful_time,
+            needs_init,
+            model,
+        })
     }
 }
 
@@ -530,7 +656,11 @@ struct Reader<'a> {
 
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|&e| e <= self.b.len()).ok_or("serialised state is truncated")?;
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.b.len())
+            .ok_or("serialised state is truncated")?;
         let s = &self.b[self.pos..end];
         self.pos = end;
         Ok(s)
@@ -556,7 +686,13 @@ mod tests {
             FmiVersion::Fmi2 => Logger::fmi2(None, std::ptr::null_mut(), "t", false),
             FmiVersion::Fmi3 => Logger::fmi3(None, std::ptr::null_mut(), false),
         };
-        Instance::new(version, "t", "{token}", logger, Box::new(PtJointModel::new()))
+        Instance::new(
+            version,
+            "t",
+            "{token}",
+            logger,
+            Box::new(PtJointModel::new()),
+        )
     }
 
     fn started(version: FmiVersion) -> Instance {
@@ -596,13 +732,19 @@ mod tests {
     fn foreign_or_damaged_states_are_refused() {
         let i = started(FmiVersion::Fmi3);
         let bytes = i.serialize(&i.save());
-        assert!(i.deserialize(&bytes[..bytes.len() - 1]).unwrap_err().contains("truncated"));
+        assert!(i
+            .deserialize(&bytes[..bytes.len() - 1])
+            .unwrap_err()
+            .contains("truncated"));
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(i.deserialize(&longer).unwrap_err().contains("trailing"));
         let mut other = instance(FmiVersion::Fmi3);
         other.token = "{other}".into();
-        assert!(other.deserialize(&bytes).unwrap_err().contains("belongs to FMU"));
+        assert!(other
+            .deserialize(&bytes)
+            .unwrap_err()
+            .contains("belongs to FMU"));
         assert!(i.deserialize(b"garbage!").unwrap_err().contains("magic"));
     }
 
@@ -613,36 +755,72 @@ mod tests {
         assert_eq!(i.set_float64(&vrs, &[1.0, f64::NAN]), Severity::Error);
         let mut out = [9.0; 2];
         assert_eq!(i.get_float64(&vrs, &mut out), Severity::Ok);
-        assert_eq!(out, [0.0, 0.0], "the valid first value must not have been applied");
-        assert_eq!(i.set_float64(&[idx::K_S as u32], &[60.0]), Severity::Error, "fixed parameter in step mode");
+        assert_eq!(
+            out,
+            [0.0, 0.0],
+            "the valid first value must not have been applied"
+        );
+        assert_eq!(
+            i.set_float64(&[idx::K_S as u32], &[60.0]),
+            Severity::Error,
+            "fixed parameter in step mode"
+        );
         assert_eq!(i.do_step(0.5, 1e-3), Severity::Error);
         assert_eq!(i.do_step(0.0, -1e-3), Severity::Error);
         assert_eq!(i.do_step(0.0, 0.0), Severity::Ok);
         assert_eq!(i.time, 0.0);
         assert_eq!(i.set_float64(&[999], &[1.0]), Severity::Error);
-        assert_eq!(i.get_float64(&[idx::OSCILLATORY as u32], &mut [0.0]), Severity::Error, "Boolean read as Float64");
+        assert_eq!(
+            i.get_float64(&[idx::OSCILLATORY as u32], &mut [0.0]),
+            Severity::Error,
+            "Boolean read as Float64"
+        );
     }
 
     #[test]
     fn fmi3_value_counts_must_match_the_arrays() {
         let mut i = started(FmiVersion::Fmi3);
         let mut out = [0.0; 3];
-        assert_eq!(i.get_float64(&[idx::X as u32, idx::V as u32], &mut out), Severity::Error);
-        assert_eq!(i.get_float64(&[idx::X as u32, idx::V as u32, idx::TIME as u32], &mut out), Severity::Ok);
+        assert_eq!(
+            i.get_float64(&[idx::X as u32, idx::V as u32], &mut out),
+            Severity::Error
+        );
+        assert_eq!(
+            i.get_float64(&[idx::X as u32, idx::V as u32, idx::TIME as u32], &mut out),
+            Severity::Ok
+        );
         assert_eq!(out[0], 0.1);
         let mut flags = [false; 2];
-        assert_eq!(i.get_bool(&[idx::OSCILLATORY as u32, idx::HAS_CRITICAL_INTERVAL as u32], 2, |k, b| flags[k] = b), Severity::Ok);
+        assert_eq!(
+            i.get_bool(
+                &[idx::OSCILLATORY as u32, idx::HAS_CRITICAL_INTERVAL as u32],
+                2,
+                |k, b| flags[k] = b
+            ),
+            Severity::Ok
+        );
         assert_eq!(flags, [true, false]);
     }
 
     #[test]
     fn discarded_step_keeps_a_finite_state_at_the_last_successful_time() {
         let mut i = started(FmiVersion::Fmi2);
-        assert_eq!(i.set_float64(&[idx::TAU_EXT as u32, idx::F_A as u32], &[1e308, -1e308]), Severity::Ok);
+        assert_eq!(
+            i.set_float64(&[idx::TAU_EXT as u32, idx::F_A as u32], &[1e308, -1e308]),
+            Severity::Ok
+        );
         assert_eq!(i.do_step(0.0, 0.1), Severity::Discard);
         assert_eq!(i.phase, Phase::StepFailed);
         assert!(i.last_successful_time >= 0.0 && i.last_successful_time < 0.1);
         assert!(x(&mut i).is_finite());
+        // Retry from the last successful time with sane inputs.
+        let t = i.last_successful_time;
+        assert_eq!(
+            i.set_float64(&[idx::TAU_EXT as u32, idx::F_A as u32], &[0.0, 0.0]),
+            Severity::Ok
+        );
+        assert_eq!(i.do_step(t, 1e-3), Severity::Ok);
+        assert_eq!(i.phase, Phase::StepMode);
         assert_eq!(i.reset(), Severity::Ok);
         assert_eq!(i.phase, Phase::Instantiated);
     }

@@ -80,20 +80,43 @@ pub fn allowed(version: FmiVersion, phase: Phase, call: Call) -> bool {
     use Call as C;
     use Phase as P;
     match call {
-        C::SetDebugLogging | C::FreeInstance | C::Reset | C::SetFmuState | C::FreeFmuState | C::SerializeFmuState | C::DeserializeFmuState => {
-            true
-        }
+        C::SetDebugLogging
+        | C::FreeInstance
+        | C::Reset
+        | C::SetFmuState
+        | C::FreeFmuState
+        | C::SerializeFmuState
+        | C::DeserializeFmuState => true,
         C::SetupExperiment => version == FmiVersion::Fmi2 && phase == P::Instantiated,
         C::EnterInitializationMode => phase == P::Instantiated,
         C::ExitInitializationMode => phase == P::InitializationMode,
         C::Terminate => matches!(phase, P::StepMode | P::StepFailed),
-        C::Get => matches!(phase, P::InitializationMode | P::StepMode | P::StepFailed | P::Terminated | P::Error),
-        C::Set => matches!(phase, P::Instantiated | P::InitializationMode | P::StepMode),
+        C::Get => matches!(
+            phase,
+            P::InitializationMode | P::StepMode | P::StepFailed | P::Terminated | P::Error
+        ),
+        // Input sets are accepted in stepFailed too, for the retry described at DoStep.
+        C::Set => matches!(
+            phase,
+            P::Instantiated | P::InitializationMode | P::StepMode | P::StepFailed
+        ),
         C::GetFmuState => phase != P::Error,
-        C::DoStep => phase == P::StepMode,
-        C::GetStatus => version == FmiVersion::Fmi2 && matches!(phase, P::StepMode | P::StepFailed | P::Terminated),
-        C::SetInputDerivatives => matches!(phase, P::Instantiated | P::InitializationMode | P::StepMode),
-        C::GetOutputDerivatives => matches!(phase, P::StepMode | P::StepFailed | P::Terminated | P::Error),
+        // After a discarded step FMI 3.0 stays in Step Mode and may step on; FMI 2.0's
+        // stepFailed strictly allows only reset, terminate and set-state. We accept a
+        // new doStep from the last successful time there too (the model's state is
+        // exactly that time), so an importer can retry or skip a bad frame.
+        C::DoStep => matches!(phase, P::StepMode | P::StepFailed),
+        C::GetStatus => {
+            version == FmiVersion::Fmi2
+                && matches!(phase, P::StepMode | P::StepFailed | P::Terminated)
+        }
+        C::SetInputDerivatives => {
+            matches!(phase, P::Instantiated | P::InitializationMode | P::StepMode)
+        }
+        C::GetOutputDerivatives => matches!(
+            phase,
+            P::StepMode | P::StepFailed | P::Terminated | P::Error
+        ),
     }
 }
 
@@ -109,8 +132,10 @@ pub fn may_set(phase: Phase, v: &Variable) -> bool {
         Phase::Instantiated => true,
         Phase::InitializationMode => v.causality == Causality::Input || v.initial == Initial::Exact,
         Phase::StepMode => {
-            v.causality == Causality::Input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+            v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
         }
+        Phase::StepFailed => v.causality == Causality::Input,
         _ => false,
     }
 }
@@ -131,7 +156,7 @@ mod tests {
         assert!(!allowed(v, P::Instantiated, C::Get));
         assert!(!allowed(v, P::Instantiated, C::ExitInitializationMode));
         assert!(allowed(v, P::StepMode, C::DoStep));
-        assert!(!allowed(v, P::StepFailed, C::DoStep));
+        assert!(allowed(v, P::StepFailed, C::DoStep));
         assert!(!allowed(v, P::Terminated, C::DoStep));
         assert!(!allowed(v, P::Error, C::DoStep));
         assert!(!allowed(v, P::Error, C::GetFmuState));
@@ -141,14 +166,21 @@ mod tests {
         assert!(!allowed(v, P::Instantiated, C::Terminate));
         assert!(allowed(v, P::StepFailed, C::GetStatus));
         assert!(!allowed(FmiVersion::Fmi3, P::StepMode, C::GetStatus));
-        assert!(!allowed(FmiVersion::Fmi3, P::Instantiated, C::SetupExperiment));
+        assert!(!allowed(
+            FmiVersion::Fmi3,
+            P::Instantiated,
+            C::SetupExperiment
+        ));
     }
 
     #[test]
     fn setting_depends_on_causality_variability_and_phase() {
-        let fixed = Variable::float64("k", Causality::Parameter, Variability::Fixed, "").start(Start::Float64(vec![1.0]));
-        let tunable = Variable::float64("g", Causality::Parameter, Variability::Tunable, "").start(Start::Float64(vec![1.0]));
-        let input = Variable::float64("u", Causality::Input, Variability::Continuous, "").start(Start::Float64(vec![0.0]));
+        let fixed = Variable::float64("k", Causality::Parameter, Variability::Fixed, "")
+            .start(Start::Float64(vec![1.0]));
+        let tunable = Variable::float64("g", Causality::Parameter, Variability::Tunable, "")
+            .start(Start::Float64(vec![1.0]));
+        let input = Variable::float64("u", Causality::Input, Variability::Continuous, "")
+            .start(Start::Float64(vec![0.0]));
         let output = Variable::float64("y", Causality::Output, Variability::Continuous, "");
         assert!(may_set(Phase::Instantiated, &fixed));
         assert!(may_set(Phase::InitializationMode, &fixed));
@@ -156,6 +188,8 @@ mod tests {
         assert!(may_set(Phase::StepMode, &tunable));
         assert!(may_set(Phase::StepMode, &input));
         assert!(!may_set(Phase::Terminated, &input));
+        assert!(may_set(Phase::StepFailed, &input));
+        assert!(!may_set(Phase::StepFailed, &tunable));
         assert!(!may_set(Phase::Instantiated, &output));
     }
 

@@ -44,8 +44,16 @@ pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
 pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
 
 /// fmi2CallbackLogger: variadic; we always pass `"%s"` and one string.
-pub type Fmi2CallbackLogger =
-    Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...)>;
+pub type Fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(
+        Fmi2ComponentEnvironment,
+        Fmi2String,
+        Fmi2Status,
+        Fmi2String,
+        Fmi2String,
+        ...
+    ),
+>;
 pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type Fmi2StepFinished = Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status)>;
@@ -99,7 +107,8 @@ pub enum Fmi3Status {
 pub type Fmi3DependencyKind = c_int;
 pub type Fmi3IntervalQualifier = c_int;
 
-pub type Fmi3LogMessageCallback = Option<unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String)>;
+pub type Fmi3LogMessageCallback =
+    Option<unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String)>;
 pub type Fmi3IntermediateUpdateCallback = Option<
     unsafe extern "C" fn(
         Fmi3InstanceEnvironment,

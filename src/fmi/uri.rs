@@ -18,9 +18,13 @@ impl fmt::Display for UriError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             UriError::Empty => write!(f, "the resource location is empty"),
-            UriError::UnsupportedScheme(u) => write!(f, "resource location `{u}` is not a file: URI"),
+            UriError::UnsupportedScheme(u) => {
+                write!(f, "resource location `{u}` is not a file: URI")
+            }
             UriError::RemoteHost(u) => write!(f, "resource location `{u}` names a remote host"),
-            UriError::BadPercentEncoding(u) => write!(f, "resource location `{u}` has a bad %-escape"),
+            UriError::BadPercentEncoding(u) => {
+                write!(f, "resource location `{u}` has a bad %-escape")
+            }
             UriError::NotUtf8(u) => write!(f, "resource location `{u}` does not decode to UTF-8"),
         }
     }
@@ -57,7 +61,8 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<PathBuf, UriError> {
     if path.is_empty() {
         return Err(UriError::Empty);
     }
-    let decoded = percent_decode(path).ok_or_else(|| UriError::BadPercentEncoding(uri.to_string()))?;
+    let decoded =
+        percent_decode(path).ok_or_else(|| UriError::BadPercentEncoding(uri.to_string()))?;
     let s = String::from_utf8(decoded).map_err(|_| UriError::NotUtf8(uri.to_string()))?;
     Ok(PathBuf::from(s))
 }
@@ -101,23 +106,44 @@ mod tests {
         ] {
             assert_eq!(resource_dir_from_uri(uri), Ok(want.clone()), "{uri}");
         }
-        assert_eq!(resource_dir_from_uri("file:///tmp/%C3%A4"), Ok(PathBuf::from("/tmp/ä")));
+        assert_eq!(
+            resource_dir_from_uri("file:///tmp/%C3%A4"),
+            Ok(PathBuf::from("/tmp/ä"))
+        );
     }
 
     #[test]
     fn bad_locations_are_typed_errors() {
         assert_eq!(resource_dir_from_uri(""), Err(UriError::Empty));
-        assert!(matches!(resource_dir_from_uri("http://x/y"), Err(UriError::UnsupportedScheme(_))));
-        assert!(matches!(resource_dir_from_uri("file://server/share"), Err(UriError::RemoteHost(_))));
-        assert!(matches!(resource_dir_from_uri("file:///a%2"), Err(UriError::BadPercentEncoding(_))));
-        assert!(matches!(resource_dir_from_uri("file:///a%zz"), Err(UriError::BadPercentEncoding(_))));
-        assert!(matches!(resource_dir_from_uri("file:///a%ff"), Err(UriError::NotUtf8(_))));
+        assert!(matches!(
+            resource_dir_from_uri("http://x/y"),
+            Err(UriError::UnsupportedScheme(_))
+        ));
+        assert!(matches!(
+            resource_dir_from_uri("file://server/share"),
+            Err(UriError::RemoteHost(_))
+        ));
+        assert!(matches!(
+            resource_dir_from_uri("file:///a%2"),
+            Err(UriError::BadPercentEncoding(_))
+        ));
+        assert!(matches!(
+            resource_dir_from_uri("file:///a%zz"),
+            Err(UriError::BadPercentEncoding(_))
+        ));
+        assert!(matches!(
+            resource_dir_from_uri("file:///a%ff"),
+            Err(UriError::NotUtf8(_))
+        ));
     }
 
     #[test]
     fn native_path_or_null() {
         assert_eq!(resource_dir_from_native(None), None);
         assert_eq!(resource_dir_from_native(Some("")), None);
-        assert_eq!(resource_dir_from_native(Some("/x/resources/")), Some(PathBuf::from("/x/resources/")));
+        assert_eq!(
+            resource_dir_from_native(Some("/x/resources/")),
+            Some(PathBuf::from("/x/resources/"))
+        );
     }
 }
