@@ -563,7 +563,7 @@ def test_parameters_cannot_be_changed_in_step_mode(version):
 
 
 @pytest.mark.parametrize("version", [2, 3])
-def test_overflowing_step_is_discarded_and_state_restore_recovers(version):
+def test_overflowing_step_is_discarded_and_the_instance_recovers(version):
     s = Slave(version)
     s.set(x0=0.1)
     s.setup()
@@ -577,14 +577,19 @@ def test_overflowing_step_is_discarded_and_state_restore_recovers(version):
         assert e.value.status == 2
         last = s.s.getRealStatus(fmi2LastSuccessfulTime)
     else:
-        with pytest.raises(FMICallException) as e:
-            s.step(0.01, 0.1)
-        assert e.value.status == 2
-        last = None
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last_c = ctypes.c_double(-1.0)
+        rc = s.s.dll.fmi3DoStep(c_void_p(s.s.component), ctypes.c_double(0.01), ctypes.c_double(0.1), ctypes.c_bool(True),
+                                *[byref(f) for f in flags], byref(last_c))
+        assert rc == 2
+        last = last_c.value
     assert s.log.has(2, "non-finite"), s.log.lines
-    if last is not None:
-        assert 0.01 <= last < 0.11
+    assert 0.01 <= last < 0.11
     assert all(np.isfinite(s.get("x", "v", "z")))
+    # Retry from the last successful time with sane inputs ...
+    s.set(tau_ext=0.0, F_a=0.0)
+    s.step(last, 1e-3)
+    # ... or go back to the state saved before the failed step.
     s.set_state(before)
     assert s.get("x") == x_before
     s.set(tau_ext=0.0, F_a=0.0)
