@@ -121,7 +121,7 @@ pub fn allowed(version: FmiVersion, phase: Phase, call: Call) -> bool {
 }
 
 /// Whether variable `v` may be set in `phase` (FMI 2.0 section 2.2.7,
-/// "fmi2SetXXX can be called on": before initialisation everything with a
+/// "fmi2Set{Real,Integer,Boolean,String} can be called on": before initialisation everything with a
 /// start value; in initialisation mode exact ones and inputs; in step mode
 /// inputs and tunable parameters).
 pub fn may_set(phase: Phase, v: &Variable) -> bool {
