@@ -824,4 +824,104 @@ mod tests {
         assert_eq!(i.reset(), Severity::Ok);
         assert_eq!(i.phase, Phase::Instantiated);
     }
+
+    /// A small array model for the layer's element mapping: output
+    /// `R[i,j] = y[i] * gain * (j + 1)` after every step.
+    struct ArrayModel {
+        table: crate::cosim::VariableTable,
+        y: [f64; 2],
+        gain: f64,
+        r: [f64; 4],
+    }
+
+    impl ArrayModel {
+        fn new() -> Self {
+            use crate::cosim::{Causality as C, Start, UnitDefinitions, Variability as V, Variable};
+            let table = crate::cosim::VariableTable::new(
+                vec![
+                    Variable::time(),
+                    Variable::float64("y", C::Input, V::Continuous, "").unit("m").dims(&[2]).start(Start::Float64(vec![0.0, 0.0])),
+                    Variable::float64("gain", C::Parameter, V::Tunable, "").start(Start::Float64(vec![1.0])),
+                    Variable::float64("R", C::Output, V::Continuous, "").dims(&[2, 2]).depends_on(&[1]),
+                ],
+                UnitDefinitions::standard(),
+            )
+            .unwrap();
+            ArrayModel { table, y: [0.0; 2], gain: 1.0, r: [0.0; 4] }
+        }
+    }
+
+    impl CoSimModel for ArrayModel {
+        fn variables(&self) -> &crate::cosim::VariableTable {
+            &self.table
+        }
+        fn get_float64(&self, var: usize, e: usize) -> Result<f64, ModelError> {
+            match var {
+                1 => Ok(self.y[e]),
+                2 => Ok(self.gain),
+                3 => Ok(self.r[e]),
+                _ => Err(ModelError::UnknownVariable { var, element: e }),
+            }
+        }
+        fn set_float64(&mut self, var: usize, e: usize, value: f64) -> Result<(), ModelError> {
+            match var {
+                1 => self.y[e] = value,
+                2 => self.gain = value,
+                _ => return Err(ModelError::NotSettable { name: format!("#{var}") }),
+            }
+            Ok(())
+        }
+        fn initialize(&mut self, _t: f64) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), crate::cosim::StepError> {
+            for i in 0..2 {
+                for j in 0..2 {
+                    self.r[i * 2 + j] = self.y[i] * self.gain * (j + 1) as f64;
+                }
+            }
+            Ok(())
+        }
+        fn reset(&mut self) {
+            *self = ArrayModel::new();
+        }
+        fn save_state(&self) -> Vec<u8> {
+            Vec::new()
+        }
+        fn restore_state(&mut self, _b: &[u8]) -> Result<(), ModelError> {
+            Ok(())
+        }
+    }
+
+    fn array_instance(version: FmiVersion) -> Instance {
+        let logger = Logger::fmi3(None, std::ptr::null_mut(), false);
+        let mut i = Instance::new(version, "a", "{a}", logger, Box::new(ArrayModel::new()));
+        i.setup_experiment(0.0, None);
+        i.enter_initialization_mode();
+        assert_eq!(i.exit_initialization_mode(), Severity::Ok);
+        i
+    }
+
+    #[test]
+    fn arrays_map_to_one_vr_per_element_in_fmi2_and_one_per_array_in_fmi3() {
+        // FMI 2: time 0, y[1] 1, y[2] 2, gain 3, R[1,1]..R[2,2] 4..7.
+        let mut a = array_instance(FmiVersion::Fmi2);
+        assert_eq!(a.set_float64(&[2, 1, 3], &[3.0, 2.0, 10.0]), Severity::Ok);
+        assert_eq!(a.do_step(0.0, 0.1), Severity::Ok);
+        let mut r = [0.0; 4];
+        assert_eq!(a.get_float64(&[4, 5, 6, 7], &mut r), Severity::Ok);
+        assert_eq!(r, [20.0, 40.0, 30.0, 60.0]);
+        // FMI 3: y is vr 1 with two values, R is vr 3 with four (row-major).
+        let mut b = array_instance(FmiVersion::Fmi3);
+        assert_eq!(b.set_float64(&[1, 2], &[2.0, 3.0, 10.0]), Severity::Ok);
+        assert_eq!(b.do_step(0.0, 0.1), Severity::Ok);
+        let mut r3 = [0.0; 4];
+        assert_eq!(b.get_float64(&[3], &mut r3), Severity::Ok);
+        assert_eq!(r3, r);
+        assert_eq!(b.set_float64(&[1], &[1.0]), Severity::Error, "two values needed for y");
+        // Tunable parameter may change in step mode; output may not be set.
+        let mut c = array_instance(FmiVersion::Fmi3);
+        assert_eq!(c.set_float64(&[2], &[5.0]), Severity::Ok);
+        assert_eq!(c.set_float64(&[3], &[0.0; 4]), Severity::Error);
+    }
 }
