@@ -1,0 +1,285 @@
+//! The JSON model file format (serde structs), exactly the shape agreed in
+//! `arm_shared.md`. These structs are what users write; `validate.rs` checks
+//! them and `compile.rs` turns them into the index-based [`crate::model::Model`].
+//!
+//! Conventions (SI everywhere):
+//! - A frame is `translation_m` (m) and `rotation_xyz_rad` (rad), the rotation
+//!   being body-fixed X-Y-Z: R = Rx(a)·Ry(b)·Rz(c) (OpenSim's frame orientation).
+//! - A joint places its child: X_child = X_parent · X_parent_frame · X_joint(q)
+//!   · X_child_frame⁻¹, as OpenSim's offset frames do.
+//! - X_joint(q) follows OpenSim's CustomJoint: rotations compose body-fixed in
+//!   list order, each about its axis in the frame rotated by the rotations
+//!   before it; translations are along their axes in the (unrotated) parent
+//!   joint frame, so their order does not matter.
+//! - A transform's value is `function(coordinate)`; an omitted function is the
+//!   identity (slope 1, intercept 0). A `constant` function needs no coordinate.
+use crate::muscle::MuscleParams;
+use serde::{Deserialize, Serialize};
+
+/// A whole model file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFile {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    /// Where the numbers come from (papers, tables, data sets).
+    #[serde(default)]
+    pub sources: Vec<String>,
+    /// Name of the ground frame (not a body; has no mass). `thorax` in the arm model.
+    pub ground: String,
+    /// Gravity in ground axes, m/s².
+    pub gravity_m_s2: [f64; 3],
+    /// The subject the numbers describe; `Model::scaled` scales relative to it.
+    pub subject: SubjectSpec,
+    pub bodies: Vec<BodySpec>,
+    pub joints: Vec<JointSpec>,
+    /// Generalized coordinates q, in model order.
+    pub coordinates: Vec<CoordinateSpec>,
+    #[serde(default)]
+    pub markers: Vec<MarkerSpec>,
+    /// Marker coordinates y, in model order.
+    #[serde(default)]
+    pub marker_coordinates: Vec<MarkerCoordinateSpec>,
+    /// Wrap surfaces. Parsed so that the OpenSim importer can write them; the
+    /// engine does not wrap paths yet and validation refuses a model that has any.
+    #[serde(default)]
+    pub wrap_objects: Vec<WrapObjectSpec>,
+    #[serde(default)]
+    pub muscles: Vec<MuscleSpec>,
+}
+
+/// Height and mass of the subject the model describes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubjectSpec {
+    /// Body height, m.
+    pub height_m: f64,
+    /// Body mass, kg.
+    pub mass_kg: f64,
+}
+
+/// A rigid body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    pub name: String,
+    /// Mass, kg (≥ 0; 0 for a massless body).
+    pub mass_kg: f64,
+    /// Centre of mass in body axes, m.
+    pub com_m: [f64; 3],
+    /// Inertia about the centre of mass in body axes, kg·m²:
+    /// [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (tensor components, not products of inertia
+    /// with a minus sign: the tensor is [[Ixx,Ixy,Ixz],[Ixy,Iyy,Iyz],[Ixz,Iyz,Izz]]).
+    pub inertia_kg_m2: [f64; 6],
+}
+
+/// A fixed frame: translation (m) then body-fixed X-Y-Z rotation (rad).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrameSpec {
+    #[serde(default)]
+    pub translation_m: [f64; 3],
+    #[serde(default)]
+    pub rotation_xyz_rad: [f64; 3],
+}
+
+impl Default for FrameSpec {
+    fn default() -> Self {
+        FrameSpec { translation_m: [0.0; 3], rotation_xyz_rad: [0.0; 3] }
+    }
+}
+
+/// A joint between a parent (body or ground) and a child body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointSpec {
+    pub name: String,
+    pub parent: String,
+    pub child: String,
+    #[serde(default)]
+    pub parent_frame: FrameSpec,
+    #[serde(default)]
+    pub child_frame: FrameSpec,
+    /// Elementary motions; an empty list welds the child to the parent.
+    #[serde(default)]
+    pub transforms: Vec<TransformSpec>,
+}
+
+/// Rotation about, or translation along, a unit axis of the joint frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TransformType {
+    Rotation,
+    Translation,
+}
+
+/// One elementary joint motion: value = function(coordinate), in rad or m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransformSpec {
+    #[serde(rename = "type")]
+    pub kind: TransformType,
+    /// Unit axis in the joint frame (norm 1 within 1e-6).
+    pub axis: [f64; 3],
+    /// The driving coordinate; may be omitted only with a `constant` function.
+    #[serde(default)]
+    pub coordinate: Option<String>,
+    /// Value as a function of the coordinate; omitted = identity.
+    #[serde(default)]
+    pub function: Option<FunctionSpec>,
+}
+
+/// Scalar function of one coordinate (OpenSim LinearFunction, Constant,
+/// SimmSpline / NaturalCubicSpline, PiecewiseLinearFunction).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum FunctionSpec {
+    Linear { slope: f64, intercept: f64 },
+    Constant { value: f64 },
+    /// Natural cubic spline through (x, y); x strictly increasing, ≥ 2 points;
+    /// extrapolated linearly outside [x₀, x_last].
+    Spline { x: Vec<f64>, y: Vec<f64> },
+    /// Piecewise linear through (x, y); x strictly increasing, ≥ 2 points;
+    /// extrapolated linearly with the end slopes.
+    PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
+}
+
+/// Revolute (rad) or prismatic (m) coordinate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CoordinateKind {
+    Revolute,
+    Prismatic,
+}
+
+/// A generalized coordinate.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoordinateSpec {
+    pub name: String,
+    pub kind: CoordinateKind,
+    /// Range and default, rad (revolute) or m (prismatic).
+    pub min: f64,
+    pub max: f64,
+    pub default: f64,
+    /// A locked coordinate stays at its default (inverse kinematics does not move it).
+    #[serde(default)]
+    pub locked: bool,
+    /// A clamped coordinate stays within [min, max] in inverse kinematics.
+    #[serde(default = "default_true")]
+    pub clamped: bool,
+    #[serde(default)]
+    pub description: String,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// A point fixed to a body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarkerSpec {
+    pub name: String,
+    pub body: String,
+    /// Location in body axes, m.
+    pub location_m: [f64; 3],
+}
+
+/// A Cartesian axis of the ground frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AxisName {
+    X,
+    Y,
+    Z,
+}
+
+/// One entry of y: either one ground-axis component of a marker position (m),
+/// or one angle (rad) of a marker-cluster orientation. Exactly one of
+/// `position` and `orientation` is given.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarkerCoordinateSpec {
+    pub name: String,
+    #[serde(default)]
+    pub position: Option<PositionCoordinateSpec>,
+    #[serde(default)]
+    pub orientation: Option<OrientationCoordinateSpec>,
+}
+
+/// Component `axis` of marker `marker`'s position in ground axes, m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PositionCoordinateSpec {
+    pub marker: String,
+    pub axis: AxisName,
+}
+
+/// An angle of a cluster frame fixed to `body` (cluster axes = body axes
+/// rotated by `cluster_rotation_xyz_rad`, body-fixed X-Y-Z). With
+/// R_rel = R_cluster(q)·R_cluster(q_default)ᵀ in ground axes decomposed as
+/// R_rel = Rx(α)·Ry(β)·Rz(γ), axis `x` is α, `y` is β and `z` is γ, rad.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrientationCoordinateSpec {
+    pub body: String,
+    pub axis: AxisName,
+    #[serde(default)]
+    pub cluster_rotation_xyz_rad: [f64; 3],
+}
+
+/// A wrap surface fixed to a body (OpenSim WrapCylinder, WrapEllipsoid,
+/// WrapSphere). The engine does not wrap paths yet (issue 7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WrapObjectSpec {
+    pub name: String,
+    pub body: String,
+    #[serde(default)]
+    pub frame: FrameSpec,
+    pub shape: WrapShapeSpec,
+    /// OpenSim quadrant ("all", "+x", "-y", …).
+    #[serde(default)]
+    pub quadrant: Option<String>,
+}
+
+/// Shape of a wrap surface, m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum WrapShapeSpec {
+    Cylinder { radius_m: f64, length_m: f64 },
+    Sphere { radius_m: f64 },
+    Ellipsoid { radii_m: [f64; 3] },
+}
+
+/// A muscle-tendon unit: parameters and path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MuscleSpec {
+    pub name: String,
+    pub params: MuscleParams,
+    /// Origin, via points, insertion (≥ 2 points), in path order.
+    pub path: Vec<PathPointSpec>,
+}
+
+/// A path point fixed to a body. With `conditional`, the point is part of the
+/// path only while the coordinate lies within `range` (OpenSim ConditionalPathPoint).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathPointSpec {
+    pub body: String,
+    /// Location in body axes, m.
+    pub location_m: [f64; 3],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub conditional: Option<ConditionalSpec>,
+}
+
+/// Activity condition of a conditional path point: coordinate within [range[0], range[1]].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionalSpec {
+    pub coordinate: String,
+    pub range: [f64; 2],
+}
