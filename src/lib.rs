@@ -4,4 +4,5 @@
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
 pub mod muscle;
+pub mod kinematics;
 pub mod model;

@@ -1,3 +1,15 @@
 //! The musculoskeletal model: file format, validation, and the compiled,
 //! index-based [`Model`] that kinematics, muscle paths and dynamics run on.
+pub mod compile;
+pub mod error;
+pub mod evaluate;
 pub mod format;
+pub mod function;
+pub mod scale;
+pub mod validate;
+pub mod workspace;
+
+pub use compile::Model;
+pub use error::{EvalError, ModelError, Problem};
+pub use format::ModelFile;
+pub use workspace::ModelWorkspace;

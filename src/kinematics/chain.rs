@@ -1,0 +1,37 @@
+//! Chain rule from elementary-motion values θ to coordinates q:
+//! ∂/∂q_i = Σ_k θ′_k ∂/∂θ_k and
+//! ∂²/∂q_i∂q_j = Σ_kl θ′_k θ′_l ∂²/∂θ_k∂θ_l + δ_ij Σ_k θ″_k ∂/∂θ_k.
+use super::fk::FkState;
+use crate::model::compile::Model;
+use nalgebra::DMatrix;
+
+/// Adds the q-gradient of a scalar (θ-gradient `g` over motions `rel`) to
+/// row `row` of `grad`, and its q-Hessian (`h`, r×r row-major) to `hess`.
+pub(crate) fn add_to_q(
+    model: &Model,
+    fk: &FkState,
+    rel: &[usize],
+    g: &[f64],
+    h: Option<&[f64]>,
+    grad: &mut DMatrix<f64>,
+    row: usize,
+    hess: Option<&mut DMatrix<f64>>,
+) {
+    let r = rel.len();
+    for (s, &k) in rel.iter().enumerate() {
+        if let Some(c) = model.elems[k].coordinate {
+            grad[(row, c)] += fk.theta_d1[k] * g[s];
+        }
+    }
+    let (Some(h), Some(hess)) = (h, hess) else { return };
+    for (s, &k) in rel.iter().enumerate() {
+        let Some(ci) = model.elems[k].coordinate else { continue };
+        let d1 = fk.theta_d1[k];
+        hess[(ci, ci)] += fk.theta_d2[k] * g[s];
+        for (t, &l) in rel.iter().enumerate() {
+            if let Some(cj) = model.elems[l].coordinate {
+                hess[(ci, cj)] += d1 * fk.theta_d1[l] * h[s * r + t];
+            }
+        }
+    }
+}

@@ -1,0 +1,417 @@
+//! The compiled, index-based model: bodies in topological order, each joint
+//! unrolled into elementary one-axis motions, markers, marker coordinates and
+//! muscle paths referring to bodies and coordinates by index.
+use super::error::{ModelError, Problem};
+use super::format::*;
+use super::function::Function;
+use super::validate::validate;
+use crate::muscle::MuscleParams;
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+use std::collections::HashMap;
+use std::path::Path;
+
+pub type V3 = Vector3<f64>;
+pub type M3 = Matrix3<f64>;
+
+/// A rigid transform: x_outer = rot · x_inner + pos (rot orthonormal, pos in m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iso {
+    pub rot: M3,
+    pub pos: V3,
+}
+
+impl Iso {
+    pub fn identity() -> Iso {
+        Iso { rot: M3::identity(), pos: V3::zeros() }
+    }
+    /// From a file frame: translation, then body-fixed X-Y-Z rotation.
+    pub fn from_frame(f: &FrameSpec) -> Iso {
+        Iso { rot: rotation_xyz(&f.rotation_xyz_rad), pos: V3::from(f.translation_m) }
+    }
+    pub fn inverse(&self) -> Iso {
+        let rt = self.rot.transpose();
+        Iso { rot: rt, pos: -(rt * self.pos) }
+    }
+    /// self ∘ other.
+    pub fn then(&self, other: &Iso) -> Iso {
+        Iso { rot: self.rot * other.rot, pos: self.rot * other.pos + self.pos }
+    }
+}
+
+/// R = Rx(a)·Ry(b)·Rz(c) (body-fixed X-Y-Z), angles in rad.
+pub fn rotation_xyz(a: &[f64; 3]) -> M3 {
+    let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), a[0]);
+    let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), a[1]);
+    let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), a[2]);
+    (rx * ry * rz).into_inner()
+}
+
+/// Rotation by `angle` (rad) about the unit `axis`.
+pub fn rotation_about(axis: &V3, angle: f64) -> M3 {
+    Rotation3::from_axis_angle(&Unit::new_unchecked(*axis), angle).into_inner()
+}
+
+/// Kind of an elementary motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElemKind {
+    Rotation,
+    Translation,
+}
+
+/// One elementary motion of a joint: θ = function(q[coordinate]) about/along
+/// `axis` (unit, in the frame in which it acts).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Elem {
+    pub kind: ElemKind,
+    pub axis: V3,
+    pub coordinate: Option<usize>,
+    pub function: Function,
+    /// The function is the identity (θ = q).
+    pub identity: bool,
+    /// Child body of the joint this motion belongs to.
+    pub body: usize,
+}
+
+/// A body with its joint to the parent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    pub name: String,
+    /// Parent body index; None = ground.
+    pub parent: Option<usize>,
+    pub joint_name: String,
+    /// kg.
+    pub mass_kg: f64,
+    /// Centre of mass in body axes, m.
+    pub com_m: V3,
+    /// Inertia about the COM in body axes, kg·m².
+    pub inertia_kg_m2: M3,
+    /// Parent joint frame in the parent body.
+    pub parent_frame: Iso,
+    /// Inverse of the child joint frame in this body.
+    pub child_frame_inv: Iso,
+    /// This joint's elementary motions: `elems[elem_start..elem_end]`
+    /// (translations first, then rotations in list order).
+    pub elem_start: usize,
+    pub elem_end: usize,
+}
+
+/// A generalized coordinate (SI: rad or m).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coordinate {
+    pub name: String,
+    pub kind: CoordinateKind,
+    pub min: f64,
+    pub max: f64,
+    pub default: f64,
+    pub locked: bool,
+    pub clamped: bool,
+    pub description: String,
+}
+
+/// A point fixed to a body (None = ground).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Marker {
+    pub name: String,
+    pub body: Option<usize>,
+    /// m, body axes.
+    pub location_m: V3,
+}
+
+/// What a marker coordinate measures.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MarkerCoordinateKind {
+    /// Ground-axis component `axis` (0, 1, 2) of a marker position, m.
+    Position { marker: usize, axis: usize },
+    /// Angle about ground axis `axis` (0 = α, 1 = β, 2 = γ of Rx·Ry·Rz) of the
+    /// cluster rotation relative to the default pose, rad. `cluster` is the
+    /// cluster frame in body axes; `reference` its ground orientation at q_default.
+    Orientation { body: Option<usize>, axis: usize, cluster: M3, reference: M3 },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct MarkerCoordinate {
+    pub name: String,
+    pub kind: MarkerCoordinateKind,
+}
+
+/// Kind of a muscle path point; conditional and (later) moving points and
+/// wrap-surface segments are variants here.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PathPointKind {
+    Fixed,
+    /// Part of the path only while q[coordinate] ∈ [range[0], range[1]].
+    Conditional { coordinate: usize, range: [f64; 2] },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathPoint {
+    pub body: Option<usize>,
+    /// m, body axes.
+    pub location_m: V3,
+    pub kind: PathPointKind,
+}
+
+/// A muscle-tendon unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Muscle {
+    pub name: String,
+    pub params: MuscleParams,
+    pub path: Vec<PathPoint>,
+    /// Elementary motions that can change the length: ancestors of some path
+    /// body that are not ancestors of all of them (sorted ascending).
+    pub elems: Vec<usize>,
+}
+
+/// A validated, compiled model. Create a [`super::ModelWorkspace`] with
+/// [`Model::workspace`] to evaluate it without allocating.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub name: String,
+    pub description: String,
+    pub sources: Vec<String>,
+    pub ground: String,
+    /// m/s², ground axes.
+    pub gravity_m_s2: V3,
+    pub subject: SubjectSpec,
+    /// Parents before children.
+    pub bodies: Vec<Body>,
+    pub elems: Vec<Elem>,
+    pub coordinates: Vec<Coordinate>,
+    pub markers: Vec<Marker>,
+    pub marker_coordinates: Vec<MarkerCoordinate>,
+    pub muscles: Vec<Muscle>,
+    /// `ancestor[b * elems.len() + k]`: elementary motion k moves body b.
+    pub(crate) ancestor: Vec<bool>,
+    /// The (possibly scaled) file this model was compiled from.
+    pub spec: ModelFile,
+}
+
+impl Model {
+    /// Parses, validates and compiles a model from JSON text.
+    pub fn from_json_str(text: &str) -> Result<Model, ModelError> {
+        let spec: ModelFile = serde_json::from_str(text)
+            .map_err(|e| ModelError::Syntax { line: e.line(), column: e.column(), message: e.to_string() })?;
+        Model::from_spec(spec)
+    }
+
+    /// Reads a model file (JSON).
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Model, ModelError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ModelError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        Model::from_json_str(&text)
+    }
+
+    /// Validates and compiles a parsed file.
+    pub fn from_spec(spec: ModelFile) -> Result<Model, ModelError> {
+        let problems = validate(&spec);
+        if !problems.is_empty() {
+            return Err(ModelError::Invalid(problems));
+        }
+        compile(spec)
+    }
+
+    /// Number of generalized coordinates.
+    pub fn nq(&self) -> usize {
+        self.coordinates.len()
+    }
+    /// Number of marker coordinates.
+    pub fn ny(&self) -> usize {
+        self.marker_coordinates.len()
+    }
+    /// Number of muscles.
+    pub fn nm(&self) -> usize {
+        self.muscles.len()
+    }
+    /// Default pose q₀ (rad, m).
+    pub fn default_q(&self) -> Vec<f64> {
+        self.coordinates.iter().map(|c| c.default).collect()
+    }
+    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
+        self.coordinates.iter().position(|c| c.name == name)
+    }
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+    pub fn muscle_index(&self, name: &str) -> Option<usize> {
+        self.muscles.iter().position(|m| m.name == name)
+    }
+    /// Whether elementary motion `elem` moves `body` (None = ground: never).
+    #[inline]
+    pub fn moves(&self, elem: usize, body: Option<usize>) -> bool {
+        match body {
+            Some(b) => self.ancestor[b * self.elems.len() + elem],
+            None => false,
+        }
+    }
+}
+
+/// Compiles a validated file (indices all resolve; bodies form a tree on ground).
+fn compile(spec: ModelFile) -> Result<Model, ModelError> {
+    let coord_index: HashMap<&str, usize> = spec.coordinates.iter().enumerate().map(|(i, c)| (c.name.as_str(), i)).collect();
+    let joint_of: HashMap<&str, &JointSpec> = spec.joints.iter().map(|j| (j.child.as_str(), j)).collect();
+    let body_spec: HashMap<&str, &BodySpec> = spec.bodies.iter().map(|b| (b.name.as_str(), b)).collect();
+
+    // Topological order: depth-first from ground, following joint order.
+    let mut order: Vec<&str> = Vec::new();
+    let mut stack: Vec<&str> = vec![spec.ground.as_str()];
+    while let Some(parent) = stack.pop() {
+        if parent != spec.ground {
+            order.push(parent);
+        }
+        for j in spec.joints.iter().rev() {
+            if j.parent == parent {
+                stack.push(j.child.as_str());
+            }
+        }
+    }
+    let body_index: HashMap<&str, usize> = order.iter().enumerate().map(|(i, n)| (*n, i)).collect();
+    let resolve = |n: &str| -> Option<usize> { body_index.get(n).copied() };
+
+    let mut bodies = Vec::new();
+    let mut elems = Vec::new();
+    for (bi, name) in order.iter().enumerate() {
+        let b = body_spec[name];
+        let j = joint_of[name];
+        let start = elems.len();
+        let mut push = |t: &TransformSpec| {
+            let function = Function::from_spec(t.function.as_ref());
+            let constant = matches!(function, Function::Constant { .. });
+            elems.push(Elem {
+                kind: match t.kind {
+                    TransformType::Rotation => ElemKind::Rotation,
+                    TransformType::Translation => ElemKind::Translation,
+                },
+                axis: V3::from(t.axis).normalize(),
+                coordinate: if constant { None } else { t.coordinate.as_ref().map(|c| coord_index[c.as_str()]) },
+                identity: function.is_identity(),
+                function,
+                body: bi,
+            });
+        };
+        // Translations act along parent-joint-frame axes (OpenSim CustomJoint),
+        // which is the same as applying them before the rotations.
+        j.transforms.iter().filter(|t| t.kind == TransformType::Translation).for_each(&mut push);
+        j.transforms.iter().filter(|t| t.kind == TransformType::Rotation).for_each(&mut push);
+        let i = &b.inertia_kg_m2;
+        bodies.push(Body {
+            name: b.name.clone(),
+            parent: resolve(&j.parent),
+            joint_name: j.name.clone(),
+            mass_kg: b.mass_kg,
+            com_m: V3::from(b.com_m),
+            inertia_kg_m2: M3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]),
+            parent_frame: Iso::from_frame(&j.parent_frame),
+            child_frame_inv: Iso::from_frame(&j.child_frame).inverse(),
+            elem_start: start,
+            elem_end: elems.len(),
+        });
+    }
+    let ne = elems.len();
+    let mut ancestor = vec![false; bodies.len() * ne];
+    for b in 0..bodies.len() {
+        let mut cur = Some(b);
+        while let Some(c) = cur {
+            for k in bodies[c].elem_start..bodies[c].elem_end {
+                ancestor[b * ne + k] = true;
+            }
+            cur = bodies[c].parent;
+        }
+    }
+
+    let coordinates: Vec<Coordinate> = spec
+        .coordinates
+        .iter()
+        .map(|c| Coordinate {
+            name: c.name.clone(),
+            kind: c.kind,
+            min: c.min,
+            max: c.max,
+            default: c.default,
+            locked: c.locked,
+            clamped: c.clamped,
+            description: c.description.clone(),
+        })
+        .collect();
+    let markers: Vec<Marker> = spec
+        .markers
+        .iter()
+        .map(|m| Marker { name: m.name.clone(), body: resolve(&m.body), location_m: V3::from(m.location_m) })
+        .collect();
+    let marker_index: HashMap<&str, usize> = spec.markers.iter().enumerate().map(|(i, m)| (m.name.as_str(), i)).collect();
+    let axis_index = |a: AxisName| match a {
+        AxisName::X => 0,
+        AxisName::Y => 1,
+        AxisName::Z => 2,
+    };
+
+    let muscles: Vec<Muscle> = spec
+        .muscles
+        .iter()
+        .map(|m| {
+            let path: Vec<PathPoint> = m
+                .path
+                .iter()
+                .map(|p| PathPoint {
+                    body: resolve(&p.body),
+                    location_m: V3::from(p.location_m),
+                    kind: match &p.conditional {
+                        None => PathPointKind::Fixed,
+                        Some(c) => PathPointKind::Conditional { coordinate: coord_index[c.coordinate.as_str()], range: c.range },
+                    },
+                })
+                .collect();
+            let moves = |k: usize, b: Option<usize>| b.map(|b| ancestor[b * ne + k]).unwrap_or(false);
+            let elems_m = (0..ne)
+                .filter(|&k| {
+                    let n = path.iter().filter(|p| moves(k, p.body)).count();
+                    n > 0 && n < path.len()
+                })
+                .collect();
+            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m }
+        })
+        .collect();
+
+    let mut model = Model {
+        name: spec.name.clone(),
+        description: spec.description.clone(),
+        sources: spec.sources.clone(),
+        ground: spec.ground.clone(),
+        gravity_m_s2: V3::from(spec.gravity_m_s2),
+        subject: spec.subject.clone(),
+        bodies,
+        elems,
+        coordinates,
+        markers,
+        marker_coordinates: Vec::new(),
+        muscles,
+        ancestor,
+        spec: spec.clone(),
+    };
+    // Orientation references need the body rotations at the default pose.
+    let q0 = model.default_q();
+    let mut ws = crate::kinematics::FkState::new(&model);
+    ws.update(&model, &q0);
+    let mut ycoords = Vec::with_capacity(spec.marker_coordinates.len());
+    for (i, y) in spec.marker_coordinates.iter().enumerate() {
+        let kind = if let Some(p) = &y.position {
+            MarkerCoordinateKind::Position { marker: marker_index[p.marker.as_str()], axis: axis_index(p.axis) }
+        } else if let Some(o) = &y.orientation {
+            let body = resolve(&o.body);
+            let cluster = rotation_xyz(&o.cluster_rotation_xyz_rad);
+            let reference = ws.body_rotation(body) * cluster;
+            MarkerCoordinateKind::Orientation { body, axis: axis_index(o.axis), cluster, reference }
+        } else {
+            return Err(Problem { path: format!("marker_coordinates[{i}]"), message: "needs exactly one of \"position\" and \"orientation\"".into() }.into());
+        };
+        ycoords.push(MarkerCoordinate { name: y.name.clone(), kind });
+    }
+    model.marker_coordinates = ycoords;
+    Ok(model)
+}
+
+impl From<Problem> for ModelError {
+    fn from(p: Problem) -> Self {
+        ModelError::Invalid(vec![p])
+    }
+}

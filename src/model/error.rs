@@ -1,0 +1,89 @@
+//! Errors of model loading: I/O, JSON syntax (with line and column) and the
+//! full list of validation problems, each with its JSON path.
+use std::fmt;
+
+/// One validation problem: where (JSON path like `joints[3].parent`) and what.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    pub path: String,
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.path, self.message)
+    }
+}
+
+/// Why a model could not be loaded.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModelError {
+    /// The file could not be read.
+    Io { path: String, message: String },
+    /// The text is not JSON of the model shape (syntax error, unknown or missing
+    /// field, wrong type); line and column are 1-based.
+    Syntax { line: usize, column: usize, message: String },
+    /// The file parsed but describes an invalid model: every problem found.
+    Invalid(Vec<Problem>),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::Io { path, message } => write!(f, "cannot read model file {path}: {message}"),
+            ModelError::Syntax { line, column, message } => {
+                write!(f, "model JSON error at line {line}, column {column}: {message}")
+            }
+            ModelError::Invalid(problems) => {
+                write!(f, "invalid model ({} problem{}):", problems.len(), if problems.len() == 1 { "" } else { "s" })?;
+                for p in problems {
+                    write!(f, "\n  {p}")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl ModelError {
+    /// The validation problems (empty for I/O and syntax errors).
+    pub fn problems(&self) -> &[Problem] {
+        match self {
+            ModelError::Invalid(p) => p,
+            _ => &[],
+        }
+    }
+}
+
+/// Bad input to an evaluation (wrong length or non-finite values).
+#[derive(Clone, Debug, PartialEq)]
+pub enum EvalError {
+    /// A slice has the wrong length.
+    WrongLength { what: &'static str, expected: usize, got: usize },
+    /// An entry is NaN or infinite.
+    NotFinite { what: &'static str, index: usize, value: f64 },
+}
+
+impl fmt::Display for EvalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EvalError::WrongLength { what, expected, got } => write!(f, "{what} has {got} entries, the model needs {expected}"),
+            EvalError::NotFinite { what, index, value } => write!(f, "{what}[{index}] is {value}, must be finite"),
+        }
+    }
+}
+
+impl std::error::Error for EvalError {}
+
+/// Checks length and finiteness of an input slice.
+pub fn check_input(what: &'static str, v: &[f64], expected: usize) -> Result<(), EvalError> {
+    if v.len() != expected {
+        return Err(EvalError::WrongLength { what, expected, got: v.len() });
+    }
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(EvalError::NotFinite { what, index, value: v[index] }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,49 @@
+//! One call evaluating y, W, x, B and all H_m into a [`ModelWorkspace`].
+use super::compile::Model;
+use super::error::{check_input, EvalError};
+use super::workspace::ModelWorkspace;
+use crate::kinematics::{markers, path};
+
+impl Model {
+    /// Preallocated buffers sized for this model.
+    pub fn workspace(&self) -> ModelWorkspace {
+        ModelWorkspace::new(self)
+    }
+
+    /// Forward kinematics only (body poses in `ws.fk`).
+    pub fn forward_kinematics(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        check_input("q", q, self.nq())?;
+        ws.fk.update(self, q);
+        Ok(())
+    }
+
+    /// y, W = ∂y/∂q, muscle lengths x, B = ∂x/∂q and every H_m = ∂²x_m/∂q∂q
+    /// at q (rad, m). Allocation-free.
+    pub fn evaluate(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None);
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        Ok(())
+    }
+
+    /// y and W only (what inverse kinematics iterates on).
+    pub fn evaluate_markers(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None);
+        Ok(())
+    }
+
+    /// Muscle lengths and B only (no Hessians).
+    pub fn evaluate_lengths(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, None);
+        Ok(())
+    }
+
+    /// y, W and every ∂²y_i/∂q∂q (for Cartesian stiffness). Allocation-free.
+    pub fn evaluate_marker_hessians(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), Some(&mut ws.y_hessians));
+        Ok(())
+    }
+}

@@ -1,0 +1,336 @@
+//! Validation of a parsed [`ModelFile`]: every problem is collected with its
+//! JSON path, so a user can fix a file in one pass.
+use super::error::Problem;
+use super::format::*;
+use crate::muscle::MuscleParams;
+use std::collections::{HashMap, HashSet};
+
+/// Tolerance on the norm of a joint axis: |‖axis‖ − 1| ≤ 1e-6.
+pub const AXIS_NORM_TOLERANCE: f64 = 1e-6;
+/// Tolerance on slow + fast fibre fractions summing to 1.
+pub const FRACTION_SUM_TOLERANCE: f64 = 1e-6;
+
+struct Collector(Vec<Problem>);
+
+impl Collector {
+    fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.0.push(Problem { path: path.into(), message: message.into() });
+    }
+    fn finite(&mut self, path: &str, v: f64) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.push(path, format!("must be a finite number, got {v}"));
+            false
+        }
+    }
+    fn finite3(&mut self, path: &str, v: &[f64]) -> bool {
+        let mut ok = true;
+        for (i, x) in v.iter().enumerate() {
+            ok &= self.finite(&format!("{path}[{i}]"), *x);
+        }
+        ok
+    }
+    fn unique<'a>(&mut self, what: &str, names: impl Iterator<Item = &'a str>) {
+        let mut seen: HashMap<&str, usize> = HashMap::new();
+        for (i, n) in names.enumerate() {
+            if n.is_empty() {
+                self.push(format!("{what}[{i}].name"), "must not be empty");
+            } else if let Some(first) = seen.get(n) {
+                self.push(format!("{what}[{i}].name"), format!("duplicate name \"{n}\" (also {what}[{first}])"));
+            } else {
+                seen.insert(n, i);
+            }
+        }
+    }
+}
+
+/// All problems of `m` (empty when the model is valid).
+pub fn validate(m: &ModelFile) -> Vec<Problem> {
+    let mut c = Collector(Vec::new());
+    if m.ground.is_empty() {
+        c.push("ground", "must not be empty");
+    }
+    c.finite3("gravity_m_s2", &m.gravity_m_s2);
+    for (field, v) in [("subject.height_m", m.subject.height_m), ("subject.mass_kg", m.subject.mass_kg)] {
+        if !(v.is_finite() && v > 0.0) {
+            c.push(field, format!("must be positive and finite, got {v}"));
+        }
+    }
+
+    c.unique("bodies", m.bodies.iter().map(|b| b.name.as_str()));
+    c.unique("joints", m.joints.iter().map(|j| j.name.as_str()));
+    c.unique("coordinates", m.coordinates.iter().map(|q| q.name.as_str()));
+    c.unique("markers", m.markers.iter().map(|q| q.name.as_str()));
+    c.unique("marker_coordinates", m.marker_coordinates.iter().map(|q| q.name.as_str()));
+    c.unique("muscles", m.muscles.iter().map(|q| q.name.as_str()));
+
+    let bodies: HashSet<&str> = m.bodies.iter().map(|b| b.name.as_str()).collect();
+    let coords: HashSet<&str> = m.coordinates.iter().map(|q| q.name.as_str()).collect();
+    let markers: HashSet<&str> = m.markers.iter().map(|q| q.name.as_str()).collect();
+    let body_or_ground = |n: &str| n == m.ground || bodies.contains(n);
+    let list = |set: &HashSet<&str>| {
+        let mut v: Vec<&str> = set.iter().copied().collect();
+        v.sort_unstable();
+        v.join(", ")
+    };
+
+    for (i, b) in m.bodies.iter().enumerate() {
+        let p = format!("bodies[{i}]");
+        if b.name == m.ground {
+            c.push(format!("{p}.name"), format!("\"{}\" is the ground's name", b.name));
+        }
+        if c.finite(&format!("{p}.mass_kg"), b.mass_kg) && b.mass_kg < 0.0 {
+            c.push(format!("{p}.mass_kg"), format!("must not be negative, got {}", b.mass_kg));
+        }
+        c.finite3(&format!("{p}.com_m"), &b.com_m);
+        if c.finite3(&format!("{p}.inertia_kg_m2"), &b.inertia_kg_m2) {
+            check_inertia(&mut c, &format!("{p}.inertia_kg_m2"), b.mass_kg, &b.inertia_kg_m2);
+        }
+    }
+
+    let mut used_coords: HashSet<&str> = HashSet::new();
+    let mut parent_of: HashMap<&str, (usize, &str)> = HashMap::new();
+    for (i, j) in m.joints.iter().enumerate() {
+        let p = format!("joints[{i}]");
+        if !body_or_ground(&j.parent) {
+            c.push(format!("{p}.parent"), format!("unknown body \"{}\" (bodies: {}; ground: {})", j.parent, list(&bodies), m.ground));
+        }
+        if !bodies.contains(j.child.as_str()) {
+            c.push(format!("{p}.child"), format!("unknown body \"{}\" (bodies: {})", j.child, list(&bodies)));
+        } else if let Some((first, _)) = parent_of.get(j.child.as_str()) {
+            c.push(format!("{p}.child"), format!("body \"{}\" is already the child of joints[{first}]: a kinematic loop (closed chains are not supported)", j.child));
+        } else {
+            parent_of.insert(j.child.as_str(), (i, j.parent.as_str()));
+        }
+        if j.parent == j.child {
+            c.push(format!("{p}"), format!("parent and child are the same body \"{}\"", j.child));
+        }
+        for (f, fr) in [("parent_frame", &j.parent_frame), ("child_frame", &j.child_frame)] {
+            c.finite3(&format!("{p}.{f}.translation_m"), &fr.translation_m);
+            c.finite3(&format!("{p}.{f}.rotation_xyz_rad"), &fr.rotation_xyz_rad);
+        }
+        for (k, t) in j.transforms.iter().enumerate() {
+            let tp = format!("{p}.transforms[{k}]");
+            if c.finite3(&format!("{tp}.axis"), &t.axis) {
+                let n = norm(&t.axis);
+                if (n - 1.0).abs() > AXIS_NORM_TOLERANCE {
+                    c.push(format!("{tp}.axis"), format!("must be a unit vector (norm 1 within {AXIS_NORM_TOLERANCE:e}), norm is {n}"));
+                }
+            }
+            let constant = matches!(t.function, Some(FunctionSpec::Constant { .. }));
+            match &t.coordinate {
+                Some(name) => {
+                    if coords.contains(name.as_str()) {
+                        used_coords.insert(name.as_str());
+                    } else {
+                        c.push(format!("{tp}.coordinate"), format!("unknown coordinate \"{name}\" (coordinates: {})", list(&coords)));
+                    }
+                }
+                None if !constant => c.push(format!("{tp}.coordinate"), "missing (only a constant function needs no coordinate)"),
+                None => {}
+            }
+            if let Some(f) = &t.function {
+                check_function(&mut c, &format!("{tp}.function"), f);
+            }
+        }
+    }
+    // Reachability from ground and loops through parent links.
+    for (i, b) in m.bodies.iter().enumerate() {
+        let mut cur = b.name.as_str();
+        let mut steps = 0;
+        loop {
+            if cur == m.ground {
+                break;
+            }
+            match parent_of.get(cur) {
+                None => {
+                    if cur == b.name {
+                        c.push(format!("bodies[{i}]"), format!("body \"{}\" is not reachable from ground \"{}\": no joint has it as child", b.name, m.ground));
+                    } else if bodies.contains(cur) {
+                        c.push(format!("bodies[{i}]"), format!("body \"{}\" is not reachable from ground \"{}\": its ancestor \"{cur}\" has no joint", b.name, m.ground));
+                    }
+                    break;
+                }
+                Some((_, parent)) => {
+                    cur = parent;
+                    steps += 1;
+                    if steps > m.bodies.len() {
+                        c.push(format!("bodies[{i}]"), format!("body \"{}\" lies on a kinematic loop of joints (not reachable from ground)", b.name));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
+    for (i, q) in m.coordinates.iter().enumerate() {
+        let p = format!("coordinates[{i}]");
+        let ok = c.finite(&format!("{p}.min"), q.min) & c.finite(&format!("{p}.max"), q.max) & c.finite(&format!("{p}.default"), q.default);
+        if ok {
+            if q.min > q.max {
+                c.push(format!("{p}"), format!("min {} is greater than max {}", q.min, q.max));
+            } else if q.default < q.min || q.default > q.max {
+                c.push(format!("{p}.default"), format!("{} is outside [{}, {}]", q.default, q.min, q.max));
+            }
+        }
+        if !q.name.is_empty() && !used_coords.contains(q.name.as_str()) {
+            c.push(format!("{p}"), format!("coordinate \"{}\" drives no joint transform", q.name));
+        }
+    }
+
+    for (i, mk) in m.markers.iter().enumerate() {
+        let p = format!("markers[{i}]");
+        if !body_or_ground(&mk.body) {
+            c.push(format!("{p}.body"), format!("unknown body \"{}\" (bodies: {})", mk.body, list(&bodies)));
+        }
+        c.finite3(&format!("{p}.location_m"), &mk.location_m);
+    }
+
+    for (i, y) in m.marker_coordinates.iter().enumerate() {
+        let p = format!("marker_coordinates[{i}]");
+        match (&y.position, &y.orientation) {
+            (Some(pos), None) => {
+                if !markers.contains(pos.marker.as_str()) {
+                    c.push(format!("{p}.position.marker"), format!("unknown marker \"{}\" (markers: {})", pos.marker, list(&markers)));
+                }
+            }
+            (None, Some(o)) => {
+                if !body_or_ground(&o.body) {
+                    c.push(format!("{p}.orientation.body"), format!("unknown body \"{}\" (bodies: {})", o.body, list(&bodies)));
+                }
+                c.finite3(&format!("{p}.orientation.cluster_rotation_xyz_rad"), &o.cluster_rotation_xyz_rad);
+            }
+            _ => c.push(p, "needs exactly one of \"position\" and \"orientation\""),
+        }
+    }
+
+    for (i, w) in m.wrap_objects.iter().enumerate() {
+        c.push(format!("wrap_objects[{i}]"), format!("wrap object \"{}\": path wrapping is not supported by this engine yet", w.name));
+    }
+
+    for (i, mu) in m.muscles.iter().enumerate() {
+        let p = format!("muscles[{i}]");
+        check_params(&mut c, &format!("{p}.params"), &mu.params);
+        if mu.path.len() < 2 {
+            c.push(format!("{p}.path"), format!("needs at least 2 points, has {}", mu.path.len()));
+        }
+        let last = mu.path.len().saturating_sub(1);
+        for (k, pt) in mu.path.iter().enumerate() {
+            let pp = format!("{p}.path[{k}]");
+            if !body_or_ground(&pt.body) {
+                c.push(format!("{pp}.body"), format!("unknown body \"{}\" (bodies: {})", pt.body, list(&bodies)));
+            }
+            c.finite3(&format!("{pp}.location_m"), &pt.location_m);
+            if let Some(cond) = &pt.conditional {
+                if k == 0 || k == last {
+                    c.push(format!("{pp}.conditional"), "origin and insertion cannot be conditional");
+                }
+                if !coords.contains(cond.coordinate.as_str()) {
+                    c.push(format!("{pp}.conditional.coordinate"), format!("unknown coordinate \"{}\" (coordinates: {})", cond.coordinate, list(&coords)));
+                }
+                if c.finite3(&format!("{pp}.conditional.range"), &cond.range) && cond.range[0] > cond.range[1] {
+                    c.push(format!("{pp}.conditional.range"), format!("lower end {} is greater than upper end {}", cond.range[0], cond.range[1]));
+                }
+            }
+        }
+    }
+    c.0
+}
+
+fn norm(v: &[f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+/// Inertia about the COM must be symmetric positive definite and satisfy the
+/// triangle inequality of principal moments (I₁ + I₂ ≥ I₃), except that a
+/// massless body may have an all-zero tensor.
+fn check_inertia(c: &mut Collector, path: &str, mass: f64, i: &[f64; 6]) {
+    if mass == 0.0 && i.iter().all(|x| *x == 0.0) {
+        return;
+    }
+    let t = nalgebra::Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
+    let eig = t.symmetric_eigen().eigenvalues;
+    let (mut e0, mut e1, mut e2) = (eig[0], eig[1], eig[2]);
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1);
+    }
+    if e1 > e2 {
+        std::mem::swap(&mut e1, &mut e2);
+    }
+    if e0 > e1 {
+        std::mem::swap(&mut e0, &mut e1);
+    }
+    if e0 <= 0.0 {
+        c.push(path, format!("inertia tensor is not positive definite (principal moments {e0:e}, {e1:e}, {e2:e} kg·m²)"));
+    } else if e0 + e1 < e2 * (1.0 - 1e-9) {
+        c.push(path, format!("principal moments {e0:e}, {e1:e}, {e2:e} kg·m² violate the triangle inequality I1 + I2 >= I3"));
+    }
+}
+
+fn check_function(c: &mut Collector, path: &str, f: &FunctionSpec) {
+    match f {
+        FunctionSpec::Linear { slope, intercept } => {
+            c.finite(&format!("{path}.linear.slope"), *slope);
+            c.finite(&format!("{path}.linear.intercept"), *intercept);
+        }
+        FunctionSpec::Constant { value } => {
+            c.finite(&format!("{path}.constant.value"), *value);
+        }
+        FunctionSpec::Spline { x, y } => check_table(c, &format!("{path}.spline"), x, y),
+        FunctionSpec::PiecewiseLinear { x, y } => check_table(c, &format!("{path}.piecewise_linear"), x, y),
+    }
+}
+
+fn check_table(c: &mut Collector, path: &str, x: &[f64], y: &[f64]) {
+    if x.len() != y.len() {
+        c.push(path, format!("x has {} values but y has {}", x.len(), y.len()));
+    }
+    if x.len() < 2 {
+        c.push(format!("{path}.x"), format!("needs at least 2 points, has {}", x.len()));
+    }
+    let fx = c.finite3(&format!("{path}.x"), x);
+    c.finite3(&format!("{path}.y"), y);
+    if fx {
+        for k in 1..x.len() {
+            if x[k] <= x[k - 1] {
+                c.push(format!("{path}.x[{k}]"), format!("x must be strictly increasing: {} follows {}", x[k], x[k - 1]));
+            }
+        }
+    }
+}
+
+fn check_params(c: &mut Collector, path: &str, p: &MuscleParams) {
+    for (name, v) in [
+        ("mass_kg", p.mass_kg),
+        ("tendon_length_m", p.tendon_length_m),
+        ("optimal_fascicle_length_m", p.optimal_fascicle_length_m),
+        ("pcsa_m2", p.pcsa_m2),
+        ("phi0_n", p.phi0_n),
+        ("x_path_m", p.x_path_m),
+        ("x_max_rel", p.x_max_rel),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            c.push(format!("{path}.{name}"), format!("must be positive and finite, got {v}"));
+        }
+    }
+    if !(p.u_r.is_finite() && p.u_r > 0.0 && p.u_r <= 1.0) {
+        c.push(format!("{path}.u_r"), format!("must lie in (0, 1], got {}", p.u_r));
+    }
+    let mut fr_ok = true;
+    for (name, v) in [("slow_fraction", p.slow_fraction), ("fast_fraction", p.fast_fraction)] {
+        if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+            c.push(format!("{path}.{name}"), format!("must lie in [0, 1], got {v}"));
+            fr_ok = false;
+        }
+    }
+    if fr_ok && (p.slow_fraction + p.fast_fraction - 1.0).abs() > FRACTION_SUM_TOLERANCE {
+        c.push(
+            format!("{path}"),
+            format!("slow_fraction + fast_fraction must be 1 (within {FRACTION_SUM_TOLERANCE:e}), got {} + {} = {}", p.slow_fraction, p.fast_fraction, p.slow_fraction + p.fast_fraction),
+        );
+    }
+    if !(p.pennation_rad.is_finite() && p.pennation_rad >= 0.0 && p.pennation_rad < std::f64::consts::FRAC_PI_2) {
+        c.push(format!("{path}.pennation_rad"), format!("must lie in [0, π/2), got {}", p.pennation_rad));
+    }
+}

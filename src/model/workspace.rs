@@ -1,0 +1,51 @@
+//! Preallocated buffers for evaluating a model: after [`Model::workspace`]
+//! nothing on the evaluation paths allocates.
+use super::compile::Model;
+use crate::kinematics::markers::ScalarScratch;
+use crate::kinematics::path::PathScratch;
+use crate::kinematics::FkState;
+use nalgebra::{DMatrix, DVector};
+
+/// Outputs and scratch of [`Model::evaluate`].
+#[derive(Clone, Debug)]
+pub struct ModelWorkspace {
+    /// Kinematic state at the last evaluated q.
+    pub fk: FkState,
+    /// Marker coordinates y (m, rad), model order.
+    pub y: DVector<f64>,
+    /// W = ∂y/∂q (ny × nq).
+    pub w: DMatrix<f64>,
+    /// ∂²y_i/∂q∂q (nq × nq each), filled by [`Model::evaluate_marker_hessians`].
+    pub y_hessians: Vec<DMatrix<f64>>,
+    /// Muscle-tendon path lengths x (m), model order.
+    pub lengths: DVector<f64>,
+    /// B = ∂x/∂q (nm × nq; m/rad or m/m). Moment arms are r = −B.
+    pub b: DMatrix<f64>,
+    /// H_m = ∂²x_m/∂q∂q (nq × nq each).
+    pub length_hessians: Vec<DMatrix<f64>>,
+    pub(crate) scalar: ScalarScratch,
+    pub(crate) path: PathScratch,
+}
+
+impl ModelWorkspace {
+    pub fn new(model: &Model) -> ModelWorkspace {
+        let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
+        ModelWorkspace {
+            fk: FkState::new(model),
+            y: DVector::zeros(ny),
+            w: DMatrix::zeros(ny, nq),
+            y_hessians: vec![DMatrix::zeros(nq, nq); ny],
+            lengths: DVector::zeros(nm),
+            b: DMatrix::zeros(nm, nq),
+            length_hessians: vec![DMatrix::zeros(nq, nq); nm],
+            scalar: ScalarScratch::new(model),
+            path: PathScratch::new(model),
+        }
+    }
+
+    /// Moment arm r = −∂x_m/∂q_j of muscle m about coordinate j (m, or
+    /// dimensionless for prismatic coordinates), OpenSim's sign convention.
+    pub fn moment_arm(&self, muscle: usize, coordinate: usize) -> f64 {
+        -self.b[(muscle, coordinate)]
+    }
+}

@@ -1,0 +1,124 @@
+//! Exact derivatives of the engine against central differences: W = ∂y/∂q,
+//! ∂²y/∂q², B = ∂x/∂q and H_m = ∂²x/∂q², on the small test model (every
+//! transform kind, couplings, conditional path points) and on the default
+//! model file when it is present.
+use armstiff::model::Model;
+use std::path::PathBuf;
+
+fn fixture(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/model_fixtures").join(name)
+}
+
+fn test_model() -> Model {
+    Model::from_path(fixture("test_arm.json")).expect("test model loads")
+}
+
+/// Deterministic poses inside the ranges (a small LCG keeps the test reproducible).
+fn poses(model: &Model, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut s = seed;
+    let mut next = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((s >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    (0..n)
+        .map(|_| model.coordinates.iter().map(|c| c.min + (0.05 + 0.9 * next()) * (c.max - c.min)).collect())
+        .collect()
+}
+
+fn check_model(model: &Model, q_list: &[Vec<f64>]) {
+    let mut ws = model.workspace();
+    let mut wp = model.workspace();
+    let mut wm = model.workspace();
+    let h = 1e-6;
+    let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
+    for q in q_list {
+        model.evaluate(q, &mut ws).unwrap();
+        model.evaluate_marker_hessians(q, &mut ws).unwrap();
+        for j in 0..nq {
+            let mut qp = q.clone();
+            let mut qm = q.clone();
+            qp[j] += h;
+            qm[j] -= h;
+            model.evaluate(&qp, &mut wp).unwrap();
+            model.evaluate(&qm, &mut wm).unwrap();
+            for i in 0..ny {
+                let fd = (wp.y[i] - wm.y[i]) / (2.0 * h);
+                assert!((ws.w[(i, j)] - fd).abs() < 1e-7, "W[{i},{j}] = {} vs central difference {fd} at q = {q:?}", ws.w[(i, j)]);
+                for k in 0..nq {
+                    let fd2 = (wp.w[(i, k)] - wm.w[(i, k)]) / (2.0 * h);
+                    let ex = ws.y_hessians[i][(k, j)];
+                    assert!((ex - fd2).abs() < 1e-6, "d2y[{i}]/dq{k}dq{j} = {ex} vs {fd2}");
+                }
+            }
+            for m in 0..nm {
+                let fd = (wp.lengths[m] - wm.lengths[m]) / (2.0 * h);
+                assert!((ws.b[(m, j)] - fd).abs() < 1e-8, "B[{m},{j}] = {} vs {fd}", ws.b[(m, j)]);
+                for k in 0..nq {
+                    let fd2 = (wp.b[(m, k)] - wm.b[(m, k)]) / (2.0 * h);
+                    let ex = ws.length_hessians[m][(k, j)];
+                    assert!((ex - fd2).abs() < 1e-6, "H[{m}][{k},{j}] = {ex} vs {fd2}");
+                }
+            }
+        }
+        for m in 0..nm {
+            let hm = &ws.length_hessians[m];
+            assert!((hm - hm.transpose()).amax() < 1e-12, "H_{m} symmetric");
+        }
+    }
+}
+
+#[test]
+fn test_model_derivatives_match_central_differences() {
+    let model = test_model();
+    check_model(&model, &poses(&model, 12, 7));
+}
+
+#[test]
+fn conditional_point_changes_the_path_on_both_sides_of_its_range() {
+    let model = test_model();
+    let m = model.muscle_index("multi").unwrap();
+    let e = model.coordinate_index("el_rz").unwrap();
+    let mut q = model.default_q();
+    let mut ws = model.workspace();
+    q[e] = 0.7;
+    model.evaluate(&q, &mut ws).unwrap();
+    let straight = ws.lengths[m];
+    q[e] = 0.9;
+    model.evaluate(&q, &mut ws).unwrap();
+    let via = ws.lengths[m];
+    assert!(straight > 0.0 && via > 0.0 && (via - straight).abs() > 1e-4, "via point active above 0.8 rad: {straight} vs {via}");
+    // Derivatives are exact away from the switch on both sides.
+    let mut below = model.default_q();
+    below[e] = 0.6;
+    let mut above = model.default_q();
+    above[e] = 1.4;
+    check_model(&model, &[below, above]);
+}
+
+#[test]
+fn muscles_ignore_motions_they_do_not_cross() {
+    let model = test_model();
+    let mut ws = model.workspace();
+    model.evaluate(&model.default_q(), &mut ws).unwrap();
+    let m = model.muscle_index("elbow_via").unwrap();
+    for name in ["sh_rx", "sh_ry", "sh_rz", "slide", "wr_ry"] {
+        let j = model.coordinate_index(name).unwrap();
+        assert_eq!(ws.b[(m, j)], 0.0, "elbow_via does not cross {name}");
+    }
+    let j = model.coordinate_index("el_rz").unwrap();
+    assert!(ws.b[(m, j)].abs() > 1e-3);
+    assert!((ws.moment_arm(m, j) + ws.b[(m, j)]).abs() == 0.0);
+}
+
+#[test]
+fn default_model_derivatives_match_central_differences() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources/default_arm.json");
+    if !path.exists() {
+        eprintln!("skipped: {} not written yet", path.display());
+        return;
+    }
+    let model = Model::from_path(&path).unwrap_or_else(|e| panic!("default model: {e}"));
+    let mut q_list = poses(&model, 3, 11);
+    q_list.push(model.default_q());
+    check_model(&model, &q_list);
+}
