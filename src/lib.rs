@@ -4,5 +4,6 @@
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
 pub mod muscle;
+pub mod dynamics;
 pub mod kinematics;
 pub mod model;
