@@ -7,3 +7,7 @@ pub mod markers;
 pub mod path;
 
 pub use fk::FkState;
+pub mod ik;
+pub mod linalg;
+
+pub use ik::{IkError, IkOptions, IkReport, IkWorkspace};

@@ -1,0 +1,256 @@
+//! Inverse kinematics y → q: Levenberg–Marquardt from the previous solution,
+//! projected onto the ranges of clamped coordinates (each coordinate held at a
+//! limit is reported), locked coordinates held at their defaults.
+//!
+//! The residual r = y_target − y(q) mixes units: metres for position entries
+//! and radians for angle entries (1 mm weighs like 1 mrad); norms are the
+//! plain Euclidean norm of r in those units.
+use super::linalg::{cholesky_solve, condition_number};
+use crate::model::compile::Model;
+use crate::model::error::{check_input, EvalError};
+use crate::model::workspace::ModelWorkspace;
+use nalgebra::{DMatrix, DVector};
+use std::fmt;
+
+/// Settings of [`Model::inverse_kinematics`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkOptions {
+    pub max_iterations: usize,
+    /// Converged when ‖r‖ (mixed m/rad) falls below this…
+    pub residual_tolerance: f64,
+    /// …or when a step changes q by less than this (rad or m, max norm).
+    pub step_tolerance: f64,
+    /// A final ‖r‖ above this makes the target unreachable (an error).
+    pub max_residual: f64,
+    /// Initial Levenberg–Marquardt damping (relative to the diagonal of WᵀW).
+    pub initial_damping: f64,
+    /// Compute cond(W) at the solution (a Jacobi eigen-solve; costs ~the IK itself).
+    pub compute_condition: bool,
+}
+
+impl Default for IkOptions {
+    fn default() -> Self {
+        IkOptions {
+            max_iterations: 100,
+            residual_tolerance: 1e-10,
+            step_tolerance: 1e-12,
+            max_residual: 0.01,
+            initial_damping: 1e-6,
+            compute_condition: true,
+        }
+    }
+}
+
+/// Outcome of one inverse-kinematics solve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkReport {
+    pub iterations: usize,
+    /// ‖y_target − y(q)‖ at the solution, mixed units (m and rad).
+    pub residual_norm: f64,
+    /// The iteration stopped on a tolerance, not on `max_iterations`.
+    pub converged: bool,
+    /// cond(W) = σ_max/σ_min at the solution (NaN when not computed).
+    pub cond_w: f64,
+    /// Marker coordinate with the largest |residual|, and that residual (m or rad).
+    pub worst_index: usize,
+    pub worst_residual: f64,
+    /// Number of clamped coordinates held at a range limit (which ones:
+    /// [`IkWorkspace::at_limit`]).
+    pub limits_hit: usize,
+}
+
+/// Why inverse kinematics failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IkError {
+    Input(EvalError),
+    /// The best fit leaves ‖r‖ above `max_residual`; names the worst marker coordinate.
+    Unreachable { worst: String, worst_residual: f64, report: IkReport },
+}
+
+impl fmt::Display for IkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            IkError::Input(e) => write!(f, "inverse kinematics: {e}"),
+            IkError::Unreachable { worst, worst_residual, report } => write!(
+                f,
+                "marker target unreachable: residual {:.3e} (m/rad) after {} iterations, worst marker coordinate {worst} off by {worst_residual:.3e}",
+                report.residual_norm, report.iterations
+            ),
+        }
+    }
+}
+
+impl std::error::Error for IkError {}
+
+impl From<EvalError> for IkError {
+    fn from(e: EvalError) -> Self {
+        IkError::Input(e)
+    }
+}
+
+/// Preallocated buffers of the inverse kinematics.
+#[derive(Clone, Debug)]
+pub struct IkWorkspace {
+    /// Model evaluation at the last accepted q (y, W).
+    pub model: ModelWorkspace,
+    /// Coordinates held at a range limit in the last solve.
+    pub at_limit: Vec<bool>,
+    free: Vec<bool>,
+    r: DVector<f64>,
+    r_trial: DVector<f64>,
+    w: DMatrix<f64>,
+    a: DMatrix<f64>,
+    g: DVector<f64>,
+    dx: DVector<f64>,
+    q_trial: Vec<f64>,
+    wtw: DMatrix<f64>,
+    eig: DVector<f64>,
+}
+
+impl IkWorkspace {
+    pub fn new(model: &Model) -> IkWorkspace {
+        let (nq, ny) = (model.nq(), model.ny());
+        IkWorkspace {
+            model: model.workspace(),
+            at_limit: vec![false; nq],
+            free: vec![true; nq],
+            r: DVector::zeros(ny),
+            r_trial: DVector::zeros(ny),
+            w: DMatrix::zeros(ny, nq),
+            a: DMatrix::zeros(nq, nq),
+            g: DVector::zeros(nq),
+            dx: DVector::zeros(nq),
+            q_trial: vec![0.0; nq],
+            wtw: DMatrix::zeros(nq, nq),
+            eig: DVector::zeros(nq),
+        }
+    }
+}
+
+impl Model {
+    pub fn ik_workspace(&self) -> IkWorkspace {
+        IkWorkspace::new(self)
+    }
+
+    /// cond(W) of a W = ∂y/∂q (allocation-free with the IK workspace's scratch).
+    pub fn condition_number(&self, w: &DMatrix<f64>, ws: &mut IkWorkspace) -> f64 {
+        condition_number(w, &mut ws.wtw, &mut ws.eig)
+    }
+
+    /// Solves y(q) = `y_target` (m, rad) by damped Newton from `q` (the
+    /// previous solution, overwritten with the result). Allocation-free.
+    pub fn inverse_kinematics(&self, y_target: &[f64], q: &mut [f64], opts: &IkOptions, ws: &mut IkWorkspace) -> Result<IkReport, IkError> {
+        let (nq, ny) = (self.nq(), self.ny());
+        check_input("y", y_target, ny)?;
+        check_input("q", q, nq)?;
+        for (j, c) in self.coordinates.iter().enumerate() {
+            ws.at_limit[j] = false;
+            if c.locked {
+                q[j] = c.default;
+            } else if c.clamped && (q[j] < c.min || q[j] > c.max) {
+                q[j] = q[j].clamp(c.min, c.max);
+            }
+        }
+        self.evaluate_markers(q, &mut ws.model)?;
+        let mut cost = residual(y_target, &ws.model.y, &mut ws.r);
+        ws.w.copy_from(&ws.model.w);
+        let mut lambda = opts.initial_damping;
+        let mut iterations = 0;
+        let mut converged = cost.sqrt() <= opts.residual_tolerance;
+        while !converged && iterations < opts.max_iterations {
+            iterations += 1;
+            // Active set: locked coordinates, and clamped ones at a limit whose
+            // descent direction Wᵀr points outward.
+            for j in 0..nq {
+                let c = &self.coordinates[j];
+                let gj: f64 = (0..ny).map(|i| ws.w[(i, j)] * ws.r[i]).sum();
+                ws.g[j] = gj;
+                let at_min = c.clamped && q[j] <= c.min && gj < 0.0;
+                let at_max = c.clamped && q[j] >= c.max && gj > 0.0;
+                ws.free[j] = !c.locked && !at_min && !at_max;
+            }
+            let mut accepted = false;
+            for _try in 0..30 {
+                for i in 0..nq {
+                    for j in 0..nq {
+                        ws.a[(i, j)] = if ws.free[i] && ws.free[j] { (0..ny).map(|k| ws.w[(k, i)] * ws.w[(k, j)]).sum() } else { 0.0 };
+                    }
+                }
+                for j in 0..nq {
+                    if ws.free[j] {
+                        let d = ws.a[(j, j)];
+                        ws.a[(j, j)] = d + lambda * d.max(1e-12);
+                    } else {
+                        ws.a[(j, j)] = 1.0;
+                        ws.g[j] = 0.0;
+                    }
+                }
+                if !cholesky_solve(&mut ws.a, &ws.g, &mut ws.dx) {
+                    lambda *= 10.0;
+                    continue;
+                }
+                let mut step = 0.0f64;
+                for j in 0..nq {
+                    let c = &self.coordinates[j];
+                    let mut v = q[j] + ws.dx[j];
+                    if c.clamped {
+                        v = v.clamp(c.min, c.max);
+                    }
+                    step = step.max((v - q[j]).abs());
+                    ws.q_trial[j] = v;
+                }
+                self.evaluate_markers(&ws.q_trial, &mut ws.model)?;
+                let trial_cost = residual(y_target, &ws.model.y, &mut ws.r_trial);
+                if trial_cost < cost {
+                    q.copy_from_slice(&ws.q_trial);
+                    ws.r.copy_from(&ws.r_trial);
+                    ws.w.copy_from(&ws.model.w);
+                    cost = trial_cost;
+                    lambda = (lambda / 3.0).max(1e-12);
+                    accepted = true;
+                    converged = cost.sqrt() <= opts.residual_tolerance || step <= opts.step_tolerance;
+                    break;
+                }
+                if step <= opts.step_tolerance {
+                    break;
+                }
+                lambda *= 4.0;
+            }
+            if !accepted {
+                // No decrease possible: a stationary point of the fit.
+                converged = true;
+                break;
+            }
+        }
+        // Leave ws.model evaluated at the returned q.
+        self.evaluate_markers(q, &mut ws.model)?;
+        let mut limits_hit = 0;
+        for (j, c) in self.coordinates.iter().enumerate() {
+            ws.at_limit[j] = c.clamped && !c.locked && (q[j] <= c.min || q[j] >= c.max) && c.min < c.max;
+            limits_hit += ws.at_limit[j] as usize;
+        }
+        let (mut worst_index, mut worst_residual) = (0, 0.0f64);
+        for i in 0..ny {
+            if ws.r[i].abs() > worst_residual.abs() {
+                worst_index = i;
+                worst_residual = ws.r[i];
+            }
+        }
+        let cond_w = if opts.compute_condition { condition_number(&ws.model.w, &mut ws.wtw, &mut ws.eig) } else { f64::NAN };
+        let report = IkReport { iterations, residual_norm: cost.sqrt(), converged, cond_w, worst_index, worst_residual, limits_hit };
+        if report.residual_norm > opts.max_residual {
+            return Err(IkError::Unreachable { worst: self.marker_coordinates[worst_index].name.clone(), worst_residual, report });
+        }
+        Ok(report)
+    }
+}
+
+/// r = target − y; returns ‖r‖².
+fn residual(target: &[f64], y: &DVector<f64>, r: &mut DVector<f64>) -> f64 {
+    let mut s = 0.0;
+    for i in 0..target.len() {
+        r[i] = target[i] - y[i];
+        s += r[i] * r[i];
+    }
+    s
+}

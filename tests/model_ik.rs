@@ -1,0 +1,92 @@
+//! Inverse kinematics: recovers poses, reports limits, refuses unreachable targets.
+use armstiff::kinematics::{IkError, IkOptions};
+use armstiff::model::Model;
+use std::path::PathBuf;
+
+fn test_arm() -> Model {
+    Model::from_path(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/model_fixtures/test_arm.json")).unwrap()
+}
+
+fn y_at(m: &Model, q: &[f64]) -> Vec<f64> {
+    let mut ws = m.workspace();
+    m.evaluate_markers(q, &mut ws).unwrap();
+    ws.y.iter().copied().collect()
+}
+
+#[test]
+fn recovers_poses_from_the_default_and_from_a_nearby_solution() {
+    let m = test_arm();
+    let mut ws = m.ik_workspace();
+    let opts = IkOptions::default();
+    let targets = [
+        vec![0.5, -0.3, 0.4, 0.01, 1.2, 0.3, 0.2],
+        vec![-0.4, 0.6, -0.2, -0.015, 2.0, -0.6, -0.5],
+    ];
+    for qt in &targets {
+        let y = y_at(&m, qt);
+        let mut q = m.default_q();
+        let rep = m.inverse_kinematics(&y, &mut q, &opts, &mut ws).unwrap();
+        assert!(rep.converged && rep.residual_norm < 1e-9, "{rep:?}");
+        for (a, b) in q.iter().zip(qt) {
+            assert!((a - b).abs() < 1e-6, "q = {q:?} vs {qt:?}");
+        }
+        assert!(rep.cond_w.is_finite() && rep.cond_w > 1.0);
+        assert_eq!(rep.limits_hit, 0);
+        // Tracking: a small move from the previous solution takes few iterations.
+        let mut q2 = qt.clone();
+        q2[4] += 0.01;
+        q2[0] -= 0.005;
+        let y2 = y_at(&m, &q2);
+        let rep2 = m.inverse_kinematics(&y2, &mut q, &opts, &mut ws).unwrap();
+        assert!(rep2.converged && rep2.iterations <= 6 && rep2.residual_norm < 1e-9, "{rep2:?}");
+    }
+}
+
+#[test]
+fn a_target_beyond_a_limit_stops_at_the_limit_and_says_so() {
+    let m = test_arm();
+    let e = m.coordinate_index("el_rz").unwrap();
+    let mut qt = vec![0.3, 0.1, 0.2, 0.0, 1.0, 0.2, 0.1];
+    qt[e] = 2.9; // max is 2.5
+    let y = y_at(&m, &qt);
+    let mut q = m.default_q();
+    q[e] = 2.0;
+    let opts = IkOptions { max_residual: 1.0, ..IkOptions::default() };
+    let mut ws = m.ik_workspace();
+    let rep = m.inverse_kinematics(&y, &mut q, &opts, &mut ws).unwrap();
+    assert!(rep.limits_hit >= 1 && ws.at_limit[e], "{rep:?} {:?}", ws.at_limit);
+    assert_eq!(q[e], 2.5);
+    assert!(rep.residual_norm > 1e-3);
+}
+
+#[test]
+fn an_unreachable_target_names_the_worst_marker_coordinate() {
+    let m = test_arm();
+    let mut y = y_at(&m, &m.default_q());
+    y[2] -= 0.5; // fingertip 50 cm lower than the arm can reach
+    let mut q = m.default_q();
+    let mut ws = m.ik_workspace();
+    match m.inverse_kinematics(&y, &mut q, &IkOptions::default(), &mut ws) {
+        Err(e @ IkError::Unreachable { .. }) => {
+            let IkError::Unreachable { ref worst, ref report, .. } = e else { unreachable!() };
+            assert!(worst.starts_with("tip_") || worst.starts_with("wrist_") || worst.starts_with("elbow_"), "{e}");
+            assert!(report.residual_norm > 0.01);
+            assert!(e.to_string().contains("unreachable"));
+        }
+        other => panic!("expected unreachable, got {other:?}"),
+    }
+    assert!(q.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn bad_targets_are_typed_errors() {
+    let m = test_arm();
+    let mut q = m.default_q();
+    let mut ws = m.ik_workspace();
+    let mut y = y_at(&m, &q);
+    y[3] = f64::NAN;
+    let e = m.inverse_kinematics(&y, &mut q, &IkOptions::default(), &mut ws).unwrap_err();
+    assert_eq!(e.to_string(), "inverse kinematics: y[3] is NaN, must be finite");
+    let e = m.inverse_kinematics(&y[..4], &mut q, &IkOptions::default(), &mut ws).unwrap_err();
+    assert!(matches!(e, IkError::Input(_)));
+}
