@@ -122,3 +122,23 @@ fn default_model_derivatives_match_central_differences() {
     q_list.push(model.default_q());
     check_model(&model, &q_list);
 }
+
+#[test]
+fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
+    // Without couplings, constants or non-identity functions every chain is
+    // "simple" and the chain rule becomes a copy: check that path too.
+    let text = std::fs::read_to_string(fixture("test_arm.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["joints"][0]["transforms"].as_array_mut().unwrap().remove(3);
+    v["joints"][1]["transforms"].as_array_mut().unwrap().remove(2);
+    v["joints"][2]["transforms"].as_array_mut().unwrap().remove(1);
+    v["joints"][2]["transforms"][0].as_object_mut().unwrap().remove("function");
+    let model = Model::from_json_str(&v.to_string()).unwrap();
+    assert!(model.bodies.iter().all(|b| b.simple_chain) && model.muscles.iter().all(|m| m.simple));
+    let full = test_model();
+    assert!(!full.bodies[0].simple_chain && !full.muscles[1].simple);
+    let mut q_list = poses(&model, 6, 3);
+    q_list.push(model.default_q());
+    // Evaluate twice per pose in one workspace: the copy path must not leave stale entries.
+    check_model(&model, &q_list);
+}

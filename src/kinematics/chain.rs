@@ -7,6 +7,18 @@ use nalgebra::DMatrix;
 
 /// Adds the q-gradient of a scalar (θ-gradient `g` over motions `rel`) to
 /// row `row` of `grad`, and its q-Hessian (`h`, r×r row-major) to `hess`.
+/// `simple` (see [`is_simple`]) lets the map be a copy; otherwise `hess` is
+/// zeroed first. `grad`'s row must be zero on entry.
+/// Every motion in `rel` is θ = q of its own coordinate (identity function,
+/// no two motions on one coordinate).
+pub(crate) fn is_simple(model: &Model, rel: &[usize]) -> bool {
+    rel.iter().enumerate().all(|(s, &k)| {
+        let e = &model.elems[k];
+        e.identity && e.coordinate.is_some() && rel[..s].iter().all(|&l| model.elems[l].coordinate != e.coordinate)
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn add_to_q(
     model: &Model,
     fk: &FkState,
@@ -15,9 +27,33 @@ pub(crate) fn add_to_q(
     h: Option<&[f64]>,
     grad: &mut DMatrix<f64>,
     row: usize,
-    hess: Option<&mut DMatrix<f64>>,
+    mut hess: Option<&mut DMatrix<f64>>,
+    simple: bool,
 ) {
     let r = rel.len();
+    if simple {
+        // θ = q one-to-one: copy (entries outside these coordinates stay zero).
+        for (s, &k) in rel.iter().enumerate() {
+            if let Some(c) = model.elems[k].coordinate {
+                grad[(row, c)] = g[s];
+            }
+        }
+        let (Some(h), Some(hess)) = (h, hess) else { return };
+        let n = hess.nrows();
+        let hs = hess.as_mut_slice();
+        for (t, &l) in rel.iter().enumerate() {
+            let Some(cj) = model.elems[l].coordinate else { continue };
+            for (s, &k) in rel.iter().enumerate() {
+                if let Some(ci) = model.elems[k].coordinate {
+                    hs[cj * n + ci] = h[s * r + t];
+                }
+            }
+        }
+        return;
+    }
+    if let Some(hess) = hess.as_deref_mut() {
+        hess.fill(0.0);
+    }
     for (s, &k) in rel.iter().enumerate() {
         if let Some(c) = model.elems[k].coordinate {
             grad[(row, c)] += fk.theta_d1[k] * g[s];

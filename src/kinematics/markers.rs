@@ -141,12 +141,10 @@ pub(crate) fn marker_coordinates(
         }
         let rel = &s.rel[..];
         let hslice = if want_h { Some(&s.h[..r * r]) } else { None };
-        let hm = hy.as_deref_mut().map(|h| {
-            h[i].fill(0.0);
-            &mut h[i]
-        });
+        let hm = hy.as_deref_mut().map(|h| &mut h[i]);
         if let Some(w) = w.as_deref_mut() {
-            super::chain::add_to_q(model, fk, rel, &s.g[..r], hslice, w, i, hm);
+            let simple = body.map(|b| model.bodies[b].simple_chain).unwrap_or(true);
+            super::chain::add_to_q(model, fk, rel, &s.g[..r], hslice, w, i, hm, simple);
         }
     }
 }

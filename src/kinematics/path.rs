@@ -22,9 +22,8 @@ pub struct PathScratch {
     pts: Vec<V3>,
     /// ∂P_p/∂θ for active point p and relevant motion s: `jac[p * r_max + s]`.
     jac: Vec<V3>,
-    /// ∂d/∂θ of each segment, and u·∂d/∂θ.
+    /// Projected segment derivatives of the current segment.
     dd: Vec<V3>,
-    ud: Vec<f64>,
     seg_u: Vec<V3>,
     seg_len: Vec<f64>,
     wv: Vec<V3>,
@@ -41,8 +40,7 @@ impl PathScratch {
             active: Vec::with_capacity(p_max),
             pts: vec![V3::zeros(); p_max],
             jac: vec![V3::zeros(); p_max * r_max],
-            dd: vec![V3::zeros(); p_max * r_max],
-            ud: vec![0.0; p_max * r_max],
+            dd: vec![V3::zeros(); r_max],
             seg_u: vec![V3::zeros(); p_max],
             seg_len: vec![0.0; p_max],
             wv: vec![V3::zeros(); p_max],
@@ -104,28 +102,27 @@ pub(crate) fn muscle_paths(
         for t in 0..r {
             s.g[t] = (0..np).map(|a| s.wv[a].dot(&s.jac[a * rm + t])).sum();
         }
-        let h_out = hess.as_deref_mut().map(|h| {
-            h[mi].fill(0.0);
-            &mut h[mi]
-        });
+        let h_out = hess.as_deref_mut().map(|h| &mut h[mi]);
         if h_out.is_some() {
             for v in s.h[..r * r].iter_mut() {
                 *v = 0.0;
             }
             for sg in 0..np - 1 {
+                let l = s.seg_len[sg];
+                if l <= 0.0 {
+                    continue;
+                }
+                // (I − uuᵀ)/ℓ = PᵀP/ℓ with P the projection: e_t = P·∂d/∂θ_t / √ℓ.
                 let u = s.seg_u[sg];
+                let sq = 1.0 / l.sqrt();
                 for t in 0..r {
                     let d = s.jac[(sg + 1) * rm + t] - s.jac[sg * rm + t];
-                    s.dd[sg * rm + t] = d;
-                    s.ud[sg * rm + t] = u.dot(&d);
+                    s.dd[t] = (d - u * u.dot(&d)) * sq;
                 }
-                let l = s.seg_len[sg];
-                if l > 0.0 {
-                    for t in 0..r {
-                        let (dt, ut) = (s.dd[sg * rm + t], s.ud[sg * rm + t]);
-                        for v in t..r {
-                            s.h[t * r + v] += (dt.dot(&s.dd[sg * rm + v]) - ut * s.ud[sg * rm + v]) / l;
-                        }
+                for t in 0..r {
+                    let et = s.dd[t];
+                    for v in t..r {
+                        s.h[t * r + v] += et.dot(&s.dd[v]);
                     }
                 }
             }
@@ -150,6 +147,6 @@ pub(crate) fn muscle_paths(
             }
         }
         let hs = if h_out.is_some() { Some(&s.h[..r * r]) } else { None };
-        super::chain::add_to_q(model, fk, rel, &s.g[..r], hs, b, mi, h_out);
+        super::chain::add_to_q(model, fk, rel, &s.g[..r], hs, b, mi, h_out, m.simple);
     }
 }

@@ -93,6 +93,8 @@ pub struct Body {
     /// (translations first, then rotations in list order).
     pub elem_start: usize,
     pub elem_end: usize,
+    /// Every motion moving this body is θ = q of its own coordinate.
+    pub simple_chain: bool,
 }
 
 /// A generalized coordinate (SI: rad or m).
@@ -160,6 +162,8 @@ pub struct Muscle {
     /// Elementary motions that can change the length: ancestors of some path
     /// body that are not ancestors of all of them (sorted ascending).
     pub elems: Vec<usize>,
+    /// Every motion in `elems` is θ = q of its own coordinate.
+    pub simple: bool,
 }
 
 /// A validated, compiled model. Create a [`super::ModelWorkspace`] with
@@ -305,6 +309,7 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
             child_frame_inv: Iso::from_frame(&j.child_frame).inverse(),
             elem_start: start,
             elem_end: elems.len(),
+            simple_chain: false,
         });
     }
     let ne = elems.len();
@@ -368,7 +373,7 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
                     n > 0 && n < path.len()
                 })
                 .collect();
-            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m }
+            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false }
         })
         .collect();
 
@@ -388,6 +393,14 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
         ancestor,
         spec: spec.clone(),
     };
+    for b in 0..model.bodies.len() {
+        let rel: Vec<usize> = (0..ne).filter(|&k| model.ancestor[b * ne + k]).collect();
+        model.bodies[b].simple_chain = crate::kinematics::chain::is_simple(&model, &rel);
+    }
+    for m in 0..model.muscles.len() {
+        let simple = crate::kinematics::chain::is_simple(&model, &model.muscles[m].elems);
+        model.muscles[m].simple = simple;
+    }
     // Orientation references need the body rotations at the default pose.
     let q0 = model.default_q();
     let mut ws = crate::kinematics::FkState::new(&model);
