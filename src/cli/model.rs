@@ -1,0 +1,139 @@
+//! `armstiff model`: evaluates a model at a pose and prints coordinates,
+//! marker coordinates y, and muscle lengths with moment arms.
+use armstiff::model::default::default_model;
+use armstiff::model::format::CoordinateKind;
+use armstiff::model::Model;
+use serde_json::{json, Map, Value};
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct ModelArgs {
+    /// Model file (JSON, the format of resources/default_arm.json); default: the embedded arm model.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Pose as NAME=VALUE,… (degrees for revolute, metres for prismatic
+    /// coordinates); unnamed coordinates stay at their defaults.
+    #[arg(long)]
+    pub pose: Option<String>,
+    /// Print one JSON object (SI units) instead of a readable summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &ModelArgs) -> Result<(), String> {
+    let model = match &args.model {
+        Some(p) => Model::from_path(p).map_err(|e| e.to_string())?,
+        None => default_model(),
+    };
+    let q = parse_pose(&model, args.pose.as_deref().unwrap_or(""))?;
+    let mut ws = model.workspace();
+    model.evaluate(&q, &mut ws).map_err(|e| e.to_string())?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&to_json(&model, &q, &ws)).map_err(|e| e.to_string())?);
+    } else {
+        print!("{}", summary(&model, &q, &ws));
+    }
+    Ok(())
+}
+
+fn kind_name(k: CoordinateKind) -> &'static str {
+    match k {
+        CoordinateKind::Revolute => "revolute",
+        CoordinateKind::Prismatic => "prismatic",
+    }
+}
+
+/// Parses `NAME=VALUE,…` into q (SI), starting from the defaults.
+pub fn parse_pose(model: &Model, pose: &str) -> Result<Vec<f64>, String> {
+    let mut q = model.default_q();
+    let valid = || model.coordinates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ");
+    for item in pose.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let (name, value) = item.split_once('=').ok_or_else(|| format!("--pose entry \"{item}\" is not NAME=VALUE"))?;
+        let (name, value) = (name.trim(), value.trim());
+        let j = model.coordinate_index(name).ok_or_else(|| format!("--pose: unknown coordinate \"{name}\"; valid coordinates: {}", valid()))?;
+        let v: f64 = value.parse().map_err(|_| format!("--pose: value \"{value}\" of {name} is not a number"))?;
+        if !v.is_finite() {
+            return Err(format!("--pose: value of {name} must be finite, got {v}"));
+        }
+        let c = &model.coordinates[j];
+        let (si, unit, scale) = match c.kind {
+            CoordinateKind::Revolute => (v.to_radians(), "°", 180.0 / std::f64::consts::PI),
+            CoordinateKind::Prismatic => (v, " m", 1.0),
+        };
+        if si < c.min || si > c.max {
+            return Err(format!("--pose: {name} = {v}{unit} is outside its range [{:.4}{unit}, {:.4}{unit}]", c.min * scale, c.max * scale));
+        }
+        q[j] = si;
+    }
+    Ok(q)
+}
+
+fn to_json(model: &Model, q: &[f64], ws: &armstiff::model::ModelWorkspace) -> Value {
+    let coordinates: Vec<Value> = model
+        .coordinates
+        .iter()
+        .zip(q)
+        .map(|(c, v)| json!({"name": c.name, "kind": kind_name(c.kind), "min": c.min, "max": c.max, "default": c.default, "value": v}))
+        .collect();
+    let muscles: Vec<Value> = model
+        .muscles
+        .iter()
+        .enumerate()
+        .map(|(m, mu)| {
+            let arms: Map<String, Value> = model.coordinates.iter().enumerate().map(|(j, c)| (c.name.clone(), json!(ws.moment_arm(m, j)))).collect();
+            json!({"name": mu.name, "length": ws.lengths[m], "moment_arms": arms})
+        })
+        .collect();
+    json!({
+        "model": model.name,
+        "coordinates": coordinates,
+        "marker_coordinates": model.marker_coordinates.iter().map(|y| y.name.clone()).collect::<Vec<_>>(),
+        "y": ws.y.iter().copied().collect::<Vec<f64>>(),
+        "muscles": muscles,
+    })
+}
+
+fn summary(model: &Model, q: &[f64], ws: &armstiff::model::ModelWorkspace) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let deg = |c: &armstiff::model::compile::Coordinate, v: f64| match c.kind {
+        CoordinateKind::Revolute => format!("{:8.2}°", v.to_degrees()),
+        CoordinateKind::Prismatic => format!("{:8.4} m", v),
+    };
+    let _ = writeln!(s, "model {}: {} bodies, {} coordinates, {} marker coordinates, {} muscles", model.name, model.bodies.len(), model.nq(), model.ny(), model.nm());
+    let _ = writeln!(s, "\nbodies (mass, parent via joint):");
+    for b in &model.bodies {
+        let parent = b.parent.map(|p| model.bodies[p].name.as_str()).unwrap_or(model.ground.as_str());
+        let _ = writeln!(s, "  {:12} {:7.3} kg   {} via {}", b.name, b.mass_kg, parent, b.joint_name);
+    }
+    let _ = writeln!(s, "\ncoordinates (value, range):");
+    for (c, v) in model.coordinates.iter().zip(q) {
+        let _ = writeln!(s, "  {:10} {:9} {}  [{}, {}]", c.name, kind_name(c.kind), deg(c, *v), deg(c, c.min).trim(), deg(c, c.max).trim());
+    }
+    let _ = writeln!(s, "\nmarkers (ground position, m):");
+    for mk in &model.markers {
+        let p = ws.fk.point(mk.body, &mk.location_m);
+        let body = mk.body.map(|b| model.bodies[b].name.as_str()).unwrap_or(model.ground.as_str());
+        let _ = writeln!(s, "  {:10} on {:10} [{:8.4}, {:8.4}, {:8.4}]", mk.name, body, p[0], p[1], p[2]);
+    }
+    let _ = writeln!(s, "\nmarker coordinates y (m, rad):");
+    for (y, v) in model.marker_coordinates.iter().zip(ws.y.iter()) {
+        let _ = writeln!(s, "  {:12} {:9.5}", y.name, v);
+    }
+    let _ = writeln!(s, "\nmuscles (length, largest moment arms r = -dL/dq about revolute coordinates):");
+    for (m, mu) in model.muscles.iter().enumerate() {
+        let mut arms: Vec<(usize, f64)> = (0..model.nq())
+            .filter(|&j| model.coordinates[j].kind == CoordinateKind::Revolute)
+            .map(|j| (j, ws.moment_arm(m, j)))
+            .filter(|(_, r)| *r != 0.0)
+            .collect();
+        arms.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+        let list: Vec<String> = arms
+            .iter()
+            .take(3)
+            .map(|(j, r)| format!("{} {:+.2} cm", model.coordinates[*j].name, r * 100.0))
+            .collect();
+        let _ = writeln!(s, "  {:32} {:7.4} m   {}", mu.name, ws.lengths[m], list.join(", "));
+    }
+    s
+}
