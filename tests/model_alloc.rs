@@ -1,0 +1,78 @@
+//! No allocation on the per-step paths after the workspaces are created,
+//! counted by a global allocator (per thread, so parallel tests do not interfere).
+use armstiff::kinematics::IkOptions;
+use armstiff::model::default::default_model;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static COUNT: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations<R>(f: impl FnOnce() -> R) -> (usize, R) {
+    let before = COUNT.with(|c| c.get());
+    let r = f();
+    (COUNT.with(|c| c.get()) - before, r)
+}
+
+#[test]
+fn per_step_calls_do_not_allocate() {
+    let model = default_model();
+    let n = model.nq();
+    let mut ws = model.workspace();
+    let mut ik = model.ik_workspace();
+    let mut dy = model.dynamics_workspace();
+    let mut mm = nalgebra::DMatrix::zeros(n, n);
+    let mut tau = vec![0.0; n];
+    let mut tau_ext = vec![0.0; n];
+    let f_ext = vec![0.5; model.ny()];
+    let opts = IkOptions::default();
+    let mut q = model.default_q();
+    q[3] = 1.0;
+    q[6] = 0.3;
+    let qd = vec![0.2; n];
+    let qdd = vec![-0.1; n];
+    model.evaluate(&q, &mut ws).unwrap();
+    let target: Vec<f64> = ws.y.iter().copied().collect();
+    let mut q_ik = model.default_q();
+    q_ik[3] = 0.9;
+    q_ik[6] = 0.25;
+
+    let (count, ()) = allocations(|| {
+        for _ in 0..3 {
+            model.evaluate(&q, &mut ws).unwrap();
+            model.evaluate_marker_hessians(&q, &mut ws).unwrap();
+            model.evaluate_lengths(&q, &mut ws).unwrap();
+            model.marker_forces_to_generalized(&ws.w, &f_ext, &mut tau_ext).unwrap();
+            model.inverse_dynamics(&q, &qd, &qdd, Some(&tau_ext), &mut dy, &mut tau).unwrap();
+            model.mass_matrix(&q, &mut dy, &mut mm).unwrap();
+        }
+    });
+    assert_eq!(count, 0, "evaluation/dynamics allocated {count} times");
+    let (count, rep) = allocations(|| model.inverse_kinematics(&target, &mut q_ik, &opts, &mut ik));
+    let rep = rep.unwrap();
+    assert!(rep.converged && rep.residual_norm < 1e-9, "{rep:?}");
+    assert_eq!(count, 0, "inverse kinematics allocated {count} times");
+    // The counter works: a Vec allocates.
+    let (count, v) = allocations(|| vec![1.0f64; 10]);
+    assert!(count >= 1 && v.len() == 10);
+}
