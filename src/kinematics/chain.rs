@@ -5,10 +5,6 @@ use super::fk::FkState;
 use crate::model::compile::Model;
 use nalgebra::DMatrix;
 
-/// Adds the q-gradient of a scalar (θ-gradient `g` over motions `rel`) to
-/// row `row` of `grad`, and its q-Hessian (`h`, r×r row-major) to `hess`.
-/// `simple` (see [`is_simple`]) lets the map be a copy; otherwise `hess` is
-/// zeroed first. `grad`'s row must be zero on entry.
 /// Every motion in `rel` is θ = q of its own coordinate (identity function,
 /// no two motions on one coordinate).
 pub(crate) fn is_simple(model: &Model, rel: &[usize]) -> bool {
@@ -17,6 +13,13 @@ pub(crate) fn is_simple(model: &Model, rel: &[usize]) -> bool {
         e.identity && e.coordinate.is_some() && rel[..s].iter().all(|&l| model.elems[l].coordinate != e.coordinate)
     })
 }
+
+/// Adds the q-gradient of a scalar (θ-gradient `g` over motions `rel`) to
+/// row `row` of `grad`, and its q-Hessian (`h`, r×r row-major) to `hess`.
+/// `simple` (see [`is_simple`]) lets the map be a copy; otherwise `hess` is
+/// zeroed first. `grad`'s row must be zero on entry.
+/// Longest chain the copy path handles on the stack (longer ones take the general path).
+const MAX_COPY: usize = 64;
 
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn add_to_q(
@@ -31,7 +34,7 @@ pub(crate) fn add_to_q(
     simple: bool,
 ) {
     let r = rel.len();
-    if simple {
+    if simple && r <= MAX_COPY {
         // θ = q one-to-one: copy (entries outside these coordinates stay zero).
         for (s, &k) in rel.iter().enumerate() {
             if let Some(c) = model.elems[k].coordinate {
@@ -40,13 +43,17 @@ pub(crate) fn add_to_q(
         }
         let (Some(h), Some(hess)) = (h, hess) else { return };
         let n = hess.nrows();
+        let mut coord = [0usize; MAX_COPY];
+        for (s, &k) in rel.iter().enumerate() {
+            // `simple` guarantees a coordinate.
+            coord[s] = model.elems[k].coordinate.unwrap_or(0);
+        }
+        let coord = &coord[..r];
         let hs = hess.as_mut_slice();
-        for (t, &l) in rel.iter().enumerate() {
-            let Some(cj) = model.elems[l].coordinate else { continue };
-            for (s, &k) in rel.iter().enumerate() {
-                if let Some(ci) = model.elems[k].coordinate {
-                    hs[cj * n + ci] = h[s * r + t];
-                }
+        for (t, &cj) in coord.iter().enumerate() {
+            let col = &mut hs[cj * n..(cj + 1) * n];
+            for (s, &ci) in coord.iter().enumerate() {
+                col[ci] = h[s * r + t];
             }
         }
         return;

@@ -22,12 +22,16 @@ pub struct ScalarScratch {
     pub(crate) d1: Vec<V3>,
     pub(crate) g: Vec<f64>,
     pub(crate) h: Vec<f64>,
+    /// a_k × ∂P/∂θ_l (k ≤ l, rotation k) of the marker in `cached`, shared
+    /// by its x, y, z entries.
+    pub(crate) cross: Vec<V3>,
+    pub(crate) cached: Option<(usize, bool)>,
 }
 
 impl ScalarScratch {
     pub fn new(model: &Model) -> ScalarScratch {
         let ne = model.elems.len();
-        ScalarScratch { rel: Vec::with_capacity(ne), d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne] }
+        ScalarScratch { rel: Vec::with_capacity(ne), d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne], cross: vec![V3::zeros(); ne * ne], cached: None }
     }
 }
 
@@ -43,6 +47,7 @@ pub(crate) fn marker_coordinates(
     if let Some(w) = w.as_deref_mut() {
         w.fill(0.0);
     }
+    s.cached = None;
     for (i, mc) in model.marker_coordinates.iter().enumerate() {
         let body = match &mc.kind {
             MarkerCoordinateKind::Position { marker, .. } => model.markers[*marker].body,
@@ -57,14 +62,33 @@ pub(crate) fn marker_coordinates(
                 let m = &model.markers[*marker];
                 let p = fk.point(m.body, &m.location_m);
                 y[i] = p[*axis];
-                for (a, &k) in s.rel.iter().enumerate() {
-                    s.d0[a] = fk.point_derivative(model, k, &p);
+                // Consecutive entries of one marker share its derivatives.
+                let fresh = match s.cached {
+                    Some((c, with_h)) => c != *marker || (want_h && !with_h),
+                    None => true,
+                };
+                if fresh {
+                    for (a, &k) in s.rel.iter().enumerate() {
+                        s.d0[a] = fk.point_derivative(model, k, &p);
+                    }
+                    if want_h {
+                        for a in 0..r {
+                            let rot = model.elems[s.rel[a]].kind == ElemKind::Rotation;
+                            let ax = fk.axis[s.rel[a]];
+                            for b in a..r {
+                                s.cross[a * r + b] = if rot { ax.cross(&s.d0[b]) } else { V3::zeros() };
+                            }
+                        }
+                    }
+                    s.cached = Some((*marker, want_h));
+                }
+                for a in 0..r {
                     s.g[a] = s.d0[a][*axis];
                 }
                 if want_h {
                     for a in 0..r {
                         for b in a..r {
-                            let v = if model.elems[s.rel[a]].kind == ElemKind::Rotation { fk.axis[s.rel[a]].cross(&s.d0[b])[*axis] } else { 0.0 };
+                            let v = s.cross[a * r + b][*axis];
                             s.h[a * r + b] = v;
                             s.h[b * r + a] = v;
                         }
@@ -72,6 +96,7 @@ pub(crate) fn marker_coordinates(
                 }
             }
             MarkerCoordinateKind::Orientation { body, axis, cluster, reference } => {
+                s.cached = None;
                 let rrel = fk.body_rotation(*body) * cluster * reference.transpose();
                 // The angle is atan2(A, B) (x, z) or asin(S) (y) of entries of
                 // columns c0 (entry row0/sign0) and c1.
