@@ -90,3 +90,33 @@ fn bad_targets_are_typed_errors() {
     let e = m.inverse_kinematics(&y[..4], &mut q, &IkOptions::default(), &mut ws).unwrap_err();
     assert!(matches!(e, IkError::Input(_)));
 }
+
+#[test]
+fn default_model_tracks_a_movement_frame_by_frame() {
+    let m = armstiff::model::default::default_model();
+    let mut ws = m.ik_workspace();
+    let opts = IkOptions::default();
+    let q0 = m.default_q();
+    // A reach: elbow extends, shoulder flexes, wrist and forearm turn.
+    let mut q1 = q0.clone();
+    for (name, delta) in [("elbow_rz", 0.6), ("gh_ry", 0.4), ("gh_rx", 0.2), ("wrist_ry", 0.3), ("elbow_rx", 0.4), ("sc_ry", -0.1)] {
+        let j = m.coordinate_index(name).unwrap();
+        q1[j] = (q0[j] + delta).clamp(m.coordinates[j].min, m.coordinates[j].max);
+    }
+    let mut q = q0.clone();
+    let frames = 40;
+    let mut worst_cond: f64 = 0.0;
+    for f in 1..=frames {
+        let s = f as f64 / frames as f64;
+        let qt: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| a + s * (b - a)).collect();
+        let y = y_at(&m, &qt);
+        let rep = m.inverse_kinematics(&y, &mut q, &opts, &mut ws).unwrap_or_else(|e| panic!("frame {f}: {e}"));
+        assert!(rep.converged && rep.residual_norm < 1e-9, "frame {f}: {rep:?}");
+        assert!(rep.iterations <= 10, "frame {f}: {rep:?}");
+        worst_cond = worst_cond.max(rep.cond_w);
+        for (a, b) in q.iter().zip(&qt) {
+            assert!((a - b).abs() < 1e-6, "frame {f}: q = {q:?} vs {qt:?}");
+        }
+    }
+    assert!(worst_cond.is_finite() && worst_cond < 1e5, "cond(W) stays bounded: {worst_cond}");
+}
