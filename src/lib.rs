@@ -7,3 +7,4 @@ pub mod muscle;
 pub mod dynamics;
 pub mod kinematics;
 pub mod model;
+pub mod trial;

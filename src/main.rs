@@ -1,11 +1,24 @@
 //! The `armstiff` command-line tool.
 use clap::Parser;
 
+mod cli;
+
 #[derive(Parser)]
 #[command(name = "armstiff", version, about = "Muscle forces and joint stiffness of the human arm")]
-enum Cli {}
+enum Cli {
+    /// Write the default reaching trial as a marker CSV (time, y[1]…y[15]).
+    Trial(cli::trial::TrialArgs),
+    /// Evaluate a model at a pose: coordinates, marker coordinates, muscle lengths and moment arms.
+    Model(cli::model::ModelArgs),
+}
 
 fn main() {
-    let cli = Cli::parse();
-    match cli {}
+    let result = match Cli::parse() {
+        Cli::Trial(args) => cli::trial::run(&args),
+        Cli::Model(args) => cli::model::run(&args),
+    };
+    if let Err(e) = result {
+        eprintln!("armstiff: {e}");
+        std::process::exit(1);
+    }
 }

@@ -453,7 +453,9 @@ class Frames:
 # ----------------------------------------------------------------------------- this model's joints
 
 # Ranges. Revolute: DAS4's range of the nearest corresponding coordinate, shifted by DAS4's default
-# (q = 0 is DAS4's default pose), sign-matched to this model's axis (das4_coordinates.csv).
+# (q = 0 is DAS4's default pose), sign-matched to this model's axis (das4_coordinates.csv). DAS4's
+# girdle angles are thorax-axis rotations (x lateral, y up, z posterior), ours are about the
+# clavicle frame (x anterior, y up, z along the clavicle), so the correspondence is approximate.
 # Where DAS4's default sits on its bound, or axes only loosely correspond (girdle), the range is
 # widened by 0.1 rad so inverse kinematics is not pinned at a bound. Prismatic: +-5 mm, see README.
 def ranges(das):
@@ -468,13 +470,15 @@ def ranges(das):
         "elbow_rx": [r["PS_y"][0] - PS_REF, r["PS_y"][1] - PS_REF],  # DAS4 PS_y 0..172 deg less PS_REF; + = pronation
         "elbow_rz": r["EL_x"],                  # DAS4 EL_x 0..140 deg; + = flexion
         "sc_ry": off("SC_y", 0.1),              # DAS4 SC_y: rotation about the vertical axis
-        "sc_rx": [-(r["SC_z"][1] - dft["SC_z"]) - 0.1, 0.1],  # DAS4 SC_z elevation 0..25 deg above default; + = depression here
+        # DAS4 SC_z (about DAS4's posterior z, + = elevation) is -sc_rx; DAS4's default is its lower bound.
+        "sc_rx": [-(r["SC_z"][1] - dft["SC_z"]) - 0.1, 0.1],
         "gh_rx": off("GH_z", 0.1),              # DAS4 GH_z elevation
         "gh_ry": off("GH_z", 0.1),              # DAS4 GH_z elevation (flexion is elevation in the sagittal plane)
         "gh_rz": [-1.5184, 1.5359],             # DAS4 GH_yy absolute range, -87..88 deg
-        "ac_rx": off("AC_x", 0.1),              # DAS4 AC_x, about the anterior axis
+        # DAS4 AC_z turns about DAS4's z (posterior), so it is -ac_rx (about the anterior axis).
+        "ac_rx": [-(r["AC_z"][1] - dft["AC_z"]) - 0.1, -(r["AC_z"][0] - dft["AC_z"]) + 0.1],
         "ac_ry": off("AC_y", 0.1),              # DAS4 AC_y, about the vertical axis
-        "ac_rz": off("AC_z", 0.1),              # DAS4 AC_z, about the lateral (clavicle) axis
+        "ac_rz": off("AC_x", 0.1),              # DAS4 AC_x, about DAS4's x (lateral) ~ the clavicle axis
         "wrist_pz": [-0.005, 0.005],
         "elbow_px": [-0.005, 0.005],
         "ac_pz": [-0.005, 0.005],
@@ -501,11 +505,22 @@ JOINTS = [  # (joint, parent, child, [(type, axis, coordinate)]) in the order th
     # Table 1 names the slides Px elbow and Pz wrist and calls both "axial": they slide along the
     # forearm's long axis, which is x of both the elbow and the wrist frame (the wrist's z must be
     # its dorso-volar deviation axis, Table 1 "Rz wrist = ad/abduction").
+    # The elbow slide runs along the forearm axis at ELBOW_SLIDE_FLEXION of flexion. CustomJoint
+    # translations are along fixed axes of the humerus-side joint frame (they do not turn with the
+    # flexion), and along the forearm axis at full extension (x) the slide would move the wrist
+    # marker exactly as flexion does at 90 deg, making W singular there (seen along the trial:
+    # cond(W) 1e5 at 90 deg). Along the 60-deg axis the two never align within 0..140 deg
+    # (they would at -30 and 150 deg), and the slide stays within 40 deg of the forearm's axis
+    # over the reach (97..27 deg).
     ("elbow", "humerus", "forearm", [("rotation", [0, 0, 1], "elbow_rz"), ("rotation", [1, 0, 0], "elbow_rx"),
-                                     ("translation", [1, 0, 0], "elbow_px")]),
+                                     ("translation", "ELBOW_SLIDE", "elbow_px")]),
     ("wrist", "forearm", "hand", [("rotation", [0, 1, 0], "wrist_ry"), ("rotation", [0, 0, 1], "wrist_rz"),
                                   ("translation", [1, 0, 0], "wrist_pz")]),
 ]
+
+
+ELBOW_SLIDE_FLEXION = math.radians(60.0)
+ELBOW_SLIDE_AXIS = [round(math.cos(ELBOW_SLIDE_FLEXION), 12), round(math.sin(ELBOW_SLIDE_FLEXION), 12), 0.0]
 
 
 class MyFk:
@@ -796,7 +811,8 @@ def build(das):
             "parent_frame": {"translation_m": r6(F.to_body(parent, F.origin[child]), 9),
                              "rotation_xyz_rad": r6(ang, 12)},
             "child_frame": {"translation_m": [0.0, 0.0, 0.0], "rotation_xyz_rad": [0.0, 0.0, 0.0]},
-            "transforms": [{"type": t, "axis": a, "coordinate": c} for t, a, c in transforms],
+            "transforms": [{"type": t, "axis": ELBOW_SLIDE_AXIS if a == "ELBOW_SLIDE" else a, "coordinate": c}
+                           for t, a, c in transforms],
         })
     for name, kind, desc in COORDINATES:
         lo, hi = rng[name]
@@ -807,8 +823,10 @@ def build(das):
     dip = g("2distph")
     pip = g("2midph")
     tip = vadd(dip, vscale(unit(vsub(dip, pip)), 0.02))  # DIP + 20 mm: distal phalanx and pulp
-    ac, aa = das.markers["AC"][1], das.markers["AA"][1]
-    acromion = F.das_point("scapula_r", vscale(vadd(ac, aa), 0.5))[1]  # midway AC-AA on the acromion
+    # The acromion cluster sits on the flat posterior part of the acromion: DAS4's acromial angle AA.
+    # (Its distance from the AC joint, 4 cm, is what makes the scapula's rotation about the vertical,
+    # which the two cluster angles of seed 001 Table 1 do not measure, observable.)
+    acromion = F.das_point("scapula_r", das.markers["AA"][1])[1]
     model["markers"] = [
         {"name": "fingertip", "body": "hand", "location_m": r6(F.to_body("hand", tip))},
         {"name": "wrist", "body": "forearm", "location_m": r6(F.das_point("ulna_r", das.markers["US"][1])[1])},
