@@ -5,7 +5,7 @@
 //! The residual r = y_target − y(q) mixes units: metres for position entries
 //! and radians for angle entries (1 mm weighs like 1 mrad); norms are the
 //! plain Euclidean norm of r in those units.
-use super::linalg::{cholesky_solve, condition_number};
+use super::linalg::{cholesky_solve, condition_number, gram};
 use crate::model::compile::Model;
 use crate::model::error::{check_input, EvalError};
 use crate::model::workspace::ModelWorkspace;
@@ -99,6 +99,7 @@ pub struct IkWorkspace {
     r: DVector<f64>,
     r_trial: DVector<f64>,
     w: DMatrix<f64>,
+    jtj: DMatrix<f64>,
     a: DMatrix<f64>,
     g: DVector<f64>,
     dx: DVector<f64>,
@@ -117,6 +118,7 @@ impl IkWorkspace {
             r: DVector::zeros(ny),
             r_trial: DVector::zeros(ny),
             w: DMatrix::zeros(ny, nq),
+            jtj: DMatrix::zeros(nq, nq),
             a: DMatrix::zeros(nq, nq),
             g: DVector::zeros(nq),
             dx: DVector::zeros(nq),
@@ -155,6 +157,7 @@ impl Model {
         let mut cost = residual(y_target, &ws.model.y, &mut ws.r);
         ws.w.copy_from(&ws.model.w);
         let mut lambda = opts.initial_damping;
+        let mut model_at_q = true;
         let mut iterations = 0;
         let mut converged = cost.sqrt() <= opts.residual_tolerance;
         while !converged && iterations < opts.max_iterations {
@@ -163,26 +166,33 @@ impl Model {
             // descent direction Wᵀr points outward.
             for j in 0..nq {
                 let c = &self.coordinates[j];
-                let gj: f64 = (0..ny).map(|i| ws.w[(i, j)] * ws.r[i]).sum();
+                let gj = ws.w.column(j).dot(&ws.r);
                 ws.g[j] = gj;
                 let at_min = c.clamped && q[j] <= c.min && gj < 0.0;
                 let at_max = c.clamped && q[j] >= c.max && gj > 0.0;
                 ws.free[j] = !c.locked && !at_min && !at_max;
+                if !ws.free[j] {
+                    ws.g[j] = 0.0;
+                }
+            }
+            gram(&ws.w, &mut ws.jtj);
+            for i in 0..nq {
+                if !ws.free[i] {
+                    for j in 0..nq {
+                        ws.jtj[(i, j)] = 0.0;
+                        ws.jtj[(j, i)] = 0.0;
+                    }
+                }
             }
             let mut accepted = false;
             for _try in 0..30 {
-                for i in 0..nq {
-                    for j in 0..nq {
-                        ws.a[(i, j)] = if ws.free[i] && ws.free[j] { (0..ny).map(|k| ws.w[(k, i)] * ws.w[(k, j)]).sum() } else { 0.0 };
-                    }
-                }
+                ws.a.copy_from(&ws.jtj);
                 for j in 0..nq {
                     if ws.free[j] {
                         let d = ws.a[(j, j)];
                         ws.a[(j, j)] = d + lambda * d.max(1e-12);
                     } else {
                         ws.a[(j, j)] = 1.0;
-                        ws.g[j] = 0.0;
                     }
                 }
                 if !cholesky_solve(&mut ws.a, &ws.g, &mut ws.dx) {
@@ -200,12 +210,14 @@ impl Model {
                     ws.q_trial[j] = v;
                 }
                 self.evaluate_markers(&ws.q_trial, &mut ws.model)?;
+                model_at_q = false;
                 let trial_cost = residual(y_target, &ws.model.y, &mut ws.r_trial);
                 if trial_cost < cost {
                     q.copy_from_slice(&ws.q_trial);
                     ws.r.copy_from(&ws.r_trial);
                     ws.w.copy_from(&ws.model.w);
                     cost = trial_cost;
+                    model_at_q = true;
                     lambda = (lambda / 3.0).max(1e-12);
                     accepted = true;
                     converged = cost.sqrt() <= opts.residual_tolerance || step <= opts.step_tolerance;
@@ -223,7 +235,9 @@ impl Model {
             }
         }
         // Leave ws.model evaluated at the returned q.
-        self.evaluate_markers(q, &mut ws.model)?;
+        if !model_at_q {
+            self.evaluate_markers(q, &mut ws.model)?;
+        }
         let mut limits_hit = 0;
         for (j, c) in self.coordinates.iter().enumerate() {
             ws.at_limit[j] = c.clamped && !c.locked && (q[j] <= c.min || q[j] >= c.max) && c.min < c.max;

@@ -6,39 +6,58 @@ use nalgebra::{DMatrix, DVector};
 /// Cholesky factor). Returns false when A is not positive definite.
 pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>) -> bool {
     let n = a.nrows();
+    // Column-major storage: a[(i, j)] = s[i + j n]; the factor L fills the
+    // lower triangle, read row-wise as L[(j, k)] = s[j + k n].
+    let s = a.as_mut_slice();
     for j in 0..n {
-        let mut d = a[(j, j)];
+        let mut d = s[j + j * n];
         for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
+            d -= s[j + k * n] * s[j + k * n];
         }
         if !(d > 0.0) || !d.is_finite() {
             return false;
         }
         let d = d.sqrt();
-        a[(j, j)] = d;
+        s[j + j * n] = d;
         for i in j + 1..n {
-            let mut s = a[(i, j)];
+            let mut v = s[i + j * n];
             for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+                v -= s[i + k * n] * s[j + k * n];
             }
-            a[(i, j)] = s / d;
+            s[i + j * n] = v / d;
         }
     }
+    let x = x.as_mut_slice();
     for i in 0..n {
-        let mut s = b[i];
+        let mut v = b[i];
         for k in 0..i {
-            s -= a[(i, k)] * x[k];
+            v -= s[i + k * n] * x[k];
         }
-        x[i] = s / a[(i, i)];
+        x[i] = v / s[i + i * n];
     }
     for i in (0..n).rev() {
-        let mut s = x[i];
+        let mut v = x[i];
         for k in i + 1..n {
-            s -= a[(k, i)] * x[k];
+            v -= s[k + i * n] * x[k];
         }
-        x[i] = s / a[(i, i)];
+        x[i] = v / s[i + i * n];
     }
     true
+}
+
+/// Upper and lower triangles of WᵀW (columns of W dotted), into `out`.
+pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let (m, n) = (w.nrows(), w.ncols());
+    let ws = w.as_slice();
+    for i in 0..n {
+        let ci = &ws[i * m..(i + 1) * m];
+        for j in i..n {
+            let cj = &ws[j * m..(j + 1) * m];
+            let v: f64 = ci.iter().zip(cj).map(|(a, b)| a * b).sum();
+            out[(i, j)] = v;
+            out[(j, i)] = v;
+        }
+    }
 }
 
 /// Eigenvalues of the symmetric matrix `a` (destroyed) into `eig`, by cyclic
@@ -96,13 +115,7 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>) {
 /// when W is rank-deficient.
 pub fn condition_number(w: &DMatrix<f64>, wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>) -> f64 {
     let n = w.ncols();
-    for i in 0..n {
-        for j in i..n {
-            let v: f64 = (0..w.nrows()).map(|k| w[(k, i)] * w[(k, j)]).sum();
-            wtw[(i, j)] = v;
-            wtw[(j, i)] = v;
-        }
-    }
+    gram(w, wtw);
     symmetric_eigenvalues(wtw, eig);
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     for i in 0..n {
