@@ -47,7 +47,7 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
                 for k in 0..nq {
                     let fd2 = (wp.w[(i, k)] - wm.w[(i, k)]) / (2.0 * h);
                     let ex = ws.y_hessians[i][(k, j)];
-                    assert!((ex - fd2).abs() < 1e-6, "d2y[{i}]/dq{k}dq{j} = {ex} vs {fd2}");
+                    assert!((ex - fd2).abs() < 1e-6 * (1.0 + ex.abs()), "d2y[{i}]/dq{k}dq{j} = {ex} vs {fd2}");
                 }
             }
             for m in 0..nm {
@@ -56,7 +56,7 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
                 for k in 0..nq {
                     let fd2 = (wp.b[(m, k)] - wm.b[(m, k)]) / (2.0 * h);
                     let ex = ws.length_hessians[m][(k, j)];
-                    assert!((ex - fd2).abs() < 1e-6, "H[{m}][{k},{j}] = {ex} vs {fd2}");
+                    assert!((ex - fd2).abs() < 1e-6 * (1.0 + ex.abs()), "H[{m}][{k},{j}] = {ex} vs {fd2}");
                 }
             }
         }

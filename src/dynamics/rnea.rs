@@ -19,19 +19,6 @@ impl Model {
         ws: &mut DynamicsWorkspace,
         tau: &mut [f64],
     ) -> Result<(), EvalError> {
-        self.rnea_checked(q, qd, qdd, tau_ext, ws, tau, true)
-    }
-
-    pub(crate) fn rnea_checked(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        qdd: &[f64],
-        tau_ext: Option<&[f64]>,
-        ws: &mut DynamicsWorkspace,
-        tau: &mut [f64],
-        gravity: bool,
-    ) -> Result<(), EvalError> {
         let n = self.nq();
         check_input("q", q, n)?;
         check_input("qd", qd, n)?;
@@ -44,7 +31,7 @@ impl Model {
         }
         ws.fk.update(self, q);
         self.forward_pass(qd, Some(qdd), ws);
-        let g = if gravity { self.gravity_m_s2 } else { V3::zeros() };
+        let g = self.gravity_m_s2;
         for (b, body) in self.bodies.iter().enumerate() {
             let r = ws.fk.body_rot[b];
             let iw = r * body.inertia_kg_m2 * r.transpose();

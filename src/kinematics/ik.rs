@@ -164,8 +164,7 @@ impl Model {
             iterations += 1;
             // Active set: locked coordinates, and clamped ones at a limit whose
             // descent direction Wᵀr points outward.
-            for j in 0..nq {
-                let c = &self.coordinates[j];
+            for (j, c) in self.coordinates.iter().enumerate() {
                 let gj = ws.w.column(j).dot(&ws.r);
                 ws.g[j] = gj;
                 let at_min = c.clamped && q[j] <= c.min && gj < 0.0;
@@ -200,8 +199,7 @@ impl Model {
                     continue;
                 }
                 let mut step = 0.0f64;
-                for j in 0..nq {
-                    let c = &self.coordinates[j];
+                for (j, c) in self.coordinates.iter().enumerate() {
                     let mut v = q[j] + ws.dx[j];
                     if c.clamped {
                         v = v.clamp(c.min, c.max);

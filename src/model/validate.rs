@@ -104,7 +104,7 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
             parent_of.insert(j.child.as_str(), (i, j.parent.as_str()));
         }
         if j.parent == j.child {
-            c.push(format!("{p}"), format!("parent and child are the same body \"{}\"", j.child));
+            c.push(p.clone(), format!("parent and child are the same body \"{}\"", j.child));
         }
         for (f, fr) in [("parent_frame", &j.parent_frame), ("child_frame", &j.child_frame)] {
             c.finite3(&format!("{p}.{f}.translation_m"), &fr.translation_m);
@@ -169,13 +169,13 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
         let ok = c.finite(&format!("{p}.min"), q.min) & c.finite(&format!("{p}.max"), q.max) & c.finite(&format!("{p}.default"), q.default);
         if ok {
             if q.min > q.max {
-                c.push(format!("{p}"), format!("min {} is greater than max {}", q.min, q.max));
+                c.push(p.clone(), format!("min {} is greater than max {}", q.min, q.max));
             } else if q.default < q.min || q.default > q.max {
                 c.push(format!("{p}.default"), format!("{} is outside [{}, {}]", q.default, q.min, q.max));
             }
         }
         if !q.name.is_empty() && !used_coords.contains(q.name.as_str()) {
-            c.push(format!("{p}"), format!("coordinate \"{}\" drives no joint transform", q.name));
+            c.push(p.clone(), format!("coordinate \"{}\" drives no joint transform", q.name));
         }
     }
 
@@ -326,7 +326,7 @@ fn check_params(c: &mut Collector, path: &str, p: &MuscleParams) {
     }
     if fr_ok && (p.slow_fraction + p.fast_fraction - 1.0).abs() > FRACTION_SUM_TOLERANCE {
         c.push(
-            format!("{path}"),
+            path,
             format!("slow_fraction + fast_fraction must be 1 (within {FRACTION_SUM_TOLERANCE:e}), got {} + {} = {}", p.slow_fraction, p.fast_fraction, p.slow_fraction + p.fast_fraction),
         );
     }
