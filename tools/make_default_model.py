@@ -610,21 +610,43 @@ ELEMENT = {
 # ("serr_ant"), centres and radii from das4_v4.osim.
 SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 
-# The triceps wrap DAS4's cylinder "elbow" (ulna, on the flexion axis, radius 19 mm). A straight
-# path from the humerus to the olecranon would pass close to the axis; two via points, one on the
-# humerus and one on the forearm, on the posterior side at TRICEPS_R from the axis and +-10 deg
-# apart, keep the moment arm near TRICEPS_R across flexion (r = R cos((20 deg + theta)/2)).
-# TRICEPS_R: Murray et al. 2002 peak triceps long-head moment arm, 2.3 cm (seed 000 Table 2).
-TRICEPS_R = 0.023
-TRICEPS = {"triceps_lateral_head", "triceps_long_head", "triceps_medial_head"}
+# Muscles crossing the elbow from the ulna. The forearm is one body (seed 001), so ulna points turn
+# with prono-supination about the forearm axis (x of the elbow frame, through the elbow centre);
+# only points on that axis stay put. The via points below sit on that axis (forearm side) or on
+# the humerus, so these muscles' elbow geometry does not depend on elbow_rx.
+# Triceps heads and anconeus wrap DAS4's cylinder "elbow" (ulna, on the flexion axis, radius
+# 19 mm). Emulation: a humerus via point and a forearm via point, both at EXTENSOR_R from the
+# flexion axis, the forearm one on the forearm axis (proximal, at the olecranon), the humerus one
+# 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment); the chord between them gives r = R cos((10 deg + theta)/2), R at
+# extension and 0.26 R at 140 deg. R: 2.3 cm for the triceps (Murray et al. 2002 peak triceps
+# long-head moment arm, seed 000 Table 2), 1.0 cm for anconeus (DAS4 anconeus_3, -0.88 cm at
+# extension, das4_reference.csv).
+EXTENSOR_R = {"triceps_lateral_head": 0.023, "triceps_long_head": 0.023, "triceps_medial_head": 0.023,
+              "anconeus": 0.010}
+# Brachialis (DAS4 "elbow_circ" wrap): a humerus via point on the anterior distal humerus,
+# 4 cm from the elbow centre and 30 deg anterior of the humeral axis, then a forearm via point on
+# the forearm axis at the level of the coronoid insertion. Peak r = the insertion's distance
+# along the axis (2.7 cm) at about 100 deg of flexion.
+BRACHIALIS_VIA_R = 0.04
+BRACHIALIS_VIA_ANGLE = math.radians(30.0)
+# Biceps and brachioradialis: straight from the humerus to the radius, their lines pass within a
+# few mm of the flexion axis near full extension and cross it at the ends of the prono-supination
+# range (DAS4's brachioradialis itself has -9.8 mm at extension). One humerus via point in front
+# of the distal humerus, (distance from the elbow centre, angle anterior of the humeral axis),
+# keeps them anterior over the whole range. The distance sets the peak moment arm (reached near
+# 90 deg): biceps 4.5 cm (iterated against Murray et al.'s 4.7 cm; DAS4 has 5.3 cm at 90 deg),
+# brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
+# lateral supracondylar ridge, about 7 cm above the epicondyle).
+FLEXOR_VIA = {"biceps_long_head": (0.045, math.radians(20.0)), "biceps_short_head": (0.045, math.radians(20.0)),
+              "brachioradialis": (0.07, math.radians(20.0))}
 
 # Subclavius (no DAS4 element). Gray's Anatomy (41st ed., 2016, pectoral girdle): arises from the
 # junction of the first rib and its costal cartilage, inserts into the subclavian groove on the
 # inferior surface of the middle third of the clavicle. Origin: 3.5 cm lateral of and 3.5 cm
 # below the incisura jugularis (first costochondral junction, on the DAS4 thorax), insertion at
-# 55 % of the SC-AC distance along the clavicle, 8 mm below its axis.
+# 50 % of the SC-AC distance along the clavicle (mid-groove), 8 mm below its axis.
 SUBCLAVIUS_ORIGIN_THORAX = [0.0, -0.035, -0.035]
-SUBCLAVIUS_INSERTION_FRACTION = 0.55
+SUBCLAVIUS_INSERTION_FRACTION = 0.5
 
 
 def wrap_surfaces(das, frames):
@@ -871,8 +893,12 @@ def build(das):
                 mus["path"].append({"body": b, "location_m": l})
             if mus["path"][0]["body"] in ("forearm", "hand") and mus["path"][-1]["body"] in ("scapula", "humerus"):
                 mus["path"].reverse()  # origin first (DAS4 lists tric_long from the insertion)
-            if name in TRICEPS:
-                add_triceps_vias(F, mus)
+            if name in EXTENSOR_R:
+                add_extensor_vias(F, mus, EXTENSOR_R[name])
+            if name == "brachialis":
+                add_brachialis_vias(F, mus)
+            if name in FLEXOR_VIA:
+                add_flexor_via(F, mus, *FLEXOR_VIA[name])
             add_retinaculum_vias(F, mus, das.wraps[el], tori)
             lift_through_surfaces(fk, q_def, mus, surfaces, das.wraps[el])
         for p in mus["path"]:
@@ -927,17 +953,38 @@ def add_retinaculum_vias(F, mus, wrap_names, tori):
         mus["path"].insert(k, {"body": "forearm", "location_m": v_fore})
 
 
-def add_triceps_vias(F, mus):
-    """Two via points about the elbow axis (see TRICEPS_R): humerus side and forearm side."""
-    ins = mus["path"][-1]["location_m"]  # on the forearm; forearm frame = elbow frame at q = 0
-    z = ins[2]
+def elbow_to(F, body, p_elbow):
+    """A point in elbow-frame coordinates at q = 0 (x proximal along the forearm axis, y posterior,
+    z the flexion axis; = forearm body axes at q = 0) -> `body` axes."""
+    return F.to_body(body, vadd(F.origin["forearm"], mvec(F.E["forearm"], p_elbow)))
+
+
+def add_extensor_vias(F, mus, R):
+    """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
     a = math.radians(10.0)
-    v_f = [-TRICEPS_R * math.sin(a), TRICEPS_R * math.cos(a), z]  # distal of posterior
-    v_h_elbow = [TRICEPS_R * math.sin(a), TRICEPS_R * math.cos(a), z]  # proximal of posterior
-    p_thorax = vadd(F.origin["forearm"], mvec(F.E["forearm"], v_h_elbow))
-    v_h = F.to_body("humerus", p_thorax)
+    # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
+    # on the other side of the axis so that the chord lengthens from extension on.
+    v_h = elbow_to(F, "humerus", [R * math.cos(a), -R * math.sin(a), 0.0])
+    v_f = [R, 0.0, 0.0]
     mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
     mus["path"].insert(len(mus["path"]) - 1, {"body": "forearm", "location_m": v_f})
+
+
+def add_flexor_via(F, mus, dist, angle):
+    """One humerus via point before the insertion, at `dist` from the elbow centre and `angle`
+    anterior of the humeral axis, in the plane of the insertion (its z along the flexion axis)."""
+    ins = mus["path"][-1]
+    z = F.to_body("forearm", vadd(F.origin[ins["body"]], mvec(F.E[ins["body"]], ins["location_m"])))[2]
+    v_h = elbow_to(F, "humerus", [dist * math.cos(angle), -dist * math.sin(angle), z])
+    mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
+
+
+def add_brachialis_vias(F, mus):
+    ins = mus["path"][-1]["location_m"]
+    a = BRACHIALIS_VIA_ANGLE
+    v_h = elbow_to(F, "humerus", [BRACHIALIS_VIA_R * math.cos(a), -BRACHIALIS_VIA_R * math.sin(a), 0.0])
+    mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
+    mus["path"].insert(len(mus["path"]) - 1, {"body": "forearm", "location_m": [ins[0], 0.0, 0.0]})
 
 
 # ----------------------------------------------------------------------------- checks (print only)

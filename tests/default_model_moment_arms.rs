@@ -1,0 +1,111 @@
+//! Moment arms of the default model against seed 000 (Tables 1–2, `l_m`, after
+//! Murray, Buchanan & Delp 2002, a study of peak moment arms) and the signs of
+//! flexors and extensors. All values come from the Rust engine (B = ∂x/∂q,
+//! r = −B, OpenSim's sign convention: a flexor has r > 0 about a flexion coordinate).
+use armstiff::model::default::default_model;
+use armstiff::model::{Model, ModelWorkspace};
+
+/// Moment arm r (m) of `muscle` about `coord` at q.
+fn moment_arm(model: &Model, ws: &mut ModelWorkspace, q: &[f64], muscle: &str, coord: &str) -> f64 {
+    let m = model.muscle_index(muscle).unwrap_or_else(|| panic!("no muscle {muscle}"));
+    let c = model.coordinate_index(coord).unwrap_or_else(|| panic!("no coordinate {coord}"));
+    model.evaluate_lengths(q, ws).expect("evaluates");
+    ws.moment_arm(m, c)
+}
+
+/// r over `steps + 1` evenly spaced values of `coord` across its range, others at `base`.
+fn sweep(model: &Model, base: &[f64], muscle: &str, coord: &str, steps: usize) -> Vec<(f64, f64)> {
+    let mut ws = model.workspace();
+    let c = model.coordinate_index(coord).unwrap();
+    let (lo, hi) = (model.coordinates[c].min, model.coordinates[c].max);
+    (0..=steps)
+        .map(|k| {
+            let mut q = base.to_vec();
+            q[c] = lo + (hi - lo) * k as f64 / steps as f64;
+            (q[c], moment_arm(model, &mut ws, &q, muscle, coord))
+        })
+        .collect()
+}
+
+/// Seed 000 Tables 1 (wrist) and 2 (elbow), l_m in cm, with the sign a flexor (+)
+/// or extensor (−) has about this model's flexion coordinate. ECU (0.6 cm) is not
+/// compared: it is not one of seed 001 Table A's 39 muscles, so the model has no ECU.
+const SEED_PEAKS_CM: [(&str, &str, f64); 9] = [
+    ("biceps_long_head", "elbow_rz", 4.7),
+    ("biceps_short_head", "elbow_rz", 4.7),
+    ("brachialis", "elbow_rz", 2.6),
+    ("brachioradialis", "elbow_rz", 7.7),
+    ("triceps_long_head", "elbow_rz", -2.3),
+    ("extensor_carpi_radialis_brevis", "wrist_ry", -1.6),
+    ("extensor_carpi_radialis_longus", "wrist_ry", -1.5),
+    ("flexor_carpi_radialis", "wrist_ry", 1.6),
+    ("flexor_carpi_ulnaris", "wrist_ry", 1.4),
+];
+
+#[test]
+fn peak_moment_arms_are_within_25_percent_of_seed_000() {
+    let model = default_model();
+    let q0 = model.default_q();
+    assert!(model.muscle_index("extensor_carpi_ulnaris").is_none(), "ECU is not a Table A muscle");
+    let mut failures = Vec::new();
+    for (muscle, coord, seed_cm) in SEED_PEAKS_CM {
+        let rs = sweep(&model, &q0, muscle, coord, 140);
+        // Peak in the muscle's own direction (largest r for a flexor, most negative for an extensor).
+        let peak = rs.iter().map(|&(_, r)| r * seed_cm.signum()).fold(f64::NEG_INFINITY, f64::max) * seed_cm.signum();
+        let ratio = peak * 100.0 / seed_cm;
+        eprintln!("{muscle:32} {coord:9} peak {:+.2} cm, seed {seed_cm:+.1} cm, ratio {ratio:.2}", peak * 100.0);
+        if !(0.75..=1.25).contains(&ratio) {
+            failures.push(format!("{muscle} about {coord}: peak {:.2} cm vs seed {seed_cm} cm", peak * 100.0));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Elbow flexors have r ≥ 0 and extensors r ≤ 0 about elbow_rz over the whole
+/// flexion range, at supination, the default (80° pronation) and full pronation;
+/// wrist flexors r ≥ 0 and extensors r ≤ 0 about wrist_ry over its range. A dead
+/// band of 1 mm allows brachioradialis its near-zero moment arm at full
+/// extension (−0.07 mm here; DAS4 has −9.8 mm there, das4_reference.csv).
+#[test]
+fn flexors_and_extensors_have_opposite_signs() {
+    let model = default_model();
+    let q0 = model.default_q();
+    let rx = model.coordinate_index("elbow_rx").unwrap();
+    let (rx_lo, rx_hi) = (model.coordinates[rx].min, model.coordinates[rx].max);
+    let elbow_flexors = ["biceps_long_head", "biceps_short_head", "brachialis", "brachioradialis"];
+    let elbow_extensors = ["triceps_long_head", "triceps_lateral_head", "triceps_medial_head", "anconeus"];
+    let wrist_flexors = ["flexor_carpi_radialis", "flexor_carpi_ulnaris"];
+    let wrist_extensors = ["extensor_carpi_radialis_brevis", "extensor_carpi_radialis_longus"];
+    let dead_band = 1e-3;
+    let mut bad = Vec::new();
+    for pron in [rx_lo, q0[rx], rx_hi] {
+        let mut base = q0.clone();
+        base[rx] = pron;
+        for (muscles, sign) in [(&elbow_flexors, 1.0), (&elbow_extensors, -1.0)] {
+            for m in muscles.iter() {
+                for (q, r) in sweep(&model, &base, m, "elbow_rz", 70) {
+                    if r * sign < -dead_band {
+                        bad.push(format!("{m}: r = {r:+.4} m at elbow_rz {q:.2}, elbow_rx {pron:.2}"));
+                    }
+                }
+                // Away from the range ends every one of them acts in its direction.
+                let mut q = base.clone();
+                q[model.coordinate_index("elbow_rz").unwrap()] = std::f64::consts::FRAC_PI_2;
+                let r = moment_arm(&model, &mut model.workspace(), &q, m, "elbow_rz");
+                if r * sign <= 0.002 {
+                    bad.push(format!("{m}: r = {r:+.4} m at 90° flexion, elbow_rx {pron:.2}"));
+                }
+            }
+        }
+    }
+    for (muscles, sign) in [(&wrist_flexors, 1.0), (&wrist_extensors, -1.0)] {
+        for m in muscles.iter() {
+            for (q, r) in sweep(&model, &q0, m, "wrist_ry", 70) {
+                if r * sign <= 0.0 {
+                    bad.push(format!("{m}: r = {r:+.4} m at wrist_ry {q:.2}"));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
