@@ -142,3 +142,42 @@ fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
     // Evaluate twice per pose in one workspace: the copy path must not leave stale entries.
     check_model(&model, &q_list);
 }
+
+mod property {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+        /// Any pose inside the ranges: exact first and second derivatives of
+        /// y and x agree with central differences.
+        #[test]
+        fn derivatives_are_exact_anywhere_in_range(u in proptest::collection::vec(0.02f64..0.98, 7)) {
+            let model = test_model();
+            let q: Vec<f64> = model.coordinates.iter().zip(&u).map(|(c, s)| c.min + s * (c.max - c.min)).collect();
+            // Keep clear of the conditional point's switch at el_rz = 0.8 rad.
+            let e = model.coordinate_index("el_rz").unwrap();
+            prop_assume!((q[e] - 0.8).abs() > 1e-4);
+            check_model(&model, &[q]);
+        }
+
+        /// Inverse kinematics returns the pose that produced the markers when
+        /// started close to it.
+        #[test]
+        fn inverse_kinematics_round_trips(u in proptest::collection::vec(0.1f64..0.9, 7), d in proptest::collection::vec(-0.02f64..0.02, 7)) {
+            let model = test_model();
+            let qt: Vec<f64> = model.coordinates.iter().zip(&u).map(|(c, s)| c.min + s * (c.max - c.min)).collect();
+            let mut ws = model.workspace();
+            model.evaluate_markers(&qt, &mut ws).unwrap();
+            let y: Vec<f64> = ws.y.iter().copied().collect();
+            let mut q: Vec<f64> = qt.iter().zip(&d).map(|(a, b)| a + b).collect();
+            let mut ik = model.ik_workspace();
+            let rep = model.inverse_kinematics(&y, &mut q, &armstiff::kinematics::IkOptions::default(), &mut ik).unwrap();
+            prop_assert!(rep.residual_norm < 1e-9, "{:?}", rep);
+            for (a, b) in q.iter().zip(&qt) {
+                prop_assert!((a - b).abs() < 1e-6);
+            }
+        }
+    }
+}
