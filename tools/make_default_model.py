@@ -634,10 +634,11 @@ BRACHIALIS_VIA_ANGLE = math.radians(30.0)
 # range (DAS4's brachioradialis itself has -9.8 mm at extension). One humerus via point in front
 # of the distal humerus, (distance from the elbow centre, angle anterior of the humeral axis),
 # keeps them anterior over the whole range. The distance sets the peak moment arm (reached near
-# 90 deg): biceps 4.5 cm (iterated against Murray et al.'s 4.7 cm; DAS4 has 5.3 cm at 90 deg),
+# 90 deg): biceps 5.5 cm, beyond the radial tuberosity's 5.3 cm from the axis, so the peak is the
+# tuberosity's distance, as in DAS4 (5.3 cm at 90 deg; Murray et al. 2002: 4.7 cm; iterated),
 # brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
 # lateral supracondylar ridge, about 7 cm above the epicondyle).
-FLEXOR_VIA = {"biceps_long_head": (0.045, math.radians(20.0)), "biceps_short_head": (0.045, math.radians(20.0)),
+FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0)),
               "brachioradialis": (0.07, math.radians(20.0))}
 
 # Subclavius (no DAS4 element). Gray's Anatomy (41st ed., 2016, pectoral girdle): arises from the
