@@ -13,7 +13,7 @@ impl Model {
             return Err(EvalError::WrongLength { what: "mass matrix rows×cols", expected: n * n, got: m.nrows() * m.ncols() });
         }
         ws.fk.update(self, q);
-        m.fill(0.0);
+        m.as_mut_slice().fill(0.0);
         for (b, body) in self.bodies.iter().enumerate() {
             ws.jv.iter_mut().for_each(|v| *v = V3::zeros());
             ws.jw.iter_mut().for_each(|v| *v = V3::zeros());

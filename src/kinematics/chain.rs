@@ -59,7 +59,7 @@ pub(crate) fn add_to_q(
         return;
     }
     if let Some(hess) = hess.as_deref_mut() {
-        hess.fill(0.0);
+        hess.as_mut_slice().fill(0.0);
     }
     for (s, &k) in rel.iter().enumerate() {
         if let Some(c) = model.elems[k].coordinate {

@@ -45,7 +45,7 @@ pub(crate) fn marker_coordinates(
     mut hy: Option<&mut [DMatrix<f64>]>,
 ) {
     if let Some(w) = w.as_deref_mut() {
-        w.fill(0.0);
+        w.as_mut_slice().fill(0.0);
     }
     s.cached = None;
     for (i, mc) in model.marker_coordinates.iter().enumerate() {

@@ -164,6 +164,10 @@ pub struct Muscle {
     pub elems: Vec<usize>,
     /// Every motion in `elems` is θ = q of its own coordinate.
     pub simple: bool,
+    /// `point_moves[p * elems.len() + t]`: motion `elems[t]` moves path point p.
+    pub point_moves: Vec<bool>,
+    /// `slot_rotation[t]`: motion `elems[t]` is a rotation.
+    pub slot_rotation: Vec<bool>,
 }
 
 /// A validated, compiled model. Create a [`super::ModelWorkspace`] with
@@ -367,13 +371,15 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
                 })
                 .collect();
             let moves = |k: usize, b: Option<usize>| b.map(|b| ancestor[b * ne + k]).unwrap_or(false);
-            let elems_m = (0..ne)
+            let elems_m: Vec<usize> = (0..ne)
                 .filter(|&k| {
                     let n = path.iter().filter(|p| moves(k, p.body)).count();
                     n > 0 && n < path.len()
                 })
                 .collect();
-            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false }
+            let point_moves = path.iter().flat_map(|p| elems_m.iter().map(move |&k| moves(k, p.body))).collect();
+            let slot_rotation = elems_m.iter().map(|&k| elems[k].kind == ElemKind::Rotation).collect();
+            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation }
         })
         .collect();
 
