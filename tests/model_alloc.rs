@@ -62,6 +62,7 @@ fn per_step_calls_do_not_allocate() {
             model.evaluate(&q, &mut ws).unwrap();
             model.evaluate_marker_hessians(&q, &mut ws).unwrap();
             model.evaluate_lengths(&q, &mut ws).unwrap();
+            model.evaluate_muscles(&q, &mut ws).unwrap();
             model.marker_forces_to_generalized(&ws.w, &f_ext, &mut tau_ext).unwrap();
             model.inverse_dynamics(&q, &qd, &qdd, Some(&tau_ext), &mut dy, &mut tau).unwrap();
             model.mass_matrix(&q, &mut dy, &mut mm).unwrap();

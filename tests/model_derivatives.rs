@@ -64,6 +64,14 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
             let hm = &ws.length_hessians[m];
             assert!((hm - hm.transpose()).amax() < 1e-12, "H_{m} symmetric");
         }
+        // The muscle-only and length-only calls give the same numbers.
+        let mut w2 = model.workspace();
+        model.evaluate_muscles(q, &mut w2).unwrap();
+        assert_eq!(w2.lengths, ws.lengths);
+        assert_eq!(w2.b, ws.b);
+        assert_eq!(w2.length_hessians, ws.length_hessians);
+        model.evaluate_lengths(q, &mut w2).unwrap();
+        assert_eq!(w2.b, ws.b);
     }
 }
 

@@ -33,6 +33,14 @@ impl Model {
         Ok(())
     }
 
+    /// Muscle lengths, B and every H_m, without the marker coordinates (for a
+    /// caller that already has y and W at q, e.g. from inverse kinematics).
+    pub fn evaluate_muscles(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        Ok(())
+    }
+
     /// Muscle lengths and B only (no Hessians).
     pub fn evaluate_lengths(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
