@@ -189,3 +189,21 @@ mod property {
         }
     }
 }
+
+#[test]
+fn orientation_angles_at_gimbal_lock_are_an_error_not_nan() {
+    let v = serde_json::json!({
+        "name": "one", "ground": "ground", "gravity_m_s2": [0, 0, -9.81], "subject": {"height_m": 1.0, "mass_kg": 1.0},
+        "bodies": [{"name": "b", "mass_kg": 1.0, "com_m": [0, 0, 0], "inertia_kg_m2": [0.01, 0.01, 0.01, 0, 0, 0]}],
+        "joints": [{"name": "j", "parent": "ground", "child": "b", "transforms": [{"type": "rotation", "axis": [0, 1, 0], "coordinate": "q"}]}],
+        "coordinates": [{"name": "q", "kind": "revolute", "min": -2.0, "max": 2.0, "default": 0.0}],
+        "marker_coordinates": [{"name": "b_ry", "orientation": {"body": "b", "axis": "y"}}, {"name": "b_rx", "orientation": {"body": "b", "axis": "x"}}]
+    });
+    let model = Model::from_json_str(&v.to_string()).unwrap();
+    let mut ws = model.workspace();
+    model.evaluate(&[0.7], &mut ws).unwrap();
+    assert!((ws.y[0] - 0.7).abs() < 1e-14 && ws.y[1].abs() < 1e-14, "a rotation about y is β: {:?}", ws.y);
+    let e = model.evaluate(&[std::f64::consts::FRAC_PI_2], &mut ws).unwrap_err();
+    assert_eq!(e, armstiff::model::EvalError::GimbalLock { index: 0 });
+    assert!(e.to_string().contains("gimbal-lock"));
+}

@@ -12,6 +12,7 @@
 //! α = atan2(−R₁₂, R₂₂), β = asin(R₀₂), γ = atan2(−R₀₁, R₀₀).
 use super::fk::FkState;
 use crate::model::compile::{ElemKind, MarkerCoordinateKind, Model, V3};
+use crate::model::error::EvalError;
 use nalgebra::{DMatrix, DVector};
 
 /// Scratch buffers for one scalar at a time (sized for all motions).
@@ -43,7 +44,7 @@ pub(crate) fn marker_coordinates(
     y: &mut DVector<f64>,
     mut w: Option<&mut DMatrix<f64>>,
     mut hy: Option<&mut [DMatrix<f64>]>,
-) {
+) -> Result<(), EvalError> {
     if let Some(w) = w.as_deref_mut() {
         w.as_mut_slice().fill(0.0);
     }
@@ -115,6 +116,9 @@ pub(crate) fn marker_coordinates(
                 if *axis == 1 {
                     let sv = c0[0].clamp(-1.0, 1.0);
                     let cb2 = 1.0 - sv * sv;
+                    if cb2 <= 1e-24 {
+                        return Err(EvalError::GimbalLock { index: i });
+                    }
                     let f1 = 1.0 / cb2.sqrt();
                     let f2 = sv / (cb2 * cb2.sqrt());
                     y[i] = sv.asin();
@@ -135,6 +139,9 @@ pub(crate) fn marker_coordinates(
                     let av = sign0 * c0[row0];
                     let bv = c1[row1];
                     let rho = av * av + bv * bv;
+                    if rho <= 1e-24 {
+                        return Err(EvalError::GimbalLock { index: i });
+                    }
                     let (fa, fb) = (bv / rho, -av / rho);
                     let faa = -2.0 * av * bv / (rho * rho);
                     let fbb = -faa;
@@ -172,4 +179,5 @@ pub(crate) fn marker_coordinates(
             super::chain::add_to_q(model, fk, rel, &s.g[..r], hslice, w, i, hm, simple);
         }
     }
+    Ok(())
 }

@@ -64,6 +64,9 @@ pub enum EvalError {
     WrongLength { what: &'static str, expected: usize, got: usize },
     /// An entry is NaN or infinite.
     NotFinite { what: &'static str, index: usize, value: f64 },
+    /// Marker coordinate `index` is an orientation angle at the gimbal-lock
+    /// pose of Rx·Ry·Rz (β = ±90°), where α and γ and their derivatives are undefined.
+    GimbalLock { index: usize },
 }
 
 impl fmt::Display for EvalError {
@@ -71,6 +74,9 @@ impl fmt::Display for EvalError {
         match self {
             EvalError::WrongLength { what, expected, got } => write!(f, "{what} has {got} entries, the model needs {expected}"),
             EvalError::NotFinite { what, index, value } => write!(f, "{what}[{index}] is {value}, must be finite"),
+            EvalError::GimbalLock { index } => {
+                write!(f, "marker coordinate y[{index}] is an orientation angle at the gimbal-lock pose (beta = ±90°) where it is undefined")
+            }
         }
     }
 }

@@ -21,7 +21,7 @@ impl Model {
     /// at q (rad, m). Allocation-free.
     pub fn evaluate(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
-        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None);
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None)?;
         path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
         Ok(())
     }
@@ -29,7 +29,7 @@ impl Model {
     /// y and W only (what inverse kinematics iterates on).
     pub fn evaluate_markers(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
-        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None);
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None)?;
         Ok(())
     }
 
@@ -51,7 +51,7 @@ impl Model {
     /// y, W and every ∂²y_i/∂q∂q (for Cartesian stiffness). Allocation-free.
     pub fn evaluate_marker_hessians(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
-        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), Some(&mut ws.y_hessians));
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), Some(&mut ws.y_hessians))?;
         Ok(())
     }
 }
