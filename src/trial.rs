@@ -19,9 +19,9 @@
 //! follows the humerus with the scapulohumeral rhythm of Inman, Saunders &
 //! Abbott (1944): the scapula rotates upwards as the humerus elevates, little
 //! in the first 30–60° (their "setting phase") and by one degree per two of
-//! gleno-humeral motion above; for this reach, which spans the first 55° of
-//! flexion, one degree of upward rotation (`ac_rx`, about the anterior axis,
-//! negative = upward) per four of `gh_ry` (≈ 13° over the reach). The four arm
+//! gleno-humeral motion above; for this reach, which spans 65° of gh_ry from
+//! near the trunk, one degree of upward rotation (`ac_rx`, about the anterior
+//! axis, negative = upward) per four of `gh_ry` (≈ 16° over the reach). The four arm
 //! coordinates gh_rx, gh_ry, gh_rz and elbow_rz take the smallest weighted
 //! change from the start posture that puts the fingertip on the path (a
 //! weighted minimum-norm solution, solved by Newton's method from the previous

@@ -2,7 +2,7 @@
 //! consistency with the model's forward and inverse kinematics, the CSV.
 use armstiff::kinematics::ik::IkOptions;
 use armstiff::model::default::default_model;
-use armstiff::trial::{default_trial, Trial, N};
+use armstiff::trial::{default_trial, Trial};
 
 fn fingertip(t: &Trial, k: usize) -> [f64; 3] {
     [t.y[k][0], t.y[k][1], t.y[k][2]]
@@ -75,8 +75,8 @@ fn inverse_kinematics_of_every_frame_recovers_q() {
     for k in 0..t.time.len() {
         let report = model.inverse_kinematics(&t.y[k], &mut q, &opts, &mut ws).expect("IK converges");
         assert!(report.converged, "frame {k}: {report:?}");
-        for c in 0..N {
-            worst = worst.max((q[c] - t.q[k][c]).abs());
+        for (qc, tc) in q.iter().zip(&t.q[k]) {
+            worst = worst.max((qc - tc).abs());
         }
         cond_min = cond_min.min(report.cond_w);
         cond_max = cond_max.max(report.cond_w);
