@@ -12,7 +12,9 @@ Sources of the numbers (each is cited again where it is used below):
 - Muscle parameters: seed 001 Table C (Yamaguchi et al. 1990), converted to SI.
 - Joint centres, joint axes, marker points, muscle attachment and via points:
   DAS4, the Dynamic Arm Simulator (`das4_v4.osim`, AbdnBiomechEng/arm-model, MIT licence;
-  authors: Dirk Jan (Ed) Chadwick, Dimitra Blana, A. J. (Ton) van den Bogert and colleagues),
+  model constructed by Dimitra Blana, based on the Delft shoulder and elbow model and Wendy
+  Murray's hand model; Blana, Hincapie, Chadwick & Kirsch 2008, J Biomech 41:1714; Blana,
+  Chadwick, van den Bogert & Murray 2016, Comput Methods Biomech Biomed Engin),
   evaluated at DAS4's default pose and re-expressed in this model's frames.
 - Segment inertial parameters of humerus, forearm and hand: de Leva (1996), J Biomech 29:1223-1230,
   Table 4 (adult males, 73.0 kg, 1.741 m). Clavicle and scapula are not in de Leva: DAS4's values.
@@ -794,8 +796,9 @@ def build(das):
             "(coordinates, marker coordinates), Table A (muscles), Table C (muscle parameters, after "
             "Yamaguchi et al. 1990)",
             "DAS4 Dynamic Arm Simulator, das4_v4.osim, AbdnBiomechEng/arm-model, MIT licence "
-            "(Chadwick, Blana, van den Bogert, Kirsch and colleagues): joint centres and axes, markers, "
-            "muscle attachment and via points, clavicle and scapula inertia",
+            "(constructed by D. Blana from the Delft shoulder and elbow model and W. Murray's hand model; "
+            "Blana, Hincapie, Chadwick, Kirsch 2008, J Biomech 41:1714): joint centres and axes, markers, "
+            "muscle attachment and via points, clavicle and scapula mass and centre of mass",
             "de Leva P. (1996) Adjustments to Zatsiorsky-Seluyanov's segment inertia parameters, "
             "J Biomech 29:1223-1230, Table 4 (males): humerus, forearm, hand inertia",
             "Gray's Anatomy, 41st ed. (2016): subclavius attachments",
