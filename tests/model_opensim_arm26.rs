@@ -36,7 +36,7 @@ fn arm26() -> Model {
             {"name": "r_elbow", "parent": "r_humerus", "child": "r_ulna_radius_hand", "parent_frame": {"translation_m": [0.0061, -0.2904, -0.0123]},
              "transforms": [{"type": "rotation", "axis": unit([0.04940001, 0.03660001, 0.99810825]), "coordinate": "r_elbow_flex"}]}],
         "coordinates": [
-            {"name": "r_shoulder_elev", "kind": "revolute", "min": -1.57079633, "max": 3.14159265, "default": 0.0},
+            {"name": "r_shoulder_elev", "kind": "revolute", "min": -std::f64::consts::FRAC_PI_2, "max": std::f64::consts::PI, "default": 0.0},
             {"name": "r_elbow_flex", "kind": "revolute", "min": 0.0, "max": 2.26892803, "default": 0.0}],
         "muscles": [
             muscle("TRIlong", &[("base", [-0.05365, -0.01373, 0.14723]), ("r_humerus", [-0.02714, -0.11441, -0.00664]),

@@ -14,7 +14,7 @@
 //! Path points are an enum (`PathPointKind`) so conditional, moving and
 //! wrap-surface points change only the point and segment stage here.
 use super::fk::FkState;
-use crate::model::compile::{ElemKind, Model, PathPointKind, V3};
+use crate::model::compile::{Model, PathPointKind, V3};
 use nalgebra::{DMatrix, DVector};
 
 /// Preallocated buffers for one muscle at a time.
