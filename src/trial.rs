@@ -331,6 +331,18 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #[test]
+        fn min_jerk_rises_monotonically_from_0_to_1(a in -0.5_f64..1.5, b in -0.5_f64..1.5) {
+            let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+            let (s_lo, s_hi) = (min_jerk(lo), min_jerk(hi));
+            proptest::prop_assert!((0.0..=1.0).contains(&s_lo) && (0.0..=1.0).contains(&s_hi));
+            proptest::prop_assert!(s_lo <= s_hi);
+            // Symmetry of the profile about its midpoint: s(τ) + s(1 − τ) = 1.
+            proptest::prop_assert!((min_jerk(lo) + min_jerk(1.0 - lo) - 1.0).abs() < 1e-12);
+        }
+    }
+
     #[test]
     fn bad_spec_is_a_typed_error() {
         let spec = TrialSpec { movement_s: 2.0, ..TrialSpec::default() };
