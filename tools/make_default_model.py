@@ -782,6 +782,9 @@ def inertia6(I):
 # ----------------------------------------------------------------------------- assembly
 
 
+NOTES = {}  # muscle -> via points added (printed by --check)
+
+
 def build(das):
     F = Frames(das)
     X = F.X
@@ -875,6 +878,7 @@ def build(das):
         name = row[0]
         mus = {"name": name, "params": table_c_params(row), "path": []}
         if name == "subclavius":
+            mus["_notes"] = ["authored from anatomy (no DAS4 element), see SUBCLAVIUS_*"]
             mus["path"] = [
                 {"body": "thorax", "location_m": SUBCLAVIUS_ORIGIN_THORAX},
                 {"body": "clavicle", "location_m": [0.0, -0.008, round(SUBCLAVIUS_INSERTION_FRACTION * sc_len, 6)]},
@@ -907,7 +911,7 @@ def build(das):
             lift_through_surfaces(fk, q_def, mus, surfaces, das.wraps[el])
         for p in mus["path"]:
             p["location_m"] = r6(p["location_m"])
-        mus.pop("_notes", None)
+        NOTES[name] = mus.pop("_notes", [])
         model["muscles"].append(mus)
     return model, F
 
@@ -955,6 +959,7 @@ def add_retinaculum_vias(F, mus, wrap_names, tori):
         k = next(i for i, p in enumerate(mus["path"]) if p["body"] == body)
         mus["path"].insert(k, {"body": "hand", "location_m": v_hand})
         mus["path"].insert(k, {"body": "forearm", "location_m": v_fore})
+        mus.setdefault("_notes", []).append("retinacular via points for DAS4 torus '%s'" % name)
 
 
 def elbow_to(F, body, p_elbow):
@@ -965,6 +970,7 @@ def elbow_to(F, body, p_elbow):
 
 def add_extensor_vias(F, mus, R):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
+    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.3f m" % R)
     a = math.radians(10.0)
     # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
     # on the other side of the axis so that the chord lengthens from extension on.
@@ -977,6 +983,7 @@ def add_extensor_vias(F, mus, R):
 def add_flexor_via(F, mus, dist, angle):
     """One humerus via point before the insertion, at `dist` from the elbow centre and `angle`
     anterior of the humeral axis, in the plane of the insertion (its z along the flexion axis)."""
+    mus.setdefault("_notes", []).append("anterior humeral via point %.3f m from the elbow centre" % dist)
     ins = mus["path"][-1]
     z = F.to_body("forearm", vadd(F.origin[ins["body"]], mvec(F.E[ins["body"]], ins["location_m"])))[2]
     v_h = elbow_to(F, "humerus", [dist * math.cos(angle), -dist * math.sin(angle), z])
@@ -984,6 +991,7 @@ def add_flexor_via(F, mus, dist, angle):
 
 
 def add_brachialis_vias(F, mus):
+    mus.setdefault("_notes", []).append("anterior distal-humerus via point and forearm-axis via point")
     ins = mus["path"][-1]["location_m"]
     a = BRACHIALIS_VIA_ANGLE
     v_h = elbow_to(F, "humerus", [BRACHIALIS_VIA_R * math.cos(a), -BRACHIALIS_VIA_R * math.sin(a), 0.0])
@@ -1049,6 +1057,8 @@ def main():
         f.write("\n")
     print("wrote", a.out, file=sys.stderr)
     if a.check:
+        for name, notes in NOTES.items():
+            print("%-32s %s" % (name, "; ".join(notes) if notes else "DAS4 points only"))
         check(model)
 
 
