@@ -30,8 +30,9 @@ epicondyle EL has a larger x than the medial EM with the arm abducted). P maps i
 
 Every body frame coincides with its proximal joint frame at q = 0, and q = 0 is DAS4's default
 pose (girdle at DAS4 defaults, humerus at DAS4's default 28 deg thoracohumeral elevation, elbow
-extended, forearm supinated, wrist neutral). child_frame is the identity for every joint, so the
-body frame *is* the joint frame at q = 0.
+extended, wrist neutral) except the forearm, taken at DAS4 PS_y = PS_REF = 1.4 rad (80 deg of
+pronation, see PS_REF). child_frame is the identity for every joint, so the body frame *is* the
+joint frame at q = 0.
 """
 import argparse
 import json
