@@ -91,8 +91,13 @@ impl From<EvalError> for IkError {
 /// Preallocated buffers of the inverse kinematics.
 #[derive(Clone, Debug)]
 pub struct IkWorkspace {
-    /// Model evaluation at the last accepted q (y, W).
-    pub model: ModelWorkspace,
+    /// Model evaluation (y, W) at the last returned q; read it with
+    /// [`IkWorkspace::evaluation`].
+    model: ModelWorkspace,
+    /// The q last returned and whether `model` holds y, W there (lets the
+    /// next frame, started from that q, skip one evaluation).
+    last_q: Vec<f64>,
+    last_valid: bool,
     /// Coordinates held at a range limit in the last solve.
     pub at_limit: Vec<bool>,
     free: Vec<bool>,
@@ -104,6 +109,7 @@ pub struct IkWorkspace {
     g: DVector<f64>,
     dx: DVector<f64>,
     q_trial: Vec<f64>,
+    inv_diag: Vec<f64>,
     wtw: DMatrix<f64>,
     eig: DVector<f64>,
 }
@@ -113,6 +119,8 @@ impl IkWorkspace {
         let (nq, ny) = (model.nq(), model.ny());
         IkWorkspace {
             model: model.workspace(),
+            last_q: vec![0.0; nq],
+            last_valid: false,
             at_limit: vec![false; nq],
             free: vec![true; nq],
             r: DVector::zeros(ny),
@@ -123,9 +131,17 @@ impl IkWorkspace {
             g: DVector::zeros(nq),
             dx: DVector::zeros(nq),
             q_trial: vec![0.0; nq],
+            inv_diag: vec![0.0; nq],
             wtw: DMatrix::zeros(nq, nq),
             eig: DVector::zeros(nq),
         }
+    }
+}
+
+impl IkWorkspace {
+    /// y and W (in `y`, `w`) at the q the last successful solve returned.
+    pub fn evaluation(&self) -> &ModelWorkspace {
+        &self.model
     }
 }
 
@@ -153,7 +169,11 @@ impl Model {
                 q[j] = q[j].clamp(c.min, c.max);
             }
         }
-        self.evaluate_markers(q, &mut ws.model)?;
+        let warm = ws.last_valid && ws.last_q.len() == nq && ws.last_q.iter().zip(q.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
+        ws.last_valid = false;
+        if !warm {
+            self.evaluate_markers(q, &mut ws.model)?;
+        }
         let mut cost = residual(y_target, &ws.model.y, &mut ws.r);
         ws.w.copy_from(&ws.model.w);
         let mut lambda = opts.initial_damping;
@@ -194,7 +214,7 @@ impl Model {
                         ws.a[(j, j)] = 1.0;
                     }
                 }
-                if !cholesky_solve(&mut ws.a, &ws.g, &mut ws.dx) {
+                if !cholesky_solve(&mut ws.a, &ws.g, &mut ws.dx, &mut ws.inv_diag) {
                     lambda *= 10.0;
                     continue;
                 }
@@ -248,6 +268,8 @@ impl Model {
                 worst_residual = ws.r[i];
             }
         }
+        ws.last_q.copy_from_slice(q);
+        ws.last_valid = true;
         let cond_w = if opts.compute_condition { condition_number(&ws.model.w, &mut ws.wtw, &mut ws.eig) } else { f64::NAN };
         let report = IkReport { iterations, residual_norm: cost.sqrt(), converged, cond_w, worst_index, worst_residual, limits_hit };
         if report.residual_norm > opts.max_residual {

@@ -2,45 +2,64 @@
 //! solve and cyclic-Jacobi symmetric eigenvalues.
 use nalgebra::{DMatrix, DVector};
 
-/// Solves A·x = b for symmetric positive definite A (overwritten by its
-/// Cholesky factor). Returns false when A is not positive definite.
-pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>) -> bool {
+/// Dot product with four partial sums (lets the compiler keep several
+/// multiply-adds in flight).
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let mut ca = a.chunks_exact(4);
+    let mut cb = b.chunks_exact(4);
+    for (x, y) in (&mut ca).zip(&mut cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, y) in ca.remainder().iter().zip(cb.remainder()) {
+        s += x * y;
+    }
+    s
+}
+
+/// Solves A·x = b for symmetric positive definite A (overwritten: its lower
+/// triangle, read row-major, becomes the Cholesky factor L). Returns false
+/// when A is not positive definite. `inv_diag` (≥ n entries) is scratch for
+/// 1/L_ii, which keeps divisions out of the dependent chains.
+pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
     let n = a.nrows();
-    // Column-major storage: a[(i, j)] = s[i + j n]; the factor L fills the
-    // lower triangle, read row-wise as L[(j, k)] = s[j + k n].
+    let inv = &mut inv_diag[..n];
+    // A is symmetric, so its column-major storage read row-major is A too.
     let s = a.as_mut_slice();
-    for j in 0..n {
-        let mut d = s[j + j * n];
-        for k in 0..j {
-            d -= s[j + k * n] * s[j + k * n];
+    for i in 0..n {
+        let (head, tail) = s.split_at_mut(i * n);
+        let row_i = &mut tail[..n];
+        for j in 0..i {
+            let row_j = &head[j * n..j * n + n];
+            row_i[j] = (row_i[j] - dot(&row_i[..j], &row_j[..j])) * inv[j];
         }
+        let d = row_i[i] - dot(&row_i[..i], &row_i[..i]);
         if d.is_nan() || d <= 0.0 || d.is_infinite() {
             return false;
         }
-        let d = d.sqrt();
-        s[j + j * n] = d;
-        for i in j + 1..n {
-            let mut v = s[i + j * n];
-            for k in 0..j {
-                v -= s[i + k * n] * s[j + k * n];
-            }
-            s[i + j * n] = v / d;
-        }
+        row_i[i] = d.sqrt();
+        inv[i] = 1.0 / row_i[i];
     }
     let x = x.as_mut_slice();
     for i in 0..n {
-        let mut v = b[i];
-        for k in 0..i {
-            v -= s[i + k * n] * x[k];
-        }
-        x[i] = v / s[i + i * n];
+        let row_i = &s[i * n..i * n + n];
+        x[i] = (b[i] - dot(&row_i[..i], &x[..i])) * inv[i];
     }
+    // Lᵀ x = y, eliminating with the rows of L (contiguous).
     for i in (0..n).rev() {
-        let mut v = x[i];
-        for k in i + 1..n {
-            v -= s[k + i * n] * x[k];
+        let row_i = &s[i * n..i * n + n];
+        x[i] *= inv[i];
+        let xi = x[i];
+        for (xk, lik) in x[..i].iter_mut().zip(&row_i[..i]) {
+            *xk -= lik * xi;
         }
-        x[i] = v / s[i + i * n];
     }
     true
 }
@@ -52,8 +71,7 @@ pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     for i in 0..n {
         let ci = &ws[i * m..(i + 1) * m];
         for j in i..n {
-            let cj = &ws[j * m..(j + 1) * m];
-            let v: f64 = ci.iter().zip(cj).map(|(a, b)| a * b).sum();
+            let v = dot(ci, &ws[j * m..(j + 1) * m]);
             out[(i, j)] = v;
             out[(j, i)] = v;
         }
@@ -151,13 +169,14 @@ mod tests {
         let rhs = DVector::from_fn(n, |i, _| i as f64 - 2.0);
         let mut x = DVector::zeros(n);
         let mut f = a.clone();
-        assert!(cholesky_solve(&mut f, &rhs, &mut x));
+        let mut inv = vec![0.0; n];
+        assert!(cholesky_solve(&mut f, &rhs, &mut x, &mut inv));
         assert!((&a * &x - &rhs).amax() < 1e-10);
         let mut wtw = DMatrix::zeros(n, n);
         let c = condition_number(&b, &mut wtw, &mut eig);
         let sv = b.clone().singular_values();
         assert!((c - sv.max() / sv.min()).abs() < 1e-8 * c);
         let mut not_pd = -DMatrix::<f64>::identity(n, n);
-        assert!(!cholesky_solve(&mut not_pd, &rhs, &mut x));
+        assert!(!cholesky_solve(&mut not_pd, &rhs, &mut x, &mut inv));
     }
 }
