@@ -137,6 +137,7 @@ fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
     // "simple" and the chain rule becomes a copy: check that path too.
     let text = std::fs::read_to_string(fixture("test_arm.json")).unwrap();
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["joints"][0]["transforms"].as_array_mut().unwrap().remove(5);
     v["joints"][0]["transforms"].as_array_mut().unwrap().remove(3);
     v["joints"][1]["transforms"].as_array_mut().unwrap().remove(2);
     v["joints"][2]["transforms"].as_array_mut().unwrap().remove(1);

@@ -143,6 +143,11 @@ pub enum FunctionSpec {
     /// Piecewise linear through (x, y); x strictly increasing, ≥ 2 points;
     /// extrapolated linearly with the end slopes.
     PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
+    /// OpenSim's SimmSpline: the cubic spline of Forsythe, Malcolm & Moler
+    /// (1977) whose end third derivatives match the cubics through the first
+    /// and last four points (the parabola through 3 points, the line
+    /// for 2); extrapolated linearly with the end slopes.
+    SimmSpline { x: Vec<f64>, y: Vec<f64> },
 }
 
 /// Revolute (rad) or prismatic (m) coordinate.

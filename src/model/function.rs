@@ -18,6 +18,8 @@ pub enum Function {
     /// Natural cubic spline: knots x, values y, second derivatives m at the knots.
     Spline { x: Vec<f64>, y: Vec<f64>, m: Vec<f64> },
     PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
+    /// Cubic pieces y_k + b_k·t + c_k·t² + d_k·t³, t = x − x_k (OpenSim SimmSpline).
+    Cubic { x: Vec<f64>, y: Vec<f64>, b: Vec<f64>, c: Vec<f64>, d: Vec<f64> },
 }
 
 impl Function {
@@ -29,6 +31,10 @@ impl Function {
             Some(FunctionSpec::Constant { value }) => Function::Constant { value: *value },
             Some(FunctionSpec::Spline { x, y }) => Function::Spline { m: natural_spline_moments(x, y), x: x.clone(), y: y.clone() },
             Some(FunctionSpec::PiecewiseLinear { x, y }) => Function::PiecewiseLinear { x: x.clone(), y: y.clone() },
+            Some(FunctionSpec::SimmSpline { x, y }) => {
+                let (b, c, d) = fmm_coefficients(x, y);
+                Function::Cubic { x: x.clone(), y: y.clone(), b, c, d }
+            }
         }
     }
 
@@ -47,6 +53,22 @@ impl Function {
                 let k = segment(xs, x);
                 let s = (ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k]);
                 FunctionValue { value: ys[k] + s * (x - xs[k]), d1: s, d2: 0.0 }
+            }
+            Function::Cubic { x: xs, y: ys, b, c, d } => {
+                let n = xs.len();
+                if x < xs[0] {
+                    return FunctionValue { value: ys[0] + (x - xs[0]) * b[0], d1: b[0], d2: 0.0 };
+                }
+                if x > xs[n - 1] {
+                    return FunctionValue { value: ys[n - 1] + (x - xs[n - 1]) * b[n - 1], d1: b[n - 1], d2: 0.0 };
+                }
+                let k = segment(xs, x);
+                let t = x - xs[k];
+                FunctionValue {
+                    value: ys[k] + t * (b[k] + t * (c[k] + t * d[k])),
+                    d1: b[k] + t * (2.0 * c[k] + 3.0 * t * d[k]),
+                    d2: 2.0 * c[k] + 6.0 * t * d[k],
+                }
             }
             Function::Spline { x: xs, y: ys, m } => {
                 let n = xs.len();
@@ -124,6 +146,60 @@ fn natural_spline_moments(x: &[f64], y: &[f64]) -> Vec<f64> {
     m
 }
 
+/// Coefficients of the Forsythe–Malcolm–Moler cubic spline (Computer Methods
+/// for Mathematical Computations, 1977, routine SPLINE), the algorithm of
+/// OpenSim's SimmSpline: not-natural end conditions that make the end third
+/// derivatives equal those of the cubics through the end four points, so a
+/// cubic is reproduced exactly. Tridiagonal system solved by elimination.
+fn fmm_coefficients(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let n = x.len();
+    let mut b = vec![0.0; n];
+    let mut c = vec![0.0; n];
+    let mut d = vec![0.0; n];
+    if n == 2 {
+        let s = (y[1] - y[0]) / (x[1] - x[0]);
+        return (vec![s, s], c, d);
+    }
+    let last = n - 1;
+    // h_i in d, diagonal in b, right-hand side (second divided differences) in c.
+    d[0] = x[1] - x[0];
+    c[1] = (y[1] - y[0]) / d[0];
+    for i in 1..last {
+        d[i] = x[i + 1] - x[i];
+        b[i] = 2.0 * (d[i - 1] + d[i]);
+        c[i + 1] = (y[i + 1] - y[i]) / d[i];
+        c[i] = c[i + 1] - c[i];
+    }
+    b[0] = -d[0];
+    b[last] = -d[last - 1];
+    c[0] = 0.0;
+    c[last] = 0.0;
+    if n > 3 {
+        let start = c[2] / (x[3] - x[1]) - c[1] / (x[2] - x[0]);
+        let end = c[last - 1] / (x[last] - x[n - 3]) - c[n - 3] / (x[last - 1] - x[n - 4]);
+        c[0] = start * d[0] * d[0] / (x[3] - x[0]);
+        c[last] = -end * d[last - 1] * d[last - 1] / (x[last] - x[n - 4]);
+    }
+    for i in 1..n {
+        let t = d[i - 1] / b[i - 1];
+        b[i] -= t * d[i - 1];
+        c[i] -= t * c[i - 1];
+    }
+    c[last] /= b[last];
+    for i in (0..last).rev() {
+        c[i] = (c[i] - d[i] * c[i + 1]) / b[i];
+    }
+    b[last] = (y[last] - y[last - 1]) / d[last - 1] + d[last - 1] * (c[last - 1] + 2.0 * c[last]);
+    for i in 0..last {
+        b[i] = (y[i + 1] - y[i]) / d[i] - d[i] * (c[i + 1] + 2.0 * c[i]);
+        d[i] = (c[i + 1] - c[i]) / d[i];
+        c[i] *= 3.0;
+    }
+    c[last] *= 3.0;
+    d[last] = d[last - 1];
+    (b, c, d)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,6 +230,33 @@ mod tests {
         let f = Function::from_spec(Some(&FunctionSpec::Spline { x: vec![0.0, 1.0, 3.0], y: vec![1.0, 3.0, 7.0] }));
         let v = f.eval(2.2);
         assert!((v.value - 5.4).abs() < 1e-13 && (v.d1 - 2.0).abs() < 1e-13 && v.d2.abs() < 1e-13);
+    }
+
+    #[test]
+    fn simm_spline_reproduces_a_cubic_and_has_exact_derivatives() {
+        let cubic = |x: f64| 0.3 - 1.2 * x + 0.7 * x * x - 0.25 * x * x * x;
+        let xs = vec![-1.5, -0.7, 0.1, 0.4, 1.3, 2.0];
+        let ys: Vec<f64> = xs.iter().map(|&x| cubic(x)).collect();
+        let f = Function::from_spec(Some(&FunctionSpec::SimmSpline { x: xs.clone(), y: ys }));
+        for x in [-1.5, -1.0, -0.2, 0.25, 0.9, 1.7, 2.0] {
+            let v = f.eval(x);
+            assert!((v.value - cubic(x)).abs() < 1e-12, "value at {x}");
+            assert!((v.d1 - (-1.2 + 1.4 * x - 0.75 * x * x)).abs() < 1e-11, "slope at {x}");
+            assert!((v.d2 - (1.4 - 1.5 * x)).abs() < 1e-10, "curvature at {x}");
+        }
+        // Linear extrapolation with the end slopes.
+        let e = f.eval(2.5);
+        assert!((e.value - (cubic(2.0) + 0.5 * f.eval(2.0).d1)).abs() < 1e-12 && e.d2 == 0.0);
+        check_derivatives(&f, &[-1.2, 0.05, 0.5, 1.9]);
+        // Three points (DAS4's moving path points) and two points.
+        let g = Function::from_spec(Some(&FunctionSpec::SimmSpline { x: vec![-1.5, 0.0, 1.5], y: vec![0.00279, 0.00949, 0.01869] }));
+        for (x, y) in [(-1.5, 0.00279), (0.0, 0.00949), (1.5, 0.01869)] {
+            assert!((g.eval(x).value - y).abs() < 1e-15);
+        }
+        check_derivatives(&g, &[-1.0, 0.3, 1.2]);
+        assert!((g.eval(-1.0).d2 - g.eval(1.2).d2).abs() < 1e-12, "three points give the parabola through them");
+        let h = Function::from_spec(Some(&FunctionSpec::SimmSpline { x: vec![0.0, 2.0], y: vec![1.0, 2.0] }));
+        assert_eq!((h.eval(1.0).value, h.eval(1.0).d1, h.eval(3.0).value), (1.5, 0.5, 2.5));
     }
 
     #[test]
