@@ -104,6 +104,38 @@ fn conditional_point_changes_the_path_on_both_sides_of_its_range() {
 }
 
 #[test]
+fn a_moving_path_point_follows_its_functions() {
+    let model = test_model();
+    let m = model.muscle_index("elbow_via").unwrap();
+    let (rx, rz) = (model.coordinate_index("el_rx").unwrap(), model.coordinate_index("el_rz").unwrap());
+    let p = &model.muscles[m].path[2];
+    assert!(p.offsets[0].is_some() && p.offsets[1].is_none() && p.offsets[2].is_some());
+    let mut ws = model.workspace();
+    let mut q = model.default_q();
+    q[rx] = 0.0;
+    q[rz] = 1.0;
+    model.evaluate(&q, &mut ws).unwrap();
+    // Local location (0.018, 0, −0.02 + 0.005 − 0.01) on the forearm.
+    let fore = model.body_index("fore").unwrap();
+    let want = ws.fk.body_rot[fore] * nalgebra::Vector3::new(0.018, 0.0, -0.025) + ws.fk.body_pos[fore];
+    let prev = ws.fk.point(Some(model.body_index("upper").unwrap()), &model.muscles[m].path[1].location_m);
+    let next = ws.fk.point(Some(fore), &model.muscles[m].path[3].location_m);
+    let first = ws.fk.point(Some(model.body_index("upper").unwrap()), &model.muscles[m].path[0].location_m);
+    let len = (prev - first).norm() + (want - prev).norm() + (next - want).norm();
+    assert!((ws.lengths[m] - len).abs() < 1e-14, "{} vs {len}", ws.lengths[m]);
+    // Its offsets are not joint motions: no generalized force, no body moves.
+    let mut dy = model.dynamics_workspace();
+    let mut tau = vec![0.0; model.nq()];
+    let zero = vec![0.0; model.nq()];
+    model.inverse_dynamics(&q, &zero, &zero, None, &mut dy, &mut tau).unwrap();
+    let mut q2 = q.clone();
+    q2[rx] = 0.5;
+    let mut ws2 = model.workspace();
+    model.evaluate(&q2, &mut ws2).unwrap();
+    assert!((ws2.lengths[m] - ws.lengths[m]).abs() > 1e-4);
+}
+
+#[test]
 fn muscles_ignore_motions_they_do_not_cross() {
     let model = test_model();
     let mut ws = model.workspace();
@@ -142,6 +174,7 @@ fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
     v["joints"][1]["transforms"].as_array_mut().unwrap().remove(2);
     v["joints"][2]["transforms"].as_array_mut().unwrap().remove(1);
     v["joints"][2]["transforms"][0].as_object_mut().unwrap().remove("function");
+    v["muscles"][1]["path"].as_array_mut().unwrap().remove(2);
     let model = Model::from_json_str(&v.to_string()).unwrap();
     assert!(model.bodies.iter().all(|b| b.simple_chain) && model.muscles.iter().all(|m| m.simple));
     let full = test_model();

@@ -89,6 +89,9 @@ fn functions_conditionals_and_wraps_are_checked() {
     v["muscles"][2]["path"][0]["conditional"] = json!({"coordinate": "el_rz", "range": [0.0, 1.0]});
     v["wrap_objects"] = json!([{"name": "humerus_cyl", "body": "upper", "shape": {"cylinder": {"radius_m": 0.02, "length_m": 0.1}}}]);
     v["coordinates"].as_array_mut().unwrap().push(json!({"name": "idle", "kind": "revolute", "min": 0, "max": 1, "default": 0}));
+    v["muscles"][1]["path"][2]["moving"]["x"]["coordinate"] = json!("elx");
+    v["muscles"][1]["path"][2]["moving"]["z"]["function"] = json!({"piecewise_linear": {"x": [0.0], "y": [1.0]}});
+    v["muscles"][0]["path"][0]["moving"] = json!({"y": {"coordinate": "sh_rx", "function": {"linear": {"slope": 0.01, "intercept": 0.0}}}});
     let ps = problems(&v);
     has(&ps, "joints[0].transforms[3].function.spline: x has 3 values but y has 2");
     has(&ps, "joints[0].transforms[3].function.spline.x[1]: x must be strictly increasing");
@@ -96,6 +99,9 @@ fn functions_conditionals_and_wraps_are_checked() {
     has(&ps, "muscles[2].path[0].conditional: origin and insertion cannot be conditional");
     has(&ps, "wrap_objects[0]: wrap object \"humerus_cyl\": path wrapping is not supported");
     has(&ps, "coordinates[7]: coordinate \"idle\" drives no joint transform");
+    has(&ps, "muscles[1].path[2].moving.x.coordinate: unknown coordinate \"elx\"");
+    has(&ps, "muscles[1].path[2].moving.z.function.piecewise_linear.x: needs at least 2 points");
+    has(&ps, "muscles[0].path[0].moving: a moving path point must be on a body, not on the ground");
 }
 
 #[test]

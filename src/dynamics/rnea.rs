@@ -57,6 +57,8 @@ impl Model {
             let tk = match e.kind {
                 ElemKind::Rotation => a.dot(&(m - ws.fk.origin[k].cross(&f))),
                 ElemKind::Translation => a.dot(&f),
+                // Moves a muscle path point only: no mass, no generalized force.
+                ElemKind::PointOffset => 0.0,
             };
             tau[c] += ws.fk.theta_d1[k] * tk;
         }
@@ -112,6 +114,7 @@ impl Model {
                         a += wd.cross(&d) + w.cross(&w.cross(&d)) + 2.0 * w.cross(&(ax * td)) + ax * tdd;
                         p += d;
                     }
+                    ElemKind::PointOffset => {}
                 }
             }
             shift(&w, &wd, &mut p, &mut v, &mut a, ws.fk.body_pos[b]);

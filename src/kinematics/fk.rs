@@ -63,11 +63,17 @@ impl FkState {
                 match e.kind {
                     ElemKind::Translation => t.pos += a * self.theta[k],
                     ElemKind::Rotation => t.rot *= rotation_about(&e.axis, self.theta[k]),
+                    ElemKind::PointOffset => {}
                 }
             }
             let t = t.then(&body.child_frame_inv);
             self.body_rot[b] = t.rot;
             self.body_pos[b] = t.pos;
+        }
+        for k in model.point_elem_start..model.elems.len() {
+            let e = &model.elems[k];
+            self.axis[k] = self.body_rot[e.body] * e.axis;
+            self.origin[k] = self.body_pos[e.body];
         }
     }
 
@@ -91,7 +97,7 @@ impl FkState {
     pub fn point_derivative(&self, model: &Model, k: usize, p: &V3) -> V3 {
         match model.elems[k].kind {
             ElemKind::Rotation => self.axis[k].cross(&(p - self.origin[k])),
-            ElemKind::Translation => self.axis[k],
+            ElemKind::Translation | ElemKind::PointOffset => self.axis[k],
         }
     }
 }

@@ -81,7 +81,13 @@ pub(crate) fn muscle_paths(
         let r = rel.len();
         for (a, &pi) in s.active.iter().enumerate() {
             let p = &m.path[pi];
-            let pw = fk.point(p.body, &p.location_m);
+            let mut local = p.location_m;
+            for (a, o) in p.offsets.iter().enumerate() {
+                if let Some(k) = o {
+                    local[a] += fk.theta[*k];
+                }
+            }
+            let pw = fk.point(p.body, &local);
             s.pts[a] = pw;
             for (t, &k) in rel.iter().enumerate() {
                 s.jac[a * rm + t] = if m.point_moves[pi * r + t] { fk.point_derivative(model, k, &pw) } else { V3::zeros() };

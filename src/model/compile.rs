@@ -56,6 +56,10 @@ pub fn rotation_about(axis: &V3, angle: f64) -> M3 {
 pub enum ElemKind {
     Rotation,
     Translation,
+    /// Translation of one moving path point along a body axis: moves that
+    /// point only, no body (kept after all joint motions, so it is the last
+    /// motion on its point's chain).
+    PointOffset,
 }
 
 /// One elementary motion of a joint: θ = function(q[coordinate]) about/along
@@ -68,7 +72,8 @@ pub struct Elem {
     pub function: Function,
     /// The function is the identity (θ = q).
     pub identity: bool,
-    /// Child body of the joint this motion belongs to.
+    /// Child body of the joint this motion belongs to (for a `PointOffset`,
+    /// the body the point is on).
     pub body: usize,
 }
 
@@ -151,6 +156,8 @@ pub struct PathPoint {
     /// m, body axes.
     pub location_m: V3,
     pub kind: PathPointKind,
+    /// `PointOffset` motions adding to the location along body x, y, z (moving points).
+    pub offsets: [Option<usize>; 3],
 }
 
 /// A muscle-tendon unit.
@@ -188,6 +195,8 @@ pub struct Model {
     pub markers: Vec<Marker>,
     pub marker_coordinates: Vec<MarkerCoordinate>,
     pub muscles: Vec<Muscle>,
+    /// `elems[point_elem_start..]` are the `PointOffset` motions.
+    pub point_elem_start: usize,
     /// `ancestor[b * elems.len() + k]`: elementary motion k moves body b.
     pub(crate) ancestor: Vec<bool>,
     /// The (possibly scaled) file this model was compiled from.
@@ -316,6 +325,35 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
             simple_chain: false,
         });
     }
+    // Moving path points: one PointOffset motion per driven axis, after all joints.
+    let point_elem_start = elems.len();
+    let mut offsets_of: Vec<Vec<[Option<usize>; 3]>> = Vec::with_capacity(spec.muscles.len());
+    for m in &spec.muscles {
+        let mut per_point = Vec::with_capacity(m.path.len());
+        for p in &m.path {
+            let mut offs = [None; 3];
+            if let (Some(mv), Some(bi)) = (&p.moving, resolve(&p.body)) {
+                for (a, ax) in [&mv.x, &mv.y, &mv.z].into_iter().enumerate() {
+                    if let Some(ax) = ax {
+                        let function = Function::from_spec(Some(&ax.function));
+                        let mut axis = V3::zeros();
+                        axis[a] = 1.0;
+                        offs[a] = Some(elems.len());
+                        elems.push(Elem {
+                            kind: ElemKind::PointOffset,
+                            axis,
+                            coordinate: if matches!(function, Function::Constant { .. }) { None } else { Some(coord_index[ax.coordinate.as_str()]) },
+                            identity: function.is_identity(),
+                            function,
+                            body: bi,
+                        });
+                    }
+                }
+            }
+            per_point.push(offs);
+        }
+        offsets_of.push(per_point);
+    }
     let ne = elems.len();
     let mut ancestor = vec![false; bodies.len() * ne];
     for b in 0..bodies.len() {
@@ -357,27 +395,37 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
     let muscles: Vec<Muscle> = spec
         .muscles
         .iter()
-        .map(|m| {
+        .zip(&offsets_of)
+        .map(|(m, offs)| {
             let path: Vec<PathPoint> = m
                 .path
                 .iter()
-                .map(|p| PathPoint {
+                .zip(offs)
+                .map(|(p, o)| PathPoint {
                     body: resolve(&p.body),
                     location_m: V3::from(p.location_m),
                     kind: match &p.conditional {
                         None => PathPointKind::Fixed,
                         Some(c) => PathPointKind::Conditional { coordinate: coord_index[c.coordinate.as_str()], range: c.range },
                     },
+                    offsets: *o,
                 })
                 .collect();
-            let moves = |k: usize, b: Option<usize>| b.map(|b| ancestor[b * ne + k]).unwrap_or(false);
+            // Motion k moves point p: a joint motion moving its body, or one of its own offsets.
+            let moves = |k: usize, p: &PathPoint| {
+                if k >= point_elem_start {
+                    p.offsets.contains(&Some(k))
+                } else {
+                    p.body.map(|b| ancestor[b * ne + k]).unwrap_or(false)
+                }
+            };
             let elems_m: Vec<usize> = (0..ne)
                 .filter(|&k| {
-                    let n = path.iter().filter(|p| moves(k, p.body)).count();
+                    let n = path.iter().filter(|p| moves(k, p)).count();
                     n > 0 && n < path.len()
                 })
                 .collect();
-            let point_moves = path.iter().flat_map(|p| elems_m.iter().map(move |&k| moves(k, p.body))).collect();
+            let point_moves = path.iter().flat_map(|p| elems_m.iter().map(move |&k| moves(k, p))).collect();
             let slot_rotation = elems_m.iter().map(|&k| elems[k].kind == ElemKind::Rotation).collect();
             Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation }
         })
@@ -396,6 +444,7 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
         markers,
         marker_coordinates: Vec::new(),
         muscles,
+        point_elem_start,
         ancestor,
         spec: spec.clone(),
     };

@@ -269,8 +269,10 @@ pub struct MuscleSpec {
     pub path: Vec<PathPointSpec>,
 }
 
-/// A path point fixed to a body. With `conditional`, the point is part of the
-/// path only while the coordinate lies within `range` (OpenSim ConditionalPathPoint).
+/// A path point on a body. With `conditional`, the point is part of the path
+/// only while the coordinate lies within `range` (OpenSim ConditionalPathPoint).
+/// With `moving`, its body-frame location is `location_m` plus, per axis, a
+/// function of a coordinate (OpenSim MovingPathPoint: write `location_m` = 0).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PathPointSpec {
@@ -279,6 +281,28 @@ pub struct PathPointSpec {
     pub location_m: [f64; 3],
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub conditional: Option<ConditionalSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moving: Option<MovingSpec>,
+}
+
+/// Coordinate-driven offsets of a moving path point along the body axes, m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub x: Option<MovingAxisSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub y: Option<MovingAxisSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z: Option<MovingAxisSpec>,
+}
+
+/// Offset along one body axis = function(coordinate), m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingAxisSpec {
+    pub coordinate: String,
+    pub function: FunctionSpec,
 }
 
 /// Activity condition of a conditional path point: coordinate within [range[0], range[1]].

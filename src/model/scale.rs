@@ -107,6 +107,12 @@ pub fn scale_spec(m: &ModelFile, s: f64, k: f64) -> ModelFile {
         p.phi0_n *= k / s;
         for pt in mu.path.iter_mut() {
             pt.location_m = v3(pt.location_m, s);
+            if let Some(mv) = pt.moving.as_mut() {
+                for a in [&mut mv.x, &mut mv.y, &mut mv.z].into_iter().flatten() {
+                    let inp = if prismatic.contains(a.coordinate.as_str()) { 1.0 / s } else { 1.0 };
+                    a.function = scale_function(&a.function, s, inp);
+                }
+            }
             if let Some(c) = pt.conditional.as_mut() {
                 if prismatic.contains(c.coordinate.as_str()) {
                     c.range = [c.range[0] * s, c.range[1] * s];

@@ -222,6 +222,18 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
                 c.push(format!("{pp}.body"), format!("unknown body \"{}\" (bodies: {})", pt.body, list(&bodies)));
             }
             c.finite3(&format!("{pp}.location_m"), &pt.location_m);
+            if let Some(mv) = &pt.moving {
+                if pt.body == m.ground {
+                    c.push(format!("{pp}.moving"), "a moving path point must be on a body, not on the ground");
+                }
+                for (axis, a) in [("x", &mv.x), ("y", &mv.y), ("z", &mv.z)] {
+                    let Some(a) = a else { continue };
+                    if !coords.contains(a.coordinate.as_str()) {
+                        c.push(format!("{pp}.moving.{axis}.coordinate"), format!("unknown coordinate \"{}\" (coordinates: {})", a.coordinate, list(&coords)));
+                    }
+                    check_function(&mut c, &format!("{pp}.moving.{axis}.function"), &a.function);
+                }
+            }
             if let Some(cond) = &pt.conditional {
                 if k == 0 || k == last {
                     c.push(format!("{pp}.conditional"), "origin and insertion cannot be conditional");
