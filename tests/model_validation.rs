@@ -8,7 +8,7 @@ fn base() -> Value {
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
 
-fn problems(v: &Value) -> Vec<String> {
+fn problems(v: &impl ToString) -> Vec<String> {
     match Model::from_json_str(&v.to_string()) {
         Ok(_) => Vec::new(),
         Err(ModelError::Invalid(p)) => p.iter().map(|p| p.to_string()).collect(),
@@ -112,10 +112,21 @@ fn syntax_and_shape_errors_give_line_and_column() {
     }
     let mut v = base();
     v["bodies"][0]["colour"] = json!("red");
-    match Model::from_json_str(&serde_json::to_string_pretty(&v).unwrap()) {
-        Err(e @ ModelError::Syntax { .. }) => assert!(e.to_string().contains("unknown field `colour`"), "{e}"),
-        other => panic!("expected an unknown-field error, got {other:?}"),
-    }
+    v["joints"][1]["transforms"][0]["type"] = json!("twist");
+    v["muscles"][2]["params"]["phi0"] = json!(3.0);
+    v["muscles"][0]["path"][1]["location_m"] = json!([0.0, 0.1]);
+    v["coordinates"][0]["min"] = json!("low");
+    v["extra"] = json!(1);
+    let ps = problems(&serde_json::to_string_pretty(&v).unwrap());
+    has(&ps, "bodies[0]: unknown field `colour`");
+    has(&ps, "joints[1].transforms[0]: unknown variant `twist`");
+    has(&ps, "muscles[2].params: unknown field `phi0`");
+    has(&ps, "muscles[0].path[1]: invalid length 2");
+    has(&ps, "coordinates[0]: invalid type: string \"low\"");
+    has(&ps, "extra: unknown field");
+    let mut v = base();
+    v.as_object_mut().unwrap().remove("joints");
+    has(&problems(&v.to_string()), "joints: missing");
     match Model::from_path("/nonexistent/model.json") {
         Err(e @ ModelError::Io { .. }) => assert!(e.to_string().contains("/nonexistent/model.json")),
         other => panic!("expected an I/O error, got {other:?}"),

@@ -204,11 +204,11 @@ pub struct Model {
 }
 
 impl Model {
-    /// Parses, validates and compiles a model from JSON text.
+    /// Parses, validates and compiles a model from JSON text. JSON syntax
+    /// errors come with line and column; shape errors (unknown, missing or
+    /// mistyped fields) and validation problems with their JSON paths.
     pub fn from_json_str(text: &str) -> Result<Model, ModelError> {
-        let spec: ModelFile = serde_json::from_str(text)
-            .map_err(|e| ModelError::Syntax { line: e.line(), column: e.column(), message: e.to_string() })?;
-        Model::from_spec(spec)
+        Model::from_spec(super::parse::parse_model_file(text)?)
     }
 
     /// Reads a model file (JSON).

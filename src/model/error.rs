@@ -20,10 +20,10 @@ impl fmt::Display for Problem {
 pub enum ModelError {
     /// The file could not be read.
     Io { path: String, message: String },
-    /// The text is not JSON of the model shape (syntax error, unknown or missing
-    /// field, wrong type); line and column are 1-based.
+    /// The text is not JSON; line and column are 1-based.
     Syntax { line: usize, column: usize, message: String },
-    /// The file parsed but describes an invalid model: every problem found.
+    /// The file is JSON but not a valid model (unknown, missing or mistyped
+    /// fields, or failed validation): every problem found, with JSON paths.
     Invalid(Vec<Problem>),
 }
 
