@@ -179,4 +179,10 @@ fn scaling_scales_lengths_masses_and_inertias() {
         assert!((s.muscles[k].params.phi0_n - m.muscles[k].params.phi0_n * 1.2 / 1.1).abs() < 1e-9);
     }
     assert!(matches!(m.scaled(-1.0, f64::NAN), Err(ModelError::Invalid(p)) if p.len() == 2));
+    // A scaled model written out and read back is the same model.
+    let back = Model::from_json_str(&s.to_json()).unwrap();
+    assert_eq!(back.spec, s.spec);
+    let mut w2 = back.workspace();
+    back.evaluate(&qs, &mut w2).unwrap();
+    assert_eq!(w2.lengths, w1.lengths);
 }

@@ -228,6 +228,13 @@ impl Model {
         compile(spec)
     }
 
+    /// The model file (after any scaling) as pretty-printed JSON; loading it
+    /// again gives the same model.
+    pub fn to_json(&self) -> String {
+        // A ModelFile holds only strings, numbers, lists and maps: serialising cannot fail.
+        serde_json::to_string_pretty(&self.spec).unwrap_or_default()
+    }
+
     /// Number of generalized coordinates.
     pub fn nq(&self) -> usize {
         self.coordinates.len()
