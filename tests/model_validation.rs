@@ -186,3 +186,71 @@ fn scaling_scales_lengths_masses_and_inertias() {
     back.evaluate(&qs, &mut w2).unwrap();
     assert_eq!(w2.lengths, w1.lengths);
 }
+
+mod never_panics {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn leaves(v: &Value, path: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+        match v {
+            Value::Object(m) => {
+                for (k, x) in m {
+                    path.push(k.clone());
+                    leaves(x, path, out);
+                    path.pop();
+                }
+            }
+            Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    path.push(i.to_string());
+                    leaves(x, path, out);
+                    path.pop();
+                }
+            }
+            _ => out.push(path.clone()),
+        }
+    }
+
+    fn set(v: &mut Value, path: &[String], new: Value) {
+        let mut cur = v;
+        for p in path {
+            cur = match cur {
+                Value::Object(m) => m.get_mut(p).unwrap(),
+                Value::Array(a) => &mut a[p.parse::<usize>().unwrap()],
+                _ => unreachable!(),
+            };
+        }
+        *cur = new;
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// Any leaf of a valid file replaced by a hostile value: loading gives a
+        /// model or a typed error naming a place, and a loaded model evaluates
+        /// without panicking.
+        #[test]
+        fn corrupted_files_give_errors_not_panics(picks in proptest::collection::vec((any::<prop::sample::Index>(), 0usize..8), 1..4)) {
+            let mut v = base();
+            let mut all = Vec::new();
+            leaves(&v, &mut Vec::new(), &mut all);
+            for (idx, which) in picks {
+                let path = &all[idx.index(all.len())];
+                let new = [json!(0.0), json!(-1.0), json!(1e300), json!(""), json!("upper"), Value::Null, json!([]), json!(1e-300)][which].clone();
+                set(&mut v, path, new);
+            }
+            match Model::from_json_str(&v.to_string()) {
+                Ok(m) => {
+                    let mut ws = m.workspace();
+                    let _ = m.evaluate(&m.default_q(), &mut ws);
+                    let mut dy = m.dynamics_workspace();
+                    let mut tau = vec![0.0; m.nq()];
+                    let z = vec![0.0; m.nq()];
+                    let _ = m.inverse_dynamics(&m.default_q(), &z, &z, None, &mut dy, &mut tau);
+                }
+                Err(ModelError::Invalid(p)) => prop_assert!(!p.is_empty() && p.iter().all(|p| !p.path.is_empty())),
+                Err(e) => prop_assert!(!e.to_string().is_empty()),
+            }
+        }
+    }
+}
