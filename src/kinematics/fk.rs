@@ -34,8 +34,9 @@ impl FkState {
         }
     }
 
-    /// Recomputes everything at q (length `model.nq()`, checked by callers).
-    pub fn update(&mut self, model: &Model, q: &[f64]) {
+    /// Recomputes everything at q (length `model.nq()`, checked by the callers:
+    /// use `Model::forward_kinematics`).
+    pub(crate) fn update(&mut self, model: &Model, q: &[f64]) {
         for (k, e) in model.elems.iter().enumerate() {
             let (v, d1, d2) = match e.coordinate {
                 None => (e.function.eval(0.0).value, 0.0, 0.0),

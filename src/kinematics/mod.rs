@@ -8,6 +8,6 @@ pub mod path;
 
 pub use fk::FkState;
 pub mod ik;
-pub mod linalg;
+pub(crate) mod linalg;
 
 pub use ik::{IkError, IkOptions, IkReport, IkWorkspace};
