@@ -62,7 +62,7 @@ pub enum ElemKind {
     PointOffset,
 }
 
-/// One elementary motion of a joint: θ = function(q[coordinate]) about/along
+/// One elementary motion of a joint: θ = function(q_coordinate) about/along
 /// `axis` (unit, in the frame in which it acts).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Elem {
@@ -146,7 +146,7 @@ pub struct MarkerCoordinate {
 #[derive(Clone, Debug, PartialEq)]
 pub enum PathPointKind {
     Fixed,
-    /// Part of the path only while q[coordinate] ∈ [range[0], range[1]].
+    /// Part of the path only while `q[coordinate]` ∈ `[range[0], range[1]]`.
     Conditional { coordinate: usize, range: [f64; 2] },
 }
 

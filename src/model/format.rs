@@ -70,7 +70,7 @@ pub struct BodySpec {
     pub com_m: [f64; 3],
     /// Inertia about the centre of mass in body axes, kg·m²:
     /// [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (tensor components, not products of inertia
-    /// with a minus sign: the tensor is [[Ixx,Ixy,Ixz],[Ixy,Iyy,Iyz],[Ixz,Iyz,Izz]]).
+    /// with a minus sign: the tensor is `[[Ixx,Ixy,Ixz],[Ixy,Iyy,Iyz],[Ixz,Iyz,Izz]]`).
     pub inertia_kg_m2: [f64; 6],
 }
 
@@ -305,7 +305,7 @@ pub struct MovingAxisSpec {
     pub function: FunctionSpec,
 }
 
-/// Activity condition of a conditional path point: coordinate within [range[0], range[1]].
+/// Activity condition of a conditional path point: coordinate within `[range[0], range[1]]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConditionalSpec {
