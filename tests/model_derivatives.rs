@@ -64,6 +64,15 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
             let hm = &ws.length_hessians[m];
             assert!((hm - hm.transpose()).amax() < 1e-12, "H_{m} symmetric");
         }
+        // B and H_m vanish outside each muscle's coordinate block.
+        for (m, mu) in model.muscles.iter().enumerate() {
+            for j in (0..nq).filter(|j| !mu.coordinates.contains(j)) {
+                assert_eq!(ws.b[(m, j)], 0.0, "B[{m},{j}] outside the block");
+                for k in 0..nq {
+                    assert_eq!(ws.length_hessians[m][(j, k)], 0.0);
+                }
+            }
+        }
         // The muscle-only and length-only calls give the same numbers.
         let mut w2 = model.workspace();
         model.evaluate_muscles(q, &mut w2).unwrap();

@@ -175,6 +175,9 @@ pub struct Muscle {
     pub point_moves: Vec<bool>,
     /// `slot_rotation[t]`: motion `elems[t]` is a rotation.
     pub slot_rotation: Vec<bool>,
+    /// Coordinates the length can depend on (sorted): B's row and H_m are
+    /// zero outside them, so Γ = Σ Φ_m H_m can be summed over these blocks.
+    pub coordinates: Vec<usize>,
 }
 
 /// A validated, compiled model. Create a [`super::ModelWorkspace`] with
@@ -434,7 +437,10 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
                 .collect();
             let point_moves = path.iter().flat_map(|p| elems_m.iter().map(move |&k| moves(k, p))).collect();
             let slot_rotation = elems_m.iter().map(|&k| elems[k].kind == ElemKind::Rotation).collect();
-            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation }
+            let mut coordinates: Vec<usize> = elems_m.iter().filter_map(|&k| elems[k].coordinate).collect();
+            coordinates.sort_unstable();
+            coordinates.dedup();
+            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation, coordinates }
         })
         .collect();
 
