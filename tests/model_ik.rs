@@ -52,9 +52,15 @@ fn a_target_beyond_a_limit_stops_at_the_limit_and_says_so() {
     let mut q = m.default_q();
     q[e] = 2.0;
     let opts = IkOptions { max_residual: 1.0, ..IkOptions::default() };
+    // A start outside the range is moved onto it, and the report says so.
+    let mut q_out = q.clone();
+    q_out[e] = 3.5;
+    let rep0 = m.inverse_kinematics(&y, &mut q_out, &opts, &mut m.ik_workspace()).unwrap();
+    assert_eq!(rep0.start_clamped, 1);
     let mut ws = m.ik_workspace();
     let rep = m.inverse_kinematics(&y, &mut q, &opts, &mut ws).unwrap();
     assert!(rep.limits_hit >= 1 && ws.at_limit[e], "{rep:?} {:?}", ws.at_limit);
+    assert_eq!(rep.start_clamped, 0);
     assert_eq!(q[e], 2.5);
     assert!(rep.residual_norm > 1e-3);
 }

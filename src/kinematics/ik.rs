@@ -57,6 +57,9 @@ pub struct IkReport {
     /// Number of clamped coordinates held at a range limit (which ones:
     /// [`IkWorkspace::at_limit`]).
     pub limits_hit: usize,
+    /// Number of clamped coordinates whose start value lay outside its range
+    /// and was moved onto it before iterating.
+    pub start_clamped: usize,
 }
 
 /// Why inverse kinematics failed.
@@ -161,12 +164,14 @@ impl Model {
         let (nq, ny) = (self.nq(), self.ny());
         check_input("y", y_target, ny)?;
         check_input("q", q, nq)?;
+        let mut start_clamped = 0;
         for (j, c) in self.coordinates.iter().enumerate() {
             ws.at_limit[j] = false;
             if c.locked {
                 q[j] = c.default;
             } else if c.clamped && (q[j] < c.min || q[j] > c.max) {
                 q[j] = q[j].clamp(c.min, c.max);
+                start_clamped += 1;
             }
         }
         let warm = ws.last_valid && ws.last_q.len() == nq && ws.last_q.iter().zip(q.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
@@ -271,7 +276,7 @@ impl Model {
         ws.last_q.copy_from_slice(q);
         ws.last_valid = true;
         let cond_w = if opts.compute_condition { condition_number(&ws.model.w, &mut ws.wtw, &mut ws.eig) } else { f64::NAN };
-        let report = IkReport { iterations, residual_norm: cost.sqrt(), converged, cond_w, worst_index, worst_residual, limits_hit };
+        let report = IkReport { iterations, residual_norm: cost.sqrt(), converged, cond_w, worst_index, worst_residual, limits_hit, start_clamped };
         if report.residual_norm > opts.max_residual {
             return Err(IkError::Unreachable { worst: self.marker_coordinates[worst_index].name.clone(), worst_residual, report });
         }
