@@ -3,10 +3,19 @@
 //! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
+// Physics and data, no FFI.
+pub mod dynamics;
+pub mod kinematics;
+pub mod model;
 pub mod muscle;
-pub mod plot;
 pub mod pt;
+pub mod pt_joint;
+pub mod trial;
+
+// Reports.
+pub mod plot;
+
+// Co-simulation interface and the thin FMI layer.
 pub mod cosim;
 pub mod fmi;
 pub mod fmu_models;
-pub mod pt_joint;

@@ -13,13 +13,19 @@ enum Cli {
     Lump(cli::lump::LumpArgs),
     /// Run one muscle of a model from rest and print its forces and PT linearisation.
     Muscle(cli::muscle::MuscleArgs),
+    /// Evaluate a model at a pose: coordinates, marker coordinates, muscle lengths and moment arms.
+    Model(cli::model::ModelArgs),
+    /// Write the default reaching trial as a marker CSV (time, y[1]…y[15]).
+    Trial(cli::trial::TrialArgs),
 }
 
 fn main() -> ExitCode {
-    let result = match Cli::parse() {
+    let result: Result<(), Box<dyn std::error::Error>> = match Cli::parse() {
         Cli::Pt(args) => cli::pt::run(&args),
         Cli::Lump(args) => cli::lump::run(&args),
         Cli::Muscle(args) => cli::muscle::run(&args).map_err(Into::into),
+        Cli::Model(args) => cli::model::run(&args).map_err(Into::into),
+        Cli::Trial(args) => cli::trial::run(&args).map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

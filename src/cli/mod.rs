@@ -1,4 +1,7 @@
-//! Subcommands of the `armstiff` tool, one module each.
+//! Subcommands of the `armstiff` binary: one module per subcommand, each with
+//! its clap args struct and `run()`.
 pub mod lump;
+pub mod model;
 pub mod muscle;
 pub mod pt;
+pub mod trial;
