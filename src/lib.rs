@@ -4,3 +4,4 @@
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
 pub mod muscle;
+pub mod estimator;

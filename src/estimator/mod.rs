@@ -1,0 +1,7 @@
+//! The arm-stiffness estimator of seed 001, in parts that need only matrices and vectors:
+//! the bounded force QP, the stiffness assembly, the causal differentiator and the per-joint
+//! PT analysis. The lead wires them to the arm and muscle models.
+pub mod qp;
+
+#[cfg(test)]
+pub(crate) mod test_rng;
