@@ -27,7 +27,9 @@
 //! joint's torque capacity (a fraction of a mN·m for an arm), while the conditioning of the KKT
 //! system stays far from Clarabel's regularisation level. The torque thus obtained is the
 //! closest, in the s-weighted least-squares sense, that the bounds allow. The bounds are hard
-//! constraints in both forms, so the step never fails for infeasibility.
+//! constraints in both forms, so the step never fails for infeasibility. For T far out of
+//! reach the penalised form is shifted and w rescaled so that its data stay O(1) (see the
+//! comment in [`ForceSolver::solve`]); the residual then keeps a relative accuracy ~1/w.
 //!
 //! Everything Clarabel needs is built in [`ForceSolver::new`]; a step only overwrites values with
 //! Clarabel's data-updating API (`update_P/q/A/b`; presolve, zero-dropping and equilibration are
@@ -239,8 +241,11 @@ pub struct ForceSolver {
     a_eq: Vec<f64>,
     a_pen: Vec<f64>,
     b: Vec<f64>,
+    b_pen: Vec<f64>,
+    t0: Vec<f64>,
     q_eq: Vec<f64>,
     q_pen: Vec<f64>,
+    p_pen: Vec<f64>,
     row_scale: Vec<f64>,
     phi: Vec<f64>,
     torque_error: Vec<f64>,
@@ -331,6 +336,7 @@ impl ForceSolver {
         };
         let mut p_pen_diag = p_diag.clone();
         p_pen_diag.extend(std::iter::repeat_n(w, k));
+        let p_pen = p_pen_diag.clone();
         let cones_eq = [SupportedConeT::ZeroConeT(k), SupportedConeT::NonnegativeConeT(2 * m)];
         let b = vec![0.0; k + 2 * m];
         let a_eq = constraint_pattern(m, k, false);
@@ -366,9 +372,12 @@ impl ForceSolver {
             penalised,
             a_eq: a_eq.nzval.clone(),
             a_pen: a_pen.nzval.clone(),
+            b_pen: b.clone(),
+            t0: vec![0.0; k],
             b,
             q_eq,
             q_pen,
+            p_pen,
             row_scale: vec![1.0; k],
             phi: vec![0.0; m],
             torque_error: vec![0.0; k],
@@ -502,11 +511,37 @@ impl ForceSolver {
             self.phi.copy_from_slice(&self.equality.solution.x);
             QpStatus::Solved
         } else {
-            self.penalised.update_A(&self.a_pen).map_err(upd)?;
-            self.penalised.update_b(&self.b).map_err(upd)?;
-            if self.mode == QpMode::Hybrid {
-                self.penalised.update_q(&self.q_pen).map_err(upd)?;
+            // The residual t of an unreachable T can be ~1e4 (in units of the torque capacity)
+            // while everything else is O(1); Clarabel then mistakes the problem for infeasible.
+            // So t = t₀ + t̂ with t₀_j = clamp(T_j, lo_j, hi_j) − T_j, [lo_j, hi_j] the interval
+            // hull of row j's reachable torques: the rows keep O(1) right-hand sides clamp(T),
+            // the penalty becomes ½w t̂² + w t₀·t̂ + const, and w is divided by ρ = ‖t₀‖∞ when
+            // ρ > 1 so that the gradient w·t, hence the duals, stay O(w) (the forces' share of
+            // the objective stays ~1/w of the residual's).
+            self.b_pen.copy_from_slice(&self.b);
+            let mut rho = 0.0f64;
+            for j in 0..k {
+                let (mut lo, mut hi) = (0.0, 0.0);
+                for i in 0..m {
+                    let a = self.a_eq[i * stride + j];
+                    let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
+                    lo += x.min(y);
+                    hi += x.max(y);
+                }
+                let clamped = self.b[j].clamp(lo, hi);
+                self.t0[j] = clamped - self.b[j];
+                self.b_pen[j] = clamped;
+                rho = rho.max(self.t0[j].abs());
             }
+            let w_eff = self.penalty_weight / rho.max(1.0);
+            for j in 0..k {
+                self.p_pen[m + j] = w_eff;
+                self.q_pen[m + j] = w_eff * self.t0[j];
+            }
+            self.penalised.update_P(&self.p_pen).map_err(upd)?;
+            self.penalised.update_q(&self.q_pen).map_err(upd)?;
+            self.penalised.update_A(&self.a_pen).map_err(upd)?;
+            self.penalised.update_b(&self.b_pen).map_err(upd)?;
             self.penalised.solve();
             iterations += self.penalised.solution.iterations;
             let pen_status = self.penalised.solution.status;
@@ -737,9 +772,11 @@ mod tests {
         let mut rng = TestRng::new(4);
         let (m, k) = (9, 3);
         let mut penalised = 0;
-        for _ in 0..40 {
+        for case in 0..40 {
             let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
-            let t: Vec<f64> = (0..k).map(|_| rng.uniform(-200.0, 200.0)).collect();
+            // Up to 1e5 times beyond reach, where the shifted penalised form matters.
+            let reach = [1.0, 1e2, 1e5][case % 3];
+            let t: Vec<f64> = (0..k).map(|_| reach * rng.uniform(-200.0, 200.0)).collect();
             let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(QpMode::MinNorm, phi0.clone())).expect("new");
             let rep = s
                 .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
@@ -751,23 +788,44 @@ mod tests {
             }
             assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
             penalised += 1;
-            // Gradient of ½‖(rᵀΦ − T)/s‖² in z = Φ/φ₀: h_i = Σ_j (r_ij φ₀_i / s_j)(e_j / s_j).
+            // Gradient of ½‖(rᵀΦ − T)/s‖² in z = Φ/φ₀: h_i = Σ_j (r_ij φ₀_i / s_j)(e_j / s_j),
+            // compared with the scaled residual's size (the penalty keeps ~1e-6 of it).
             let e = s.torque_error();
             let sc = s.row_scale();
+            let size = (0..k).map(|j| (e[j] / sc[j]).abs()).fold(1.0, f64::max);
             for i in 0..m {
-                let h: f64 = (0..k).map(|j| r[(i, j)] * phi0[i] / sc[j] * e[j] / sc[j]).sum();
+                let h: f64 = (0..k).map(|j| r[(i, j)] * phi0[i] / sc[j] * e[j] / sc[j]).sum::<f64>() / size;
                 let at_lo = phi[i] <= lo[i] + 1e-6 * phi0[i];
                 let at_hi = phi[i] >= hi[i] - 1e-6 * phi0[i];
                 if at_lo && !at_hi {
-                    assert!(h > -1e-4, "muscle {i} at lower bound, h = {h}");
+                    assert!(h > -1e-4, "case {case}: muscle {i} at lower bound, h = {h}");
                 } else if at_hi && !at_lo {
-                    assert!(h < 1e-4, "muscle {i} at upper bound, h = {h}");
+                    assert!(h < 1e-4, "case {case}: muscle {i} at upper bound, h = {h}");
                 } else if !at_lo && !at_hi {
-                    assert!(h.abs() < 1e-4, "free muscle {i}, h = {h}");
+                    assert!(h.abs() < 1e-4, "case {case}: free muscle {i}, h = {h}");
                 }
             }
         }
-        assert!(penalised >= 10, "only {penalised} infeasible cases");
+        assert!(penalised >= 20, "only {penalised} infeasible cases");
+    }
+
+    #[test]
+    fn torque_a_million_times_out_of_reach_is_still_penalised() {
+        let r = DMatrix::from_column_slice(3, 1, &[0.02, -0.03, 0.04]);
+        let lo = [1.0, 2.0, 3.0];
+        let hi = [100.0, 200.0, 300.0];
+        let cap = 0.02 * 100.0 - 0.03 * 2.0 + 0.04 * 300.0;
+        let mut s = ForceSolver::new(3, 1, &ForceSolverConfig::new(QpMode::MinNorm, vec![500.0; 3])).expect("new");
+        let t = [1e6 * cap];
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
+            .expect("solve");
+        assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+        let expect = [hi[0], lo[1], hi[2]];
+        for i in 0..3 {
+            assert!((s.forces()[i] - expect[i]).abs() < 1e-4 * hi[i], "muscle {i}: {}", s.forces()[i]);
+        }
+        assert!((rep.torque_residual - (t[0] - cap)).abs() < 1e-9 * t[0], "{}", rep.torque_residual);
     }
 
     /// Moment arms shaped like seed 001's arm: 39 muscles, 15 coordinates of which the last 3
