@@ -2,6 +2,7 @@
 //! the bounded force QP, the stiffness assembly, the causal differentiator and the per-joint
 //! PT analysis. The lead wires them to the arm and muscle models.
 pub mod qp;
+pub mod stiffness;
 
 #[cfg(test)]
 pub(crate) mod test_rng;
