@@ -3,6 +3,7 @@
 //! PT analysis. The lead wires them to the arm and muscle models.
 pub mod qp;
 pub mod stiffness;
+pub mod differentiator;
 
 #[cfg(test)]
 pub(crate) mod test_rng;
