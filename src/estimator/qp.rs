@@ -204,12 +204,16 @@ pub struct ForceSolverConfig {
     pub penalty_weight: f64,
     /// Clarabel iteration limit per form.
     pub max_iter: u32,
+    /// Clarabel's iterative refinement of each KKT solve. Off by default: at this size
+    /// (39×15) it more than doubles the solve time, and every test here (random problems,
+    /// torques up to 1e6 times out of reach) meets its tolerances without it.
+    pub iterative_refinement: bool,
 }
 
 impl ForceSolverConfig {
     /// `mode` with the default penalty weight and iteration limit.
     pub fn new(mode: QpMode, phi0_n: Vec<f64>) -> Self {
-        Self { mode, phi0_n, penalty_weight: DEFAULT_PENALTY_WEIGHT, max_iter: 100 }
+        Self { mode, phi0_n, penalty_weight: DEFAULT_PENALTY_WEIGHT, max_iter: 100, iterative_refinement: false }
     }
 }
 
@@ -263,7 +267,7 @@ impl fmt::Debug for ForceSolver {
     }
 }
 
-fn settings(max_iter: u32) -> Result<DefaultSettings<f64>, QpError> {
+fn settings(max_iter: u32, refine: bool) -> Result<DefaultSettings<f64>, QpError> {
     DefaultSettingsBuilder::default()
         .verbose(false)
         .presolve_enable(false)
@@ -273,6 +277,7 @@ fn settings(max_iter: u32) -> Result<DefaultSettings<f64>, QpError> {
         .tol_gap_abs(TOLERANCE)
         .tol_gap_rel(TOLERANCE)
         .tol_feas(TOLERANCE)
+        .iterative_refinement_enable(refine)
         .build()
         .map_err(|e| QpError::Setup(e.to_string()))
 }
@@ -350,7 +355,7 @@ impl ForceSolver {
             &a_eq,
             &b,
             &cones_eq,
-            settings(config.max_iter)?,
+            settings(config.max_iter, config.iterative_refinement)?,
         )
         .map_err(setup)?;
         let penalised = DefaultSolver::new(
@@ -359,7 +364,7 @@ impl ForceSolver {
             &a_pen,
             &b,
             &cones_eq,
-            settings(config.max_iter)?,
+            settings(config.max_iter, config.iterative_refinement)?,
         )
         .map_err(setup)?;
         Ok(Self {
@@ -908,6 +913,24 @@ mod tests {
         assert!(matches!(rep.status, QpStatus::Solved | QpStatus::Penalised(_)), "{:?}", rep.status);
         assert_eq!(s.forces()[0], 50.0);
         assert!(rep.torque_residual < 1e-5, "{}", rep.torque_residual);
+    }
+
+    #[test]
+    fn iterative_refinement_gives_the_same_forces() {
+        let mut rng = TestRng::new(6);
+        let (r, phi0, lo, hi) = arm_sized(&mut rng);
+        let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        let t = torque_of(&r, &feas);
+        let p = QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None };
+        let plain = ForceSolverConfig::new(QpMode::MinNorm, phi0.clone());
+        let refined = ForceSolverConfig { iterative_refinement: true, ..plain.clone() };
+        let mut a = ForceSolver::new(39, 15, &plain).expect("new");
+        let mut b = ForceSolver::new(39, 15, &refined).expect("new");
+        assert_eq!(a.solve(&p).expect("solve").status, QpStatus::Solved);
+        assert_eq!(b.solve(&p).expect("solve").status, QpStatus::Solved);
+        for i in 0..39 {
+            assert!((a.forces()[i] - b.forces()[i]).abs() < 1e-6 * phi0[i], "muscle {i}");
+        }
     }
 
     #[test]

@@ -168,28 +168,32 @@ impl StiffnessAssembler {
             return Err(StiffnessError::BadGamma(inp.gamma));
         }
 
-        let r = inp.moment_arms;
+        // Column-major slices: column j of r is rs[j·m..(j+1)·m].
+        let rs = inp.moment_arms.as_slice();
         for (s, (_, phi)) in sets.iter().enumerate() {
             let km = &mut self.k_m[s];
             for i in 0..m {
                 km[i] = inp.gamma * phi[i] / inp.x0[i];
             }
-            let g = &mut self.gamma_mat[s];
+            let g = self.gamma_mat[s].as_mut_slice();
             g.fill(0.0);
-            for (i, h) in inp.hessians.iter().enumerate() {
-                for (a, b) in g.iter_mut().zip(h.iter()) {
-                    *a += phi[i] * b;
+            for (h, &p) in inp.hessians.iter().zip(phi.iter()) {
+                for (gv, hv) in g.iter_mut().zip(h.as_slice()) {
+                    *gv += p * hv;
                 }
             }
-            let rr = &mut self.joint[s];
-            rr.copy_from(g);
+            let rr = self.joint[s].as_mut_slice();
+            rr.copy_from_slice(g);
+            // rᵀK_M r is symmetric: each pair once.
             for c in 0..k {
-                for a in 0..k {
-                    let mut acc = 0.0;
-                    for i in 0..m {
-                        acc += r[(i, a)] * km[i] * r[(i, c)];
+                let rc = &rs[c * m..(c + 1) * m];
+                for a in 0..=c {
+                    let ra = &rs[a * m..(a + 1) * m];
+                    let acc: f64 = ra.iter().zip(rc).zip(km.iter()).map(|((x, y), kk)| x * kk * y).sum();
+                    rr[c * k + a] += acc;
+                    if a != c {
+                        rr[a * k + c] += acc;
                     }
-                    rr[(a, c)] += acc;
                 }
             }
         }
