@@ -5,3 +5,5 @@
 
 pub mod muscle;
 pub mod estimator;
+pub mod plot;
+pub mod pt;
