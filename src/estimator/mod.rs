@@ -4,6 +4,7 @@
 pub mod qp;
 pub mod stiffness;
 pub mod differentiator;
+pub mod joint_pt;
 
 #[cfg(test)]
 pub(crate) mod test_rng;
