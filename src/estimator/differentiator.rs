@@ -168,8 +168,8 @@ impl Differentiator {
         } else {
             let e = (-w * h).exp();
             let (p11, p12, p21, p22) = (e * (1.0 + w * h), e * h, -e * w * w * h, e * (1.0 - w * h));
-            for i in 0..n {
-                let (u0, u1) = (self.u_curr[i], q[i]);
+            for (i, &u1) in q.iter().enumerate() {
+                let u0 = self.u_curr[i];
                 let d1 = (u1 - u0) / h;
                 // u(τ) = u0 + c1 τ + c2 τ² on [0, h].
                 let (c1, c2) = if self.samples >= 2 {

@@ -496,8 +496,8 @@ impl ForceSolver {
             self.b[k + m + i] = -p.phi_min[i] / self.phi0[i];
         }
         if let (QpMode::Hybrid, Some(emg)) = (self.mode, p.phi_emg) {
-            for i in 0..m {
-                self.q_eq[i] = -emg[i] / self.phi0[i];
+            for (i, e) in emg.iter().enumerate() {
+                self.q_eq[i] = -e / self.phi0[i];
                 self.q_pen[i] = self.q_eq[i];
             }
         }
@@ -595,6 +595,7 @@ fn check_vec(what: &'static str, v: &[f64], n: usize) -> Result<(), QpError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the formulas they check
 mod tests {
     use super::*;
     use crate::estimator::test_rng::TestRng;

@@ -394,7 +394,8 @@ impl CartesianStiffness {
             (0..k).map(|c| self.w_inv.column(c).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
         let cond = norm_w * norm_inv;
         self.condition = if cond.is_finite() { cond } else { f64::INFINITY };
-        if !(self.condition <= limit) {
+        // condition is never NaN here (non-finite values became ∞ above).
+        if self.condition > limit {
             return Err(StiffnessError::SingularJacobian { condition: self.condition, limit });
         }
         Ok(())
@@ -402,6 +403,7 @@ impl CartesianStiffness {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the formulas they check
 mod tests {
     use super::*;
     use crate::estimator::test_rng::TestRng;
