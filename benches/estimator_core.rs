@@ -13,14 +13,16 @@ fn qp(c: &mut Criterion) {
     let s = arm_sized::step(&mut rng);
     let big: Vec<f64> = s.torque.iter().map(|t| 3.0 * t.signum() * t.abs().max(1.0)).collect();
     for (name, mode) in [("min_norm", QpMode::MinNorm), ("hybrid", QpMode::Hybrid)] {
-        let mut solver =
-            ForceSolver::new(arm_sized::MUSCLES, arm_sized::COORDS, &ForceSolverConfig::new(mode, s.phi0.clone()))
-                .expect("new");
-        for (label, torque) in [("reachable", &s.torque), ("unreachable", &big)] {
-            let p = QpProblem { moment_arms: &s.r, torque, phi_min: &s.lo, phi_max: &s.hi, phi_emg: Some(&s.emg) };
-            c.bench_function(&format!("qp_39x15_{name}_{label}"), |b| {
-                b.iter(|| black_box(solver.solve(black_box(&p)).expect("solve")))
-            });
+        // Dense moment-arm block, and the declared 3 crossings per muscle.
+        for (pattern, crossings) in [("dense", None), ("crossings", Some(arm_sized::crossings()))] {
+            let cfg = ForceSolverConfig { crossings, ..ForceSolverConfig::new(mode, s.phi0.clone()) };
+            let mut solver = ForceSolver::new(arm_sized::MUSCLES, arm_sized::COORDS, &cfg).expect("new");
+            for (label, torque) in [("reachable", &s.torque), ("unreachable", &big)] {
+                let p = QpProblem { moment_arms: &s.r, torque, phi_min: &s.lo, phi_max: &s.hi, phi_emg: Some(&s.emg) };
+                c.bench_function(&format!("qp_39x15_{name}_{pattern}_{label}"), |b| {
+                    b.iter(|| black_box(solver.solve(black_box(&p)).expect("solve")))
+                });
+            }
         }
     }
 }

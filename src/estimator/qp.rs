@@ -157,6 +157,10 @@ pub enum QpError {
     BadPenaltyWeight(f64),
     /// `Hybrid` needs Φ_emg.
     MissingEmg,
+    /// A declared crossing names a coordinate that does not exist.
+    BadCrossing { muscle: usize, coordinate: usize, coordinates: usize },
+    /// A non-zero moment arm (m or dimensionless) where the crossings say there is none.
+    OutsideCrossings { muscle: usize, coordinate: usize, value: f64 },
     /// Clarabel refused the problem at setup or update.
     Setup(String),
     /// Valid inputs, but Clarabel could not solve either form.
@@ -185,6 +189,14 @@ impl fmt::Display for QpError {
                 write!(f, "penalty weight must be finite and positive, got {w}")
             }
             QpError::MissingEmg => write!(f, "hybrid mode needs phi_emg"),
+            QpError::BadCrossing { muscle, coordinate, coordinates } => write!(
+                f,
+                "crossings of muscle {muscle} name coordinate {coordinate}, but there are {coordinates}"
+            ),
+            QpError::OutsideCrossings { muscle, coordinate, value } => write!(
+                f,
+                "moment arm of muscle {muscle} at coordinate {coordinate} is {value}, outside its declared crossings"
+            ),
             QpError::Setup(s) => write!(f, "Clarabel setup: {s}"),
             QpError::Failed(r) => write!(f, "force QP failed: {r}"),
         }
@@ -208,12 +220,23 @@ pub struct ForceSolverConfig {
     /// (39×15) it more than doubles the solve time, and every test here (random problems,
     /// torques up to 1e6 times out of reach) meets its tolerances without it.
     pub iterative_refinement: bool,
+    /// Per muscle, the coordinates whose moment arm can be non-zero (the joints its path
+    /// crosses); `None` for all. Clarabel then factorises only these entries, which makes the
+    /// solve faster; a non-zero moment arm outside the pattern is an error.
+    pub crossings: Option<Vec<Vec<usize>>>,
 }
 
 impl ForceSolverConfig {
     /// `mode` with the default penalty weight and iteration limit.
     pub fn new(mode: QpMode, phi0_n: Vec<f64>) -> Self {
-        Self { mode, phi0_n, penalty_weight: DEFAULT_PENALTY_WEIGHT, max_iter: 100, iterative_refinement: false }
+        Self {
+            mode,
+            phi0_n,
+            penalty_weight: DEFAULT_PENALTY_WEIGHT,
+            max_iter: 100,
+            iterative_refinement: false,
+            crossings: None,
+        }
     }
 }
 
@@ -251,6 +274,13 @@ pub struct ForceSolver {
     q_pen: Vec<f64>,
     p_pen: Vec<f64>,
     row_scale: Vec<f64>,
+    row_lo: Vec<f64>,
+    row_hi: Vec<f64>,
+    // Sparsity of the moment-arm block: coordinates per muscle, the same as an m×k mask
+    // (row-major), and where each muscle's column starts in the CSC values.
+    cross: Vec<Vec<usize>>,
+    crosses: Vec<bool>,
+    col_start: Vec<usize>,
     phi: Vec<f64>,
     torque_error: Vec<f64>,
     last_status: QpStatus,
@@ -282,16 +312,17 @@ fn settings(max_iter: u32, refine: bool) -> Result<DefaultSettings<f64>, QpError
         .map_err(|e| QpError::Setup(e.to_string()))
 }
 
-/// Constraint matrix with a dense moment-arm block: rows 0..k equality, k..k+m upper bounds
-/// (+z), k+m..k+2m lower bounds (−z); `extra` trailing columns carry −1 in row j (penalty t_j).
-fn constraint_pattern(m: usize, k: usize, extra: bool) -> CscMatrix<f64> {
+/// Constraint matrix: column i holds the moment-arm entries of muscle i in rows `cross[i]`
+/// (equality rows 0..k), then +1 in row k+i (upper bound) and −1 in row k+m+i (lower bound);
+/// with `extra`, k trailing columns carry −1 in row j (penalty variable t_j).
+fn constraint_pattern(m: usize, k: usize, cross: &[Vec<usize>], extra: bool) -> CscMatrix<f64> {
     let ncols = if extra { m + k } else { m };
     let mut colptr = Vec::with_capacity(ncols + 1);
     let mut rowval = Vec::new();
     let mut nzval = Vec::new();
     colptr.push(0);
-    for i in 0..m {
-        for j in 0..k {
+    for (i, rows) in cross.iter().enumerate() {
+        for &j in rows {
             rowval.push(j);
             nzval.push(1.0);
         }
@@ -344,8 +375,37 @@ impl ForceSolver {
         let p_pen = p_pen_diag.clone();
         let cones_eq = [SupportedConeT::ZeroConeT(k), SupportedConeT::NonnegativeConeT(2 * m)];
         let b = vec![0.0; k + 2 * m];
-        let a_eq = constraint_pattern(m, k, false);
-        let a_pen = constraint_pattern(m, k, true);
+        let cross: Vec<Vec<usize>> = match &config.crossings {
+            None => vec![(0..k).collect(); m],
+            Some(c) => {
+                if c.len() != m {
+                    return Err(QpError::Dimension { what: "crossings", expected: m, got: c.len() });
+                }
+                let mut out = Vec::with_capacity(m);
+                for (i, row) in c.iter().enumerate() {
+                    if let Some(&j) = row.iter().find(|&&j| j >= k) {
+                        return Err(QpError::BadCrossing { muscle: i, coordinate: j, coordinates: k });
+                    }
+                    let mut row = row.clone();
+                    row.sort_unstable();
+                    row.dedup();
+                    out.push(row);
+                }
+                out
+            }
+        };
+        let mut crosses = vec![false; m * k];
+        let mut col_start = Vec::with_capacity(m);
+        let mut start = 0;
+        for (i, row) in cross.iter().enumerate() {
+            for &j in row {
+                crosses[i * k + j] = true;
+            }
+            col_start.push(start);
+            start += row.len() + 2;
+        }
+        let a_eq = constraint_pattern(m, k, &cross, false);
+        let a_pen = constraint_pattern(m, k, &cross, true);
         let q_eq = vec![0.0; m];
         let q_pen = vec![0.0; m + k];
         let setup = |e: clarabel::solver::SolverError| QpError::Setup(e.to_string());
@@ -384,6 +444,11 @@ impl ForceSolver {
             q_pen,
             p_pen,
             row_scale: vec![1.0; k],
+            row_lo: vec![0.0; k],
+            row_hi: vec![0.0; k],
+            cross,
+            crosses,
+            col_start,
             phi: vec![0.0; m],
             torque_error: vec![0.0; k],
             last_status: QpStatus::Solved,
@@ -445,6 +510,13 @@ impl ForceSolver {
         if let Some((index, &value)) = r.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(QpError::NonFinite { what: "moment_arms (column-major)", index, value });
         }
+        for j in 0..k {
+            for i in 0..m {
+                if r[(i, j)] != 0.0 && !self.crosses[i * k + j] {
+                    return Err(QpError::OutsideCrossings { muscle: i, coordinate: j, value: r[(i, j)] });
+                }
+            }
+        }
         for i in 0..m {
             let (lo, hi) = (p.phi_min[i], p.phi_max[i]);
             if lo < 0.0 {
@@ -479,13 +551,12 @@ impl ForceSolver {
                 *s = 1.0;
             }
         }
-        // Column i of A holds r_ij φ₀_i / s_j in rows 0..k, then +1 and −1 (see constraint_pattern).
-        let stride = k + 2;
-        for i in 0..m {
-            for j in 0..k {
+        // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern).
+        for (i, rows) in self.cross.iter().enumerate() {
+            for (n, &j) in rows.iter().enumerate() {
                 let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
-                self.a_eq[i * stride + j] = v;
-                self.a_pen[i * stride + j] = v;
+                self.a_eq[self.col_start[i] + n] = v;
+                self.a_pen[self.col_start[i] + n] = v;
             }
         }
         for j in 0..k {
@@ -524,16 +595,19 @@ impl ForceSolver {
             // ρ > 1 so that the gradient w·t, hence the duals, stay O(w) (the forces' share of
             // the objective stays ~1/w of the residual's).
             self.b_pen.copy_from_slice(&self.b);
+            self.row_lo.fill(0.0);
+            self.row_hi.fill(0.0);
+            for (i, rows) in self.cross.iter().enumerate() {
+                for (n, &j) in rows.iter().enumerate() {
+                    let a = self.a_eq[self.col_start[i] + n];
+                    let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
+                    self.row_lo[j] += x.min(y);
+                    self.row_hi[j] += x.max(y);
+                }
+            }
             let mut rho = 0.0f64;
             for j in 0..k {
-                let (mut lo, mut hi) = (0.0, 0.0);
-                for i in 0..m {
-                    let a = self.a_eq[i * stride + j];
-                    let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
-                    lo += x.min(y);
-                    hi += x.max(y);
-                }
-                let clamped = self.b[j].clamp(lo, hi);
+                let clamped = self.b[j].clamp(self.row_lo[j], self.row_hi[j]);
                 self.t0[j] = clamped - self.b[j];
                 self.b_pen[j] = clamped;
                 rho = rho.max(self.t0[j].abs());
@@ -932,6 +1006,40 @@ mod tests {
         for i in 0..39 {
             assert!((a.forces()[i] - b.forces()[i]).abs() < 1e-6 * phi0[i], "muscle {i}");
         }
+    }
+
+    #[test]
+    fn declared_crossings_give_the_same_forces_as_the_dense_pattern() {
+        let mut rng = TestRng::new(7);
+        let (r, phi0, lo, hi) = arm_sized(&mut rng);
+        let cross: Vec<Vec<usize>> = (0..39).map(|i| (0..15).filter(|&j| r[(i, j)] != 0.0).rev().collect()).collect();
+        let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        let t = torque_of(&r, &feas);
+        let big: Vec<f64> = t.iter().map(|v| 50.0 * v.signum() * v.abs().max(1.0)).collect();
+        for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+            let dense = ForceSolverConfig::new(mode, phi0.clone());
+            let sparse = ForceSolverConfig { crossings: Some(cross.clone()), ..dense.clone() };
+            let mut a = ForceSolver::new(39, 15, &dense).expect("new");
+            let mut b = ForceSolver::new(39, 15, &sparse).expect("new");
+            for torque in [&t, &big] {
+                let p = QpProblem { moment_arms: &r, torque, phi_min: &lo, phi_max: &hi, phi_emg: Some(&feas) };
+                let (ra, rb) = (a.solve(&p).expect("dense"), b.solve(&p).expect("sparse"));
+                assert_eq!(ra.status, rb.status);
+                for i in 0..39 {
+                    assert!((a.forces()[i] - b.forces()[i]).abs() < 1e-6 * phi0[i], "{mode:?} muscle {i}");
+                }
+            }
+        }
+        // A moment arm outside the declared crossings is refused.
+        let mut r2 = r.clone();
+        let (i, j) = (0..15).map(|j| (0, j)).find(|&(i, j)| r[(i, j)] == 0.0).expect("an uncrossed coordinate");
+        r2[(i, j)] = 0.01;
+        let cfg = ForceSolverConfig { crossings: Some(cross.clone()), ..ForceSolverConfig::new(QpMode::MinNorm, phi0.clone()) };
+        let mut s = ForceSolver::new(39, 15, &cfg).expect("new");
+        let p = QpProblem { moment_arms: &r2, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None };
+        assert!(matches!(s.solve(&p), Err(QpError::OutsideCrossings { muscle: 0, coordinate, .. }) if coordinate == j));
+        let bad = ForceSolverConfig { crossings: Some(vec![vec![15]; 39]), ..cfg };
+        assert!(matches!(ForceSolver::new(39, 15, &bad), Err(QpError::BadCrossing { coordinate: 15, .. })));
     }
 
     #[test]

@@ -32,12 +32,16 @@ pub struct Step {
     pub h: Vec<DMatrix<f64>>,
 }
 
+/// The coordinates muscle i crosses (the same in every step).
+pub fn crossings() -> Vec<Vec<usize>> {
+    (0..MUSCLES).map(|i| (0..3).map(|c| (i * 7 + c * 5) % COORDS).collect()).collect()
+}
+
 pub fn step(rng: &mut Rng) -> Step {
     let (m, k) = (MUSCLES, COORDS);
     let mut r = DMatrix::zeros(m, k);
-    for i in 0..m {
-        for c in 0..3 {
-            let j = (i * 7 + c * 5) % k;
+    for (i, cross) in crossings().iter().enumerate() {
+        for &j in cross {
             let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
             let mag = if j >= 12 { rng.uniform(0.1, 0.9) } else { rng.uniform(0.005, 0.05) };
             r[(i, j)] = sign * mag;
