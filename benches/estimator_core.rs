@@ -1,7 +1,10 @@
 //! One force-QP solve at the arm's size (39 muscles, 15 coordinates) in both modes, reachable
 //! and out-of-reach torques, and one stiffness assembly (R, R_min, R_max).
 use armstiff::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
-use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::differentiator::{DerivativeSource, Differentiator};
+use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
+use armstiff::estimator::stiffness::{CartesianInput, CartesianStiffness, StiffnessAssembler, StiffnessInput};
+use nalgebra::DMatrix;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
@@ -43,5 +46,40 @@ fn stiffness(c: &mut Criterion) {
     c.bench_function("stiffness_assembly_39x15", |b| b.iter(|| asm.assemble(black_box(&inp)).expect("assemble")));
 }
 
-criterion_group!(benches, qp, stiffness);
+fn per_joint_and_filter(c: &mut Criterion) {
+    let mut rng = arm_sized::Rng(33);
+    let s = arm_sized::step(&mut rng);
+    let k = arm_sized::COORDS;
+    let kinds: Vec<CoordinateKind> =
+        (0..k).map(|j| if j >= 12 { CoordinateKind::Prismatic } else { CoordinateKind::Revolute }).collect();
+    let mut joints = JointPtAnalyser::new(arm_sized::MUSCLES, &kinds);
+    let ks: Vec<f64> = s.phi0.iter().map(|p| 80.0 * p).collect();
+    let kp: Vec<f64> = s.phi0.iter().map(|p| 20.0 * p).collect();
+    let cp: Vec<f64> = s.phi0.iter().map(|p| 0.5 * p).collect();
+    let inertia = vec![0.05; k];
+    let inp = JointPtInput { moment_arms: &s.r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &inertia };
+    c.bench_function("joint_pt_39x15", |b| b.iter(|| black_box(joints.analyse(black_box(&inp)).expect("pt").len())));
+
+    let mut d = Differentiator::new(k, 10.0).expect("new");
+    let mut q = vec![0.1; k];
+    d.step(0.0, &q, DerivativeSource::Filter).expect("first");
+    c.bench_function("differentiator_15", |b| {
+        b.iter(|| {
+            for v in q.iter_mut() {
+                *v += 1e-4;
+            }
+            d.step(4e-4, black_box(&q), DerivativeSource::Filter).expect("step")
+        })
+    });
+
+    let w = DMatrix::from_fn(k, k, |i, j| if i == j { 1.0 } else { 0.01 * ((i * 3 + j) % 7) as f64 });
+    let hy: Vec<DMatrix<f64>> = s.h[..k].to_vec();
+    let r = DMatrix::from_fn(k, k, |i, j| if i == j { 50.0 } else { 1.0 });
+    let f = vec![1.0; k];
+    let mut cart = CartesianStiffness::new(k);
+    let ci = CartesianInput { joint_stiffness: &r, jacobian: &w, marker_hessians: &hy, external_force: &f };
+    c.bench_function("cartesian_stiffness_15", |b| b.iter(|| cart.compute(black_box(&ci)).expect("cartesian")[(0, 0)]));
+}
+
+criterion_group!(benches, qp, stiffness, per_joint_and_filter);
 criterion_main!(benches);
