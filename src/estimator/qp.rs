@@ -1042,6 +1042,35 @@ mod tests {
         assert!(matches!(ForceSolver::new(39, 15, &bad), Err(QpError::BadCrossing { coordinate: 15, .. })));
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        /// Whatever the torque, reachable or not: bounds hold, no error, and a Solved status
+        /// means the torque is met.
+        #[test]
+        fn bounds_always_hold(seed in 0u64..u64::MAX, reach in 0.0f64..6.0, hybrid in proptest::bool::ANY) {
+            let mut rng = TestRng::new(seed);
+            let (m, k) = (12, 4);
+            let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
+            let feas: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let scale = 10f64.powf(reach) / 10.0;
+            let t: Vec<f64> = torque_of(&r, &feas).iter().map(|v| v * scale).collect();
+            let mode = if hybrid { QpMode::Hybrid } else { QpMode::MinNorm };
+            let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(mode, phi0)).expect("new");
+            let rep = s
+                .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&feas) })
+                .expect("solve");
+            for i in 0..m {
+                proptest::prop_assert!(s.forces()[i] >= lo[i] && s.forces()[i] <= hi[i]);
+            }
+            let tnorm = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if rep.status == QpStatus::Solved {
+                proptest::prop_assert!(rep.torque_residual <= 1e-6 * tnorm.max(1.0), "residual {}", rep.torque_residual);
+            } else {
+                proptest::prop_assert!(matches!(rep.status, QpStatus::Penalised(_)));
+            }
+        }
+    }
+
     #[test]
     fn bad_inputs_are_typed_errors() {
         let r = DMatrix::from_column_slice(2, 1, &[0.02, -0.03]);
