@@ -100,6 +100,7 @@ pub struct StiffnessAssembler {
     k_m: [Vec<f64>; 3],
     gamma_mat: [DMatrix<f64>; 3],
     joint: [DMatrix<f64>; 3],
+    nonzero: Vec<usize>,
 }
 
 fn check_vec(what: &'static str, v: &[f64], n: usize) -> Result<(), StiffnessError> {
@@ -140,6 +141,7 @@ impl StiffnessAssembler {
             k_m: [vec![0.0; m], vec![0.0; m], vec![0.0; m]],
             gamma_mat: [z(), z(), z()],
             joint: [z(), z(), z()],
+            nonzero: vec![0; k],
         }
     }
 
@@ -168,31 +170,45 @@ impl StiffnessAssembler {
             return Err(StiffnessError::BadGamma(inp.gamma));
         }
 
-        // Column-major slices: column j of r is rs[j·m..(j+1)·m].
-        let rs = inp.moment_arms.as_slice();
         for (s, (_, phi)) in sets.iter().enumerate() {
-            let km = &mut self.k_m[s];
             for i in 0..m {
-                km[i] = inp.gamma * phi[i] / inp.x0[i];
+                self.k_m[s][i] = inp.gamma * phi[i] / inp.x0[i];
             }
-            let g = self.gamma_mat[s].as_mut_slice();
-            g.fill(0.0);
-            for (h, &p) in inp.hessians.iter().zip(phi.iter()) {
-                for (gv, hv) in g.iter_mut().zip(h.as_slice()) {
-                    *gv += p * hv;
+        }
+        // Γ for the three force sets in one pass over the Hessians.
+        let [g0, g1, g2] = &mut self.gamma_mat;
+        let (g0, g1, g2) = (g0.as_mut_slice(), g1.as_mut_slice(), g2.as_mut_slice());
+        g0.fill(0.0);
+        g1.fill(0.0);
+        g2.fill(0.0);
+        for (i, h) in inp.hessians.iter().enumerate() {
+            let (p0, p1, p2) = (inp.phi[i], inp.phi_min[i], inp.phi_max[i]);
+            for (n, &hv) in h.as_slice().iter().enumerate() {
+                g0[n] += p0 * hv;
+                g1[n] += p1 * hv;
+                g2[n] += p2 * hv;
+            }
+        }
+        for s in 0..3 {
+            self.joint[s].copy_from(&self.gamma_mat[s]);
+        }
+        // rᵀK_M r = Σ_i K_i r_iᵀ r_i over each muscle's non-zero moment arms (few per muscle).
+        let r = inp.moment_arms;
+        for i in 0..m {
+            let mut nnz = 0;
+            for j in 0..k {
+                if r[(i, j)] != 0.0 {
+                    self.nonzero[nnz] = j;
+                    nnz += 1;
                 }
             }
-            let rr = self.joint[s].as_mut_slice();
-            rr.copy_from_slice(g);
-            // rᵀK_M r is symmetric: each pair once.
-            for c in 0..k {
-                let rc = &rs[c * m..(c + 1) * m];
-                for a in 0..=c {
-                    let ra = &rs[a * m..(a + 1) * m];
-                    let acc: f64 = ra.iter().zip(rc).zip(km.iter()).map(|((x, y), kk)| x * kk * y).sum();
-                    rr[c * k + a] += acc;
-                    if a != c {
-                        rr[a * k + c] += acc;
+            let cols = &self.nonzero[..nnz];
+            for (s, joint) in self.joint.iter_mut().enumerate() {
+                let km = self.k_m[s][i];
+                for &c in cols {
+                    let kc = km * r[(i, c)];
+                    for &a in cols {
+                        joint[(a, c)] += r[(i, a)] * kc;
                     }
                 }
             }
