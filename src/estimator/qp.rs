@@ -19,8 +19,9 @@
 //! by 1 of its own unit instead.
 //!
 //! # Infeasible torques
-//! The equality-constrained problem is solved first. When Clarabel reports it (almost) primal
-//! infeasible, or fails on it, the same data are solved in penalised form: extra free variables
+//! When T lies outside the interval hull of the torques the bounds allow (row by row, a cheap
+//! certain test of unreachability) or when Clarabel reports the equality-constrained problem
+//! (almost) primal infeasible or fails on it, the same data are solved in penalised form: extra free variables
 //! t_j = (rᵀΦ − T)_j / s_j and the objective gains ½ w Σ t_j², with w = [`DEFAULT_PENALTY_WEIGHT`]
 //! = 1e6 by default. The forces part of the objective is O(m) with gradients O(1), so the
 //! scaled residual differs from the bounded least-squares optimum by O(1/w) ≈ 1e-6 of the
@@ -64,7 +65,8 @@ pub enum QpMode {
 /// Why the equality had to be replaced by a penalty.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PenaltyCause {
-    /// Clarabel certified T unreachable within the bounds.
+    /// T is unreachable within the bounds: outside the interval hull of each row's reachable
+    /// torques, or certified so by Clarabel.
     Infeasible,
     /// Clarabel stopped on the equality form with this status (numerical trouble).
     EqualityFailed(SolverStatus),
@@ -73,7 +75,8 @@ pub enum PenaltyCause {
 /// Why a solve failed although the inputs were valid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FailReason {
-    /// Clarabel's status on the equality-constrained form.
+    /// Clarabel's status on the equality-constrained form (`Unsolved` when the interval hull
+    /// of the reachable torques already showed T out of reach and that form was skipped).
     pub equality: SolverStatus,
     /// Clarabel's status on the penalised form.
     pub penalised: SolverStatus,
@@ -135,6 +138,9 @@ pub struct QpReport {
     pub torque_residual: f64,
     /// Clarabel iterations over both forms.
     pub iterations: u32,
+    /// Clarabel solves run: 1 (equality form only, or penalised form only when the interval
+    /// hull showed T out of reach) or 2 (equality form found infeasible, then penalised).
+    pub clarabel_solves: u32,
     /// Largest distance (N) by which Clarabel's forces lay outside the bounds before being put
     /// back on them (interior-point round-off, of the order of the tolerance times φ₀).
     pub bound_correction: f64,
@@ -573,15 +579,42 @@ impl ForceSolver {
             }
         }
 
-        let upd = |e: clarabel::solver::DataUpdateError| QpError::Setup(e.to_string());
-        self.equality.update_A(&self.a_eq).map_err(upd)?;
-        self.equality.update_b(&self.b).map_err(upd)?;
-        if self.mode == QpMode::Hybrid {
-            self.equality.update_q(&self.q_eq).map_err(upd)?;
+        // Interval hull [lo_j, hi_j] of each row's reachable scaled torques. T outside it is
+        // certainly out of reach (the reachable set lies inside the hull), so the equality form
+        // is skipped; inside it Clarabel decides.
+        self.row_lo.fill(0.0);
+        self.row_hi.fill(0.0);
+        for (i, rows) in self.cross.iter().enumerate() {
+            for (n, &j) in rows.iter().enumerate() {
+                let a = self.a_eq[self.col_start[i] + n];
+                let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
+                self.row_lo[j] += x.min(y);
+                self.row_hi[j] += x.max(y);
+            }
         }
-        self.equality.solve();
-        let eq_status = self.equality.solution.status;
-        let mut iterations = self.equality.solution.iterations;
+        let mut rho = 0.0f64;
+        for j in 0..k {
+            let clamped = self.b[j].clamp(self.row_lo[j], self.row_hi[j]);
+            self.t0[j] = clamped - self.b[j];
+            rho = rho.max(self.t0[j].abs());
+        }
+
+        let upd = |e: clarabel::solver::DataUpdateError| QpError::Setup(e.to_string());
+        let mut iterations = 0;
+        let mut clarabel_solves = 0;
+        let eq_status = if rho > 0.0 {
+            SolverStatus::Unsolved
+        } else {
+            self.equality.update_A(&self.a_eq).map_err(upd)?;
+            self.equality.update_b(&self.b).map_err(upd)?;
+            if self.mode == QpMode::Hybrid {
+                self.equality.update_q(&self.q_eq).map_err(upd)?;
+            }
+            self.equality.solve();
+            clarabel_solves += 1;
+            iterations += self.equality.solution.iterations;
+            self.equality.solution.status
+        };
 
         let status = if matches!(eq_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
             self.phi.copy_from_slice(&self.equality.solution.x);
@@ -589,28 +622,14 @@ impl ForceSolver {
         } else {
             // The residual t of an unreachable T can be ~1e4 (in units of the torque capacity)
             // while everything else is O(1); Clarabel then mistakes the problem for infeasible.
-            // So t = t₀ + t̂ with t₀_j = clamp(T_j, lo_j, hi_j) − T_j, [lo_j, hi_j] the interval
-            // hull of row j's reachable torques: the rows keep O(1) right-hand sides clamp(T),
-            // the penalty becomes ½w t̂² + w t₀·t̂ + const, and w is divided by ρ = ‖t₀‖∞ when
-            // ρ > 1 so that the gradient w·t, hence the duals, stay O(w) (the forces' share of
-            // the objective stays ~1/w of the residual's).
+            // So t = t₀ + t̂ with t₀_j = clamp(T_j, lo_j, hi_j) − T_j from the hull above: the
+            // rows keep O(1) right-hand sides clamp(T), the penalty becomes
+            // ½w t̂² + w t₀·t̂ + const, and w is divided by ρ = ‖t₀‖∞ when ρ > 1 so that the
+            // gradient w·t, hence the duals, stay O(w) (the forces' share of the objective
+            // stays ~1/w of the residual's).
             self.b_pen.copy_from_slice(&self.b);
-            self.row_lo.fill(0.0);
-            self.row_hi.fill(0.0);
-            for (i, rows) in self.cross.iter().enumerate() {
-                for (n, &j) in rows.iter().enumerate() {
-                    let a = self.a_eq[self.col_start[i] + n];
-                    let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
-                    self.row_lo[j] += x.min(y);
-                    self.row_hi[j] += x.max(y);
-                }
-            }
-            let mut rho = 0.0f64;
             for j in 0..k {
-                let clamped = self.b[j].clamp(self.row_lo[j], self.row_hi[j]);
-                self.t0[j] = clamped - self.b[j];
-                self.b_pen[j] = clamped;
-                rho = rho.max(self.t0[j].abs());
+                self.b_pen[j] += self.t0[j];
             }
             let w_eff = self.penalty_weight / rho.max(1.0);
             for j in 0..k {
@@ -622,6 +641,7 @@ impl ForceSolver {
             self.penalised.update_A(&self.a_pen).map_err(upd)?;
             self.penalised.update_b(&self.b_pen).map_err(upd)?;
             self.penalised.solve();
+            clarabel_solves += 1;
             iterations += self.penalised.solution.iterations;
             let pen_status = self.penalised.solution.status;
             if !matches!(pen_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
@@ -631,7 +651,7 @@ impl ForceSolver {
             }
             self.phi.copy_from_slice(&self.penalised.solution.x[..m]);
             let cause = match eq_status {
-                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                SolverStatus::Unsolved | SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
                     PenaltyCause::Infeasible
                 }
                 other => PenaltyCause::EqualityFailed(other),
@@ -654,7 +674,7 @@ impl ForceSolver {
             sq += self.torque_error[j] * self.torque_error[j];
         }
         self.last_status = status;
-        Ok(QpReport { status, torque_residual: sq.sqrt(), iterations, bound_correction: correction })
+        Ok(QpReport { status, torque_residual: sq.sqrt(), iterations, clarabel_solves, bound_correction: correction })
     }
 }
 
@@ -890,6 +910,21 @@ mod tests {
     }
 
     #[test]
+    fn jointly_unreachable_torque_inside_the_row_hulls_is_found_by_clarabel() {
+        // One muscle on two joints: each row alone can reach 2 N·m, but (2, 0) needs Φ = 100
+        // and Φ = 0 at once. Least squares: min (0.02Φ − 2)² + (0.02Φ)² at Φ = 50 N.
+        let r = DMatrix::from_row_slice(1, 2, &[0.02, 0.02]);
+        let mut s = ForceSolver::new(1, 2, &ForceSolverConfig::new(QpMode::MinNorm, vec![100.0])).expect("new");
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &[2.0, 0.0], phi_min: &[0.0], phi_max: &[100.0], phi_emg: None })
+            .expect("solve");
+        assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+        assert_eq!(rep.clarabel_solves, 2);
+        assert!((s.forces()[0] - 50.0).abs() < 1e-4, "{}", s.forces()[0]);
+        assert!((rep.torque_residual - 2f64.sqrt()).abs() < 1e-6, "{}", rep.torque_residual);
+    }
+
+    #[test]
     fn torque_a_million_times_out_of_reach_is_still_penalised() {
         let r = DMatrix::from_column_slice(3, 1, &[0.02, -0.03, 0.04]);
         let lo = [1.0, 2.0, 3.0];
@@ -901,6 +936,7 @@ mod tests {
             .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
             .expect("solve");
         assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+        assert_eq!(rep.clarabel_solves, 1, "outside the row hull: the equality form is skipped");
         let expect = [hi[0], lo[1], hi[2]];
         for i in 0..3 {
             assert!((s.forces()[i] - expect[i]).abs() < 1e-4 * hi[i], "muscle {i}: {}", s.forces()[i]);
