@@ -329,15 +329,26 @@ impl CartesianStiffness {
             }
         }
         // Plain loops: nalgebra's dense products go through matrixmultiply, which allocates
-        // packing buffers.
+        // packing buffers. Column-major slices: column c of X is x[c·k..(c+1)·k].
+        let (red, inv) = (self.reduced.as_slice(), self.w_inv.as_slice());
+        let tmp = self.tmp.as_mut_slice();
+        tmp.fill(0.0);
         for c in 0..k {
-            for a in 0..k {
-                self.tmp[(a, c)] = (0..k).map(|b| self.reduced[(a, b)] * self.w_inv[(b, c)]).sum();
+            // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
+            let out = &mut tmp[c * k..(c + 1) * k];
+            for b in 0..k {
+                let f = inv[c * k + b];
+                for (o, x) in out.iter_mut().zip(&red[b * k..(b + 1) * k]) {
+                    *o += x * f;
+                }
             }
         }
+        let tmp = self.tmp.as_slice();
+        let ky = self.k_y.as_mut_slice();
         for c in 0..k {
             for a in 0..k {
-                self.k_y[(a, c)] = (0..k).map(|b| self.w_inv[(b, a)] * self.tmp[(b, c)]).sum();
+                // K_y[a, c] = W⁻¹[:, a] · tmp[:, c]
+                ky[c * k + a] = inv[a * k..(a + 1) * k].iter().zip(&tmp[c * k..(c + 1) * k]).map(|(x, y)| x * y).sum();
             }
         }
         Ok(&self.k_y)
@@ -381,10 +392,13 @@ impl CartesianStiffness {
             }
             let d = lu[(c, c)];
             for rr in c + 1..k {
-                let f = lu[(rr, c)] / d;
-                lu[(rr, c)] = f;
-                for cc in c + 1..k {
-                    let v = lu[(c, cc)];
+                lu[(rr, c)] /= d;
+            }
+            // Column-wise update (contiguous in column-major storage).
+            for cc in c + 1..k {
+                let v = lu[(c, cc)];
+                for rr in c + 1..k {
+                    let f = lu[(rr, c)];
                     lu[(rr, cc)] -= f * v;
                 }
             }
