@@ -17,6 +17,11 @@
 //! have moment arms of 5–80 mm (seed 000 Tables 1–2: 6–77 mm); the threshold keeps out units
 //! whose arm is only round-off or a path passing near the joint axis, which would otherwise
 //! count fully in the mean κ while contributing nothing to the stiffness.
+//!
+//! A crossing unit with K^S = 0 (slack tendon) or K^P = 0 cannot be lumped: the first
+//! transmits nothing, the second has κ = ∞, which the mean κ cannot take. Such units are left
+//! out of the lumping and counted in [`JointPt::slack_units`] (the muscle model reports both
+//! cases).
 use crate::pt::{self, PtError, PtParams};
 use nalgebra::DMatrix;
 use std::fmt;
@@ -40,7 +45,8 @@ pub enum CoordinateKind {
 pub enum JointPtStatus {
     /// Lumped and analysed.
     Analysed,
-    /// No unit crosses the joint: every value is 0.
+    /// No unit crosses the joint, or every crossing unit is slack (see `slack_units`):
+    /// every value is 0.
     NoUnits,
     /// Units cross it but C^P_θ = 0: an undamped oscillator of stiffness K^S K^P/(K^S + K^P);
     /// the critical interval is still reported.
@@ -53,8 +59,10 @@ pub enum JointPtStatus {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointPt {
     pub status: JointPtStatus,
-    /// Units crossing the joint.
+    /// Units crossing the joint and lumped.
     pub units: usize,
+    /// Units crossing the joint but left out because K^S = 0 or K^P = 0.
+    pub slack_units: usize,
     /// Lumped tendon stiffness K^S_θ (N·m/rad).
     pub k_s: f64,
     /// Lumped fibre stiffness K^P_θ (N·m/rad).
@@ -85,6 +93,7 @@ impl JointPt {
     const EMPTY: JointPt = JointPt {
         status: JointPtStatus::NoUnits,
         units: 0,
+        slack_units: 0,
         k_s: 0.0,
         k_p: 0.0,
         c_p: 0.0,
@@ -107,7 +116,7 @@ pub enum JointPtError {
     Dimension { what: &'static str, expected: usize, got: usize },
     /// A NaN or infinite entry.
     NonFinite { what: &'static str, index: usize, value: f64 },
-    /// K^S_m, K^P_m must be positive (N/m), C^P_m non-negative (N·s/m).
+    /// K^S_m, K^P_m (N/m) and C^P_m (N·s/m) must be non-negative.
     BadUnit { what: &'static str, muscle: usize, value: f64 },
     /// M_jj must be positive (kg·m² or kg).
     NonPositiveInertia { joint: usize, value: f64 },
@@ -121,7 +130,7 @@ impl fmt::Display for JointPtError {
             JointPtError::Dimension { what, expected, got } => write!(f, "{what}: expected size {expected}, got {got}"),
             JointPtError::NonFinite { what, index, value } => write!(f, "{what}[{index}] is not finite ({value})"),
             JointPtError::BadUnit { what, muscle, value } => {
-                write!(f, "{what}[{muscle}] = {value} is out of range (stiffness > 0 N/m, damping >= 0 N s/m)")
+                write!(f, "{what}[{muscle}] = {value} is negative (stiffness in N/m and damping in N s/m are >= 0)")
             }
             JointPtError::NonPositiveInertia { joint, value } => {
                 write!(f, "inertia of joint {joint} must be positive, got {value}")
@@ -138,9 +147,9 @@ impl std::error::Error for JointPtError {}
 pub struct JointPtInput<'a> {
     /// Moment arms r (m×k; m revolute, dimensionless prismatic).
     pub moment_arms: &'a DMatrix<f64>,
-    /// Tendon stiffness K^S_m per unit (m; N/m, > 0).
+    /// Tendon stiffness K^S_m per unit (m; N/m, ≥ 0).
     pub k_s: &'a [f64],
-    /// Fibre stiffness K^P_m per unit (m; N/m, > 0).
+    /// Fibre stiffness K^P_m per unit (m; N/m, ≥ 0).
     pub k_p: &'a [f64],
     /// Fibre damping C^P_m per unit (m; N·s/m, ≥ 0).
     pub c_p: &'a [f64],
@@ -225,8 +234,7 @@ impl JointPtAnalyser {
         }
         for (what, v) in [("k_s", inp.k_s), ("k_p", inp.k_p), ("c_p", inp.c_p)] {
             check(what, v, m)?;
-            let bad = |x: f64| if what == "c_p" { x < 0.0 } else { x <= 0.0 };
-            if let Some((muscle, &value)) = v.iter().enumerate().find(|(_, x)| bad(**x)) {
+            if let Some((muscle, &value)) = v.iter().enumerate().find(|(_, x)| **x < 0.0) {
                 return Err(JointPtError::BadUnit { what, muscle, value });
             }
         }
@@ -238,15 +246,20 @@ impl JointPtAnalyser {
         for j in 0..k {
             self.pairs.clear();
             let mut c_p = 0.0;
+            let mut slack = 0;
             for i in 0..m {
                 let arm = r[(i, j)];
                 if arm.abs() > self.thresholds[j] {
+                    if inp.k_s[i] == 0.0 || inp.k_p[i] == 0.0 {
+                        slack += 1;
+                        continue;
+                    }
                     let r2 = arm * arm;
                     self.pairs.push((inp.k_s[i] * r2, inp.k_p[i] * r2));
                     c_p += inp.c_p[i] * r2;
                 }
             }
-            self.results[j] = Self::joint(&self.pairs, c_p, inp.inertia[j]);
+            self.results[j] = JointPt { slack_units: slack, ..Self::joint(&self.pairs, c_p, inp.inertia[j]) };
         }
         Ok(&self.results)
     }
@@ -416,6 +429,23 @@ mod tests {
     }
 
     #[test]
+    fn slack_units_are_left_out_and_counted() {
+        // Muscle 1 has a slack tendon (K^S = 0), muscle 2 no fibre stiffness (K^P = 0).
+        let r = DMatrix::from_row_slice(3, 1, &[0.03, -0.02, 0.01]);
+        let (ks, kp, cp) = ([4e5, 0.0, 2e5], [1e5, 5e4, 0.0], [100.0, 80.0, 60.0]);
+        let mut a = JointPtAnalyser::new(3, &[CoordinateKind::Revolute]);
+        let j = a.analyse(&JointPtInput { moment_arms: &r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &[0.05] }).expect("analyse")[0];
+        assert_eq!((j.units, j.slack_units), (1, 2));
+        assert!((j.k_s - 4e5 * 9e-4).abs() < 1e-9 && (j.k_p - 1e5 * 9e-4).abs() < 1e-9);
+        assert!((j.c_p - 100.0 * 9e-4).abs() < 1e-12);
+        let all_slack = a
+            .analyse(&JointPtInput { moment_arms: &r, k_s: &[0.0; 3], k_p: &kp, c_p: &cp, inertia: &[0.05] })
+            .expect("analyse")[0];
+        assert_eq!((all_slack.status, all_slack.units, all_slack.slack_units), (JointPtStatus::NoUnits, 0, 3));
+        assert_eq!(all_slack.k_s, 0.0);
+    }
+
+    #[test]
     fn zero_damping_is_an_undamped_oscillator() {
         let unit = [(4e5, 1e5, 0.02)];
         let j = one_joint(&unit, 0.0, 0.01);
@@ -444,7 +474,7 @@ mod tests {
         let r = DMatrix::from_row_slice(2, 1, &[0.03, -0.02]);
         let mut a = JointPtAnalyser::new(2, &[CoordinateKind::Revolute]);
         let base = JointPtInput { moment_arms: &r, k_s: &[1e5, 1e5], k_p: &[2e4, 2e4], c_p: &[10.0, 10.0], inertia: &[0.1] };
-        assert!(matches!(a.analyse(&JointPtInput { k_s: &[1e5, 0.0], ..base }), Err(JointPtError::BadUnit { what: "k_s", muscle: 1, .. })));
+        assert!(matches!(a.analyse(&JointPtInput { k_s: &[1e5, -1.0], ..base }), Err(JointPtError::BadUnit { what: "k_s", muscle: 1, .. })));
         assert!(matches!(a.analyse(&JointPtInput { c_p: &[-1.0, 0.0], ..base }), Err(JointPtError::BadUnit { what: "c_p", muscle: 0, .. })));
         assert!(matches!(a.analyse(&JointPtInput { k_p: &[f64::NAN, 1.0], ..base }), Err(JointPtError::NonFinite { what: "k_p", .. })));
         assert!(matches!(a.analyse(&JointPtInput { inertia: &[0.0], ..base }), Err(JointPtError::NonPositiveInertia { joint: 0, .. })));
