@@ -1,0 +1,546 @@
+//! Bounded muscle-force distribution: Φ_min ≤ Φ ≤ Φ_max with rᵀΦ = T, solved by Clarabel.
+//!
+//! # Formulation
+//! Unknowns are the normalised forces z_i = Φ_i / φ₀_i (dimensionless; φ₀ is the maximal
+//! isometric force of muscle i, N), so that every variable is O(1) whatever the muscle size.
+//! Clarabel minimises ½ zᵀPz + cᵀz subject to A z + s = b, s in a cone. Two objectives:
+//!
+//! * [`QpMode::MinNorm`] — seed 001 §2.2's constrained pseudo-inverse, minimum Σ Φ_i²:
+//!   P = diag((φ₀_i/φ̄)²), c = 0, with φ̄ the mean φ₀ (dividing by φ̄² only rescales the
+//!   objective). Without active bounds this is the Moore–Penrose solution Φ = (rᵀ)⁺ T.
+//! * [`QpMode::Hybrid`] — closest to the EMG-driven forces, Σ ((Φ_i − Φ_emg,i)/φ₀_i)²:
+//!   P = I, c = −Φ_emg/φ₀.
+//!
+//! # Row scaling (mixed units)
+//! Row j of rᵀΦ = T is in N·m for a revolute coordinate (r in m) and in N for a prismatic one
+//! (r dimensionless). Each row is divided by its torque capacity s_j = Σ_i |r_ij| φ₀_i (same
+//! unit as T_j), recomputed every step, so that every scaled row is dimensionless with
+//! coefficients in [−1, 1]. A row no muscle crosses (s_j below 1e-12 of the largest s) is scaled
+//! by 1 of its own unit instead.
+//!
+//! # Infeasible torques
+//! When T lies outside the interval hull of the torques the bounds allow (row by row, a cheap
+//! certain test of unreachability) or when Clarabel reports the equality-constrained problem
+//! (almost) primal infeasible or fails on it, the same data are solved in penalised form: extra free variables
+//! t_j = (rᵀΦ − T)_j / s_j and the objective gains ½ w Σ t_j², with w = [`DEFAULT_PENALTY_WEIGHT`]
+//! = 1e6 by default. The forces part of the objective is O(m) with gradients O(1), so the
+//! scaled residual differs from the bounded least-squares optimum by O(1/w) ≈ 1e-6 of the
+//! joint's torque capacity (a fraction of a mN·m for an arm), while the conditioning of the KKT
+//! system stays far from Clarabel's regularisation level. The torque thus obtained is the
+//! closest, in the s-weighted least-squares sense, that the bounds allow. The bounds are hard
+//! constraints in both forms, so the step never fails for infeasibility. For T far out of
+//! reach the penalised form is shifted and w rescaled so that its data stay O(1) (see the
+//! comment in [`ForceSolver::solve`]); the residual then keeps a relative accuracy ~1/w.
+//!
+//! Everything Clarabel needs is built in [`ForceSolver::new`]; a step only overwrites values with
+//! Clarabel's data-updating API (`update_P/q/A/b`; presolve, zero-dropping and equilibration are
+//! disabled so that updates are always accepted and our scaling is the only one).
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+use nalgebra::DMatrix;
+use std::fmt;
+
+mod status;
+pub use status::{FailReason, PenaltyCause, QpError, QpReport, QpStatus};
+
+/// Default weight w of the torque-residual penalty (dimensionless, see the module docs).
+pub const DEFAULT_PENALTY_WEIGHT: f64 = 1e6;
+
+/// Clarabel's gap and feasibility tolerances. Its default 1e-8 is on the objective, which is
+/// quadratic in the forces: near an optimum of value ~0 (Hybrid with reachable Φ_emg) that
+/// leaves the forces off by ~1e-4 φ₀; 1e-11 brings them to ~1e-6 φ₀ for a few more iterations.
+const TOLERANCE: f64 = 1e-11;
+
+/// Relative size under which a row's torque capacity counts as "no muscle crosses".
+const EMPTY_ROW_RATIO: f64 = 1e-12;
+
+/// Which muscle-force distribution to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QpMode {
+    /// Minimum Σ Φ² (seed 001's constrained Moore–Penrose pseudo-inverse).
+    MinNorm,
+    /// Minimum Σ ((Φ − Φ_emg)/φ₀)²: closest to the EMG-driven forces.
+    Hybrid,
+}
+
+/// Configuration fixed for the life of a [`ForceSolver`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForceSolverConfig {
+    /// Objective.
+    pub mode: QpMode,
+    /// Maximal isometric force φ₀ per muscle (N, > 0; seed 001 Table C).
+    pub phi0_n: Vec<f64>,
+    /// Penalty weight w (dimensionless, see the module docs).
+    pub penalty_weight: f64,
+    /// Clarabel iteration limit per form.
+    pub max_iter: u32,
+    /// Clarabel's iterative refinement of each KKT solve. Off by default: at this size
+    /// (39×15) it more than doubles the solve time, and every test here (random problems,
+    /// torques up to 1e6 times out of reach) meets its tolerances without it.
+    pub iterative_refinement: bool,
+    /// Per muscle, the coordinates whose moment arm can be non-zero (the joints its path
+    /// crosses); `None` for all. Clarabel then factorises only these entries, which makes the
+    /// solve faster; a non-zero moment arm outside the pattern is an error.
+    pub crossings: Option<Vec<Vec<usize>>>,
+}
+
+impl ForceSolverConfig {
+    /// `mode` with the default penalty weight and iteration limit.
+    pub fn new(mode: QpMode, phi0_n: Vec<f64>) -> Self {
+        Self {
+            mode,
+            phi0_n,
+            penalty_weight: DEFAULT_PENALTY_WEIGHT,
+            max_iter: 100,
+            iterative_refinement: false,
+            crossings: None,
+        }
+    }
+}
+
+/// One step's data.
+#[derive(Clone, Copy, Debug)]
+pub struct QpProblem<'a> {
+    /// Moment arms r = −∂x/∂q (m×k; m for revolute, dimensionless for prismatic coordinates).
+    pub moment_arms: &'a DMatrix<f64>,
+    /// Generalized forces to produce, T (k; N·m revolute, N prismatic).
+    pub torque: &'a [f64],
+    /// Lower force bounds Φ_min (m; N, ≥ 0), e.g. the muscle model at u = 0.
+    pub phi_min: &'a [f64],
+    /// Upper force bounds Φ_max (m; N), e.g. the muscle model at u = 1.
+    pub phi_max: &'a [f64],
+    /// EMG-driven forces Φ_emg (m; N); required in `Hybrid`, ignored in `MinNorm`.
+    pub phi_emg: Option<&'a [f64]>,
+}
+
+/// Muscle-force solver for m muscles and k coordinates, re-used across steps.
+pub struct ForceSolver {
+    m: usize,
+    k: usize,
+    mode: QpMode,
+    phi0: Vec<f64>,
+    penalty_weight: f64,
+    equality: DefaultSolver<f64>,
+    penalised: DefaultSolver<f64>,
+    // Values in Clarabel's CSC order, rewritten every step.
+    a_eq: Vec<f64>,
+    a_pen: Vec<f64>,
+    b: Vec<f64>,
+    b_pen: Vec<f64>,
+    t0: Vec<f64>,
+    q_eq: Vec<f64>,
+    q_pen: Vec<f64>,
+    p_pen: Vec<f64>,
+    row_scale: Vec<f64>,
+    row_lo: Vec<f64>,
+    row_hi: Vec<f64>,
+    // Sparsity of the moment-arm block: coordinates per muscle, the same as an m×k mask
+    // (row-major), and where each muscle's column starts in the CSC values.
+    cross: Vec<Vec<usize>>,
+    crosses: Vec<bool>,
+    col_start: Vec<usize>,
+    phi: Vec<f64>,
+    torque_error: Vec<f64>,
+    last_status: QpStatus,
+}
+
+impl fmt::Debug for ForceSolver {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("ForceSolver")
+            .field("muscles", &self.m)
+            .field("coordinates", &self.k)
+            .field("mode", &self.mode)
+            .field("last_status", &self.last_status)
+            .finish()
+    }
+}
+
+fn settings(max_iter: u32, refine: bool) -> Result<DefaultSettings<f64>, QpError> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .input_sparse_dropzeros(false)
+        .equilibrate_enable(false)
+        .max_iter(max_iter)
+        .tol_gap_abs(TOLERANCE)
+        .tol_gap_rel(TOLERANCE)
+        .tol_feas(TOLERANCE)
+        .iterative_refinement_enable(refine)
+        .build()
+        .map_err(|e| QpError::Setup(e.to_string()))
+}
+
+/// Constraint matrix: column i holds the moment-arm entries of muscle i in rows `cross[i]`
+/// (equality rows 0..k), then +1 in row k+i (upper bound) and −1 in row k+m+i (lower bound);
+/// with `extra`, k trailing columns carry −1 in row j (penalty variable t_j).
+fn constraint_pattern(m: usize, k: usize, cross: &[Vec<usize>], extra: bool) -> CscMatrix<f64> {
+    let ncols = if extra { m + k } else { m };
+    let mut colptr = Vec::with_capacity(ncols + 1);
+    let mut rowval = Vec::new();
+    let mut nzval = Vec::new();
+    colptr.push(0);
+    for (i, rows) in cross.iter().enumerate() {
+        for &j in rows {
+            rowval.push(j);
+            nzval.push(1.0);
+        }
+        rowval.push(k + i);
+        nzval.push(1.0);
+        rowval.push(k + m + i);
+        nzval.push(-1.0);
+        colptr.push(rowval.len());
+    }
+    if extra {
+        for j in 0..k {
+            rowval.push(j);
+            nzval.push(-1.0);
+            colptr.push(rowval.len());
+        }
+    }
+    CscMatrix::new(k + 2 * m, ncols, colptr, rowval, nzval)
+}
+
+fn diagonal(values: &[f64]) -> CscMatrix<f64> {
+    let n = values.len();
+    CscMatrix::new(n, n, (0..=n).collect(), (0..n).collect(), values.to_vec())
+}
+
+impl ForceSolver {
+    /// Builds both Clarabel problems for `m` muscles and `k` coordinates.
+    pub fn new(m: usize, k: usize, config: &ForceSolverConfig) -> Result<Self, QpError> {
+        if config.phi0_n.len() != m {
+            return Err(QpError::Dimension { what: "phi0", expected: m, got: config.phi0_n.len() });
+        }
+        for (i, &p) in config.phi0_n.iter().enumerate() {
+            if !p.is_finite() {
+                return Err(QpError::NonFinite { what: "phi0", index: i, value: p });
+            }
+            if p <= 0.0 {
+                return Err(QpError::NonPositivePhi0 { muscle: i, value: p });
+            }
+        }
+        let w = config.penalty_weight;
+        if !(w.is_finite() && w > 0.0) {
+            return Err(QpError::BadPenaltyWeight(w));
+        }
+        let mean = config.phi0_n.iter().sum::<f64>() / m.max(1) as f64;
+        let p_diag: Vec<f64> = match config.mode {
+            QpMode::MinNorm => config.phi0_n.iter().map(|p| (p / mean) * (p / mean)).collect(),
+            QpMode::Hybrid => vec![1.0; m],
+        };
+        let mut p_pen_diag = p_diag.clone();
+        p_pen_diag.extend(std::iter::repeat_n(w, k));
+        let p_pen = p_pen_diag.clone();
+        let cones_eq = [SupportedConeT::ZeroConeT(k), SupportedConeT::NonnegativeConeT(2 * m)];
+        let b = vec![0.0; k + 2 * m];
+        let cross: Vec<Vec<usize>> = match &config.crossings {
+            None => vec![(0..k).collect(); m],
+            Some(c) => {
+                if c.len() != m {
+                    return Err(QpError::Dimension { what: "crossings", expected: m, got: c.len() });
+                }
+                let mut out = Vec::with_capacity(m);
+                for (i, row) in c.iter().enumerate() {
+                    if let Some(&j) = row.iter().find(|&&j| j >= k) {
+                        return Err(QpError::BadCrossing { muscle: i, coordinate: j, coordinates: k });
+                    }
+                    let mut row = row.clone();
+                    row.sort_unstable();
+                    row.dedup();
+                    out.push(row);
+                }
+                out
+            }
+        };
+        let mut crosses = vec![false; m * k];
+        let mut col_start = Vec::with_capacity(m);
+        let mut start = 0;
+        for (i, row) in cross.iter().enumerate() {
+            for &j in row {
+                crosses[i * k + j] = true;
+            }
+            col_start.push(start);
+            start += row.len() + 2;
+        }
+        let a_eq = constraint_pattern(m, k, &cross, false);
+        let a_pen = constraint_pattern(m, k, &cross, true);
+        let q_eq = vec![0.0; m];
+        let q_pen = vec![0.0; m + k];
+        let setup = |e: clarabel::solver::SolverError| QpError::Setup(e.to_string());
+        let equality = DefaultSolver::new(
+            &diagonal(&p_diag),
+            &q_eq,
+            &a_eq,
+            &b,
+            &cones_eq,
+            settings(config.max_iter, config.iterative_refinement)?,
+        )
+        .map_err(setup)?;
+        let penalised = DefaultSolver::new(
+            &diagonal(&p_pen_diag),
+            &q_pen,
+            &a_pen,
+            &b,
+            &cones_eq,
+            settings(config.max_iter, config.iterative_refinement)?,
+        )
+        .map_err(setup)?;
+        Ok(Self {
+            m,
+            k,
+            mode: config.mode,
+            phi0: config.phi0_n.clone(),
+            penalty_weight: w,
+            equality,
+            penalised,
+            a_eq: a_eq.nzval.clone(),
+            a_pen: a_pen.nzval.clone(),
+            b_pen: b.clone(),
+            t0: vec![0.0; k],
+            b,
+            q_eq,
+            q_pen,
+            p_pen,
+            row_scale: vec![1.0; k],
+            row_lo: vec![0.0; k],
+            row_hi: vec![0.0; k],
+            cross,
+            crosses,
+            col_start,
+            phi: vec![0.0; m],
+            torque_error: vec![0.0; k],
+            last_status: QpStatus::Solved,
+        })
+    }
+
+    /// Number of muscles m.
+    pub fn muscles(&self) -> usize {
+        self.m
+    }
+
+    /// Number of coordinates k.
+    pub fn coordinates(&self) -> usize {
+        self.k
+    }
+
+    /// The objective this solver was built for.
+    pub fn mode(&self) -> QpMode {
+        self.mode
+    }
+
+    /// Penalty weight w in use.
+    pub fn penalty_weight(&self) -> f64 {
+        self.penalty_weight
+    }
+
+    /// Forces Φ of the last successful solve (N), within the bounds.
+    pub fn forces(&self) -> &[f64] {
+        &self.phi
+    }
+
+    /// rᵀΦ − T of the last successful solve (N·m revolute, N prismatic).
+    pub fn torque_error(&self) -> &[f64] {
+        &self.torque_error
+    }
+
+    /// Per-row torque capacities s_j = Σ_i |r_ij| φ₀_i used to scale the last problem.
+    pub fn row_scale(&self) -> &[f64] {
+        &self.row_scale
+    }
+
+    /// Status of the last solve, including [`QpStatus::Failed`].
+    pub fn last_status(&self) -> QpStatus {
+        self.last_status
+    }
+
+    fn validate(&self, p: &QpProblem<'_>) -> Result<(), QpError> {
+        let (m, k) = (self.m, self.k);
+        let r = p.moment_arms;
+        if r.nrows() != m {
+            return Err(QpError::Dimension { what: "moment_arms rows", expected: m, got: r.nrows() });
+        }
+        if r.ncols() != k {
+            return Err(QpError::Dimension { what: "moment_arms columns", expected: k, got: r.ncols() });
+        }
+        check_vec("torque", p.torque, k)?;
+        check_vec("phi_min", p.phi_min, m)?;
+        check_vec("phi_max", p.phi_max, m)?;
+        if let Some((index, &value)) = r.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(QpError::NonFinite { what: "moment_arms (column-major)", index, value });
+        }
+        for j in 0..k {
+            for i in 0..m {
+                if r[(i, j)] != 0.0 && !self.crosses[i * k + j] {
+                    return Err(QpError::OutsideCrossings { muscle: i, coordinate: j, value: r[(i, j)] });
+                }
+            }
+        }
+        for i in 0..m {
+            let (lo, hi) = (p.phi_min[i], p.phi_max[i]);
+            if lo < 0.0 {
+                return Err(QpError::NegativeBound { muscle: i, value: lo });
+            }
+            if lo > hi {
+                return Err(QpError::BoundsInverted { muscle: i, min: lo, max: hi });
+            }
+        }
+        if self.mode == QpMode::Hybrid {
+            let emg = p.phi_emg.ok_or(QpError::MissingEmg)?;
+            check_vec("phi_emg", emg, m)?;
+        }
+        Ok(())
+    }
+
+    /// Solves one step. Infeasible torques give [`QpStatus::Penalised`], never an error; an error
+    /// means bad input or a numerical failure of Clarabel on both forms.
+    pub fn solve(&mut self, p: &QpProblem<'_>) -> Result<QpReport, QpError> {
+        self.validate(p)?;
+        let (m, k) = (self.m, self.k);
+        let r = p.moment_arms;
+
+        let mut largest = 0.0f64;
+        for j in 0..k {
+            let s: f64 = (0..m).map(|i| r[(i, j)].abs() * self.phi0[i]).sum();
+            self.row_scale[j] = s;
+            largest = largest.max(s);
+        }
+        for s in self.row_scale.iter_mut() {
+            if *s <= EMPTY_ROW_RATIO * largest || *s == 0.0 {
+                *s = 1.0;
+            }
+        }
+        // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern).
+        for (i, rows) in self.cross.iter().enumerate() {
+            for (n, &j) in rows.iter().enumerate() {
+                let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
+                self.a_eq[self.col_start[i] + n] = v;
+                self.a_pen[self.col_start[i] + n] = v;
+            }
+        }
+        for j in 0..k {
+            self.b[j] = p.torque[j] / self.row_scale[j];
+        }
+        for i in 0..m {
+            self.b[k + i] = p.phi_max[i] / self.phi0[i];
+            self.b[k + m + i] = -p.phi_min[i] / self.phi0[i];
+        }
+        if let (QpMode::Hybrid, Some(emg)) = (self.mode, p.phi_emg) {
+            for (i, e) in emg.iter().enumerate() {
+                self.q_eq[i] = -e / self.phi0[i];
+                self.q_pen[i] = self.q_eq[i];
+            }
+        }
+
+        // Interval hull [lo_j, hi_j] of each row's reachable scaled torques. T outside it is
+        // certainly out of reach (the reachable set lies inside the hull), so the equality form
+        // is skipped; inside it Clarabel decides.
+        self.row_lo.fill(0.0);
+        self.row_hi.fill(0.0);
+        for (i, rows) in self.cross.iter().enumerate() {
+            for (n, &j) in rows.iter().enumerate() {
+                let a = self.a_eq[self.col_start[i] + n];
+                let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
+                self.row_lo[j] += x.min(y);
+                self.row_hi[j] += x.max(y);
+            }
+        }
+        let mut rho = 0.0f64;
+        for j in 0..k {
+            let clamped = self.b[j].clamp(self.row_lo[j], self.row_hi[j]);
+            self.t0[j] = clamped - self.b[j];
+            rho = rho.max(self.t0[j].abs());
+        }
+
+        let upd = |e: clarabel::solver::DataUpdateError| QpError::Setup(e.to_string());
+        let mut iterations = 0;
+        let mut clarabel_solves = 0;
+        let eq_status = if rho > 0.0 {
+            SolverStatus::Unsolved
+        } else {
+            self.equality.update_A(&self.a_eq).map_err(upd)?;
+            self.equality.update_b(&self.b).map_err(upd)?;
+            if self.mode == QpMode::Hybrid {
+                self.equality.update_q(&self.q_eq).map_err(upd)?;
+            }
+            self.equality.solve();
+            clarabel_solves += 1;
+            iterations += self.equality.solution.iterations;
+            self.equality.solution.status
+        };
+
+        let status = if matches!(eq_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+            self.phi.copy_from_slice(&self.equality.solution.x);
+            QpStatus::Solved
+        } else {
+            // The residual t of an unreachable T can be ~1e4 (in units of the torque capacity)
+            // while everything else is O(1); Clarabel then mistakes the problem for infeasible.
+            // So t = t₀ + t̂ with t₀_j = clamp(T_j, lo_j, hi_j) − T_j from the hull above: the
+            // rows keep O(1) right-hand sides clamp(T), the penalty becomes
+            // ½w t̂² + w t₀·t̂ + const, and w is divided by ρ = ‖t₀‖∞ when ρ > 1 so that the
+            // gradient w·t, hence the duals, stay O(w) (the forces' share of the objective
+            // stays ~1/w of the residual's).
+            self.b_pen.copy_from_slice(&self.b);
+            for j in 0..k {
+                self.b_pen[j] += self.t0[j];
+            }
+            let w_eff = self.penalty_weight / rho.max(1.0);
+            for j in 0..k {
+                self.p_pen[m + j] = w_eff;
+                self.q_pen[m + j] = w_eff * self.t0[j];
+            }
+            self.penalised.update_P(&self.p_pen).map_err(upd)?;
+            self.penalised.update_q(&self.q_pen).map_err(upd)?;
+            self.penalised.update_A(&self.a_pen).map_err(upd)?;
+            self.penalised.update_b(&self.b_pen).map_err(upd)?;
+            self.penalised.solve();
+            clarabel_solves += 1;
+            iterations += self.penalised.solution.iterations;
+            let pen_status = self.penalised.solution.status;
+            if !matches!(pen_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+                let reason = FailReason { equality: eq_status, penalised: pen_status };
+                self.last_status = QpStatus::Failed(reason);
+                return Err(QpError::Failed(reason));
+            }
+            self.phi.copy_from_slice(&self.penalised.solution.x[..m]);
+            let cause = match eq_status {
+                SolverStatus::Unsolved | SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                    PenaltyCause::Infeasible
+                }
+                other => PenaltyCause::EqualityFailed(other),
+            };
+            QpStatus::Penalised(cause)
+        };
+
+        // Back from z to Φ (N); interior-point round-off may leave Φ a hair outside the box.
+        let mut correction = 0.0f64;
+        for i in 0..m {
+            let phi = self.phi[i] * self.phi0[i];
+            let clipped = phi.clamp(p.phi_min[i], p.phi_max[i]);
+            correction = correction.max((phi - clipped).abs());
+            self.phi[i] = clipped;
+        }
+        let mut sq = 0.0;
+        for j in 0..k {
+            let t: f64 = (0..m).map(|i| r[(i, j)] * self.phi[i]).sum();
+            self.torque_error[j] = t - p.torque[j];
+            sq += self.torque_error[j] * self.torque_error[j];
+        }
+        self.last_status = status;
+        Ok(QpReport { status, torque_residual: sq.sqrt(), iterations, clarabel_solves, bound_correction: correction })
+    }
+}
+
+fn check_vec(what: &'static str, v: &[f64], n: usize) -> Result<(), QpError> {
+    if v.len() != n {
+        return Err(QpError::Dimension { what, expected: n, got: v.len() });
+    }
+    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(QpError::NonFinite { what, index, value });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

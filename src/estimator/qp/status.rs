@@ -1,0 +1,152 @@
+//! Outcome and errors of a force-QP solve.
+use clarabel::solver::SolverStatus;
+use std::fmt;
+
+/// Why the equality had to be replaced by a penalty.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PenaltyCause {
+    /// T is unreachable within the bounds: outside the interval hull of each row's reachable
+    /// torques, or certified so by Clarabel.
+    Infeasible,
+    /// Clarabel stopped on the equality form with this status (numerical trouble).
+    EqualityFailed(SolverStatus),
+}
+
+/// Why a solve failed although the inputs were valid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FailReason {
+    /// Clarabel's status on the equality-constrained form (`Unsolved` when the interval hull
+    /// of the reachable torques already showed T out of reach and that form was skipped).
+    pub equality: SolverStatus,
+    /// Clarabel's status on the penalised form.
+    pub penalised: SolverStatus,
+}
+
+impl fmt::Display for FailReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "Clarabel stopped with {} on the equality form and {} on the penalised form",
+            self.equality, self.penalised
+        )
+    }
+}
+
+/// Outcome of the most recent solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QpStatus {
+    /// rᵀΦ = T within Clarabel's tolerances and the bounds.
+    Solved,
+    /// T could not be met: forces are bounded and the torque is the least-squares closest.
+    Penalised(PenaltyCause),
+    /// Neither form could be solved; the forces of this step are not valid.
+    Failed(FailReason),
+}
+
+impl QpStatus {
+    /// Small integer for an FMU output: 0 solved, 1 penalised, 2 failed.
+    pub fn code(&self) -> i32 {
+        match self {
+            QpStatus::Solved => 0,
+            QpStatus::Penalised(_) => 1,
+            QpStatus::Failed(_) => 2,
+        }
+    }
+}
+
+impl fmt::Display for QpStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            QpStatus::Solved => write!(f, "solved"),
+            QpStatus::Penalised(PenaltyCause::Infeasible) => {
+                write!(f, "penalised (torques unreachable within the force bounds)")
+            }
+            QpStatus::Penalised(PenaltyCause::EqualityFailed(s)) => {
+                write!(f, "penalised (equality form stopped with {s})")
+            }
+            QpStatus::Failed(r) => write!(f, "failed: {r}"),
+        }
+    }
+}
+
+/// What a successful solve reports besides the forces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QpReport {
+    /// [`QpStatus::Solved`] or [`QpStatus::Penalised`].
+    pub status: QpStatus,
+    /// ‖rᵀΦ − T‖₂ (N·m; prismatic rows contribute N).
+    pub torque_residual: f64,
+    /// Clarabel iterations over both forms.
+    pub iterations: u32,
+    /// Clarabel solves run: 1 (equality form only, or penalised form only when the interval
+    /// hull showed T out of reach) or 2 (equality form found infeasible, then penalised).
+    pub clarabel_solves: u32,
+    /// Largest distance (N) by which Clarabel's forces lay outside the bounds before being put
+    /// back on them (interior-point round-off, of the order of the tolerance times φ₀).
+    pub bound_correction: f64,
+}
+
+/// Bad input or setup of the force solver.
+#[derive(Clone, Debug, PartialEq)]
+pub enum QpError {
+    /// A size does not match what the solver was built for.
+    Dimension { what: &'static str, expected: usize, got: usize },
+    /// A NaN or infinite entry.
+    NonFinite { what: &'static str, index: usize, value: f64 },
+    /// φ₀ must be positive (N).
+    NonPositivePhi0 { muscle: usize, value: f64 },
+    /// Tensions cannot be negative (N).
+    NegativeBound { muscle: usize, value: f64 },
+    /// Φ_min above Φ_max (N).
+    BoundsInverted { muscle: usize, min: f64, max: f64 },
+    /// The penalty weight must be finite and positive.
+    BadPenaltyWeight(f64),
+    /// `Hybrid` needs Φ_emg.
+    MissingEmg,
+    /// A declared crossing names a coordinate that does not exist.
+    BadCrossing { muscle: usize, coordinate: usize, coordinates: usize },
+    /// A non-zero moment arm (m or dimensionless) where the crossings say there is none.
+    OutsideCrossings { muscle: usize, coordinate: usize, value: f64 },
+    /// Clarabel refused the problem at setup or update.
+    Setup(String),
+    /// Valid inputs, but Clarabel could not solve either form.
+    Failed(FailReason),
+}
+
+impl fmt::Display for QpError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            QpError::Dimension { what, expected, got } => {
+                write!(f, "{what}: expected size {expected}, got {got}")
+            }
+            QpError::NonFinite { what, index, value } => {
+                write!(f, "{what}[{index}] is not finite ({value})")
+            }
+            QpError::NonPositivePhi0 { muscle, value } => {
+                write!(f, "phi0[{muscle}] must be positive, got {value} N")
+            }
+            QpError::NegativeBound { muscle, value } => {
+                write!(f, "phi_min[{muscle}] is negative ({value} N); tensions are >= 0")
+            }
+            QpError::BoundsInverted { muscle, min, max } => {
+                write!(f, "muscle {muscle}: phi_min {min} N is above phi_max {max} N")
+            }
+            QpError::BadPenaltyWeight(w) => {
+                write!(f, "penalty weight must be finite and positive, got {w}")
+            }
+            QpError::MissingEmg => write!(f, "hybrid mode needs phi_emg"),
+            QpError::BadCrossing { muscle, coordinate, coordinates } => write!(
+                f,
+                "crossings of muscle {muscle} name coordinate {coordinate}, but there are {coordinates}"
+            ),
+            QpError::OutsideCrossings { muscle, coordinate, value } => write!(
+                f,
+                "moment arm of muscle {muscle} at coordinate {coordinate} is {value}, outside its declared crossings"
+            ),
+            QpError::Setup(s) => write!(f, "Clarabel setup: {s}"),
+            QpError::Failed(r) => write!(f, "force QP failed: {r}"),
+        }
+    }
+}
+
+impl std::error::Error for QpError {}

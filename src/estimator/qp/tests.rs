@@ -1,0 +1,441 @@
+//! Tests of the force QP.
+#![allow(clippy::needless_range_loop)] // index loops mirror the formulas they check
+use super::*;
+use crate::estimator::test_rng::TestRng;
+use nalgebra::DVector;
+
+/// A random problem: each muscle crosses 1..=3 coordinates with moment arms of either sign
+/// (0.5–5 cm), φ₀ 100–1500 N, passive floor 0–5 % of φ₀, ceiling 20–100 % of φ₀.
+fn random_problem(rng: &mut TestRng, m: usize, k: usize) -> (DMatrix<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut r = DMatrix::zeros(m, k);
+    for i in 0..m {
+        let crossings = 1 + rng.below(3.min(k));
+        for _ in 0..crossings {
+            let j = rng.below(k);
+            let sign = if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+            r[(i, j)] = sign * rng.uniform(0.005, 0.05);
+        }
+    }
+    // Every coordinate is crossed by at least two muscles of opposite sign.
+    for j in 0..k {
+        r[((2 * j) % m, j)] = 0.02;
+        r[((2 * j + 1) % m, j)] = -0.02;
+    }
+    let phi0: Vec<f64> = (0..m).map(|_| rng.uniform(100.0, 1500.0)).collect();
+    let lo: Vec<f64> = phi0.iter().map(|p| p * rng.uniform(0.0, 0.05)).collect();
+    let hi: Vec<f64> = phi0.iter().map(|p| p * rng.uniform(0.2, 1.0)).collect();
+    (r, phi0, lo, hi)
+}
+
+fn torque_of(r: &DMatrix<f64>, phi: &[f64]) -> Vec<f64> {
+    (r.transpose() * DVector::from_column_slice(phi)).as_slice().to_vec()
+}
+
+fn assert_within_bounds(phi: &[f64], lo: &[f64], hi: &[f64]) {
+    for i in 0..phi.len() {
+        assert!(phi[i] >= lo[i] && phi[i] <= hi[i], "muscle {i}: {} outside [{}, {}]", phi[i], lo[i], hi[i]);
+    }
+}
+
+/// Stationarity with bound multipliers: g = ∇cost + rλ vanishes on free muscles, is ≥ 0 at
+/// lower and ≤ 0 at upper bounds, with λ fitted by least squares on the free muscles.
+/// Returns false when fewer muscles are free than coordinates (λ not determined).
+fn check_kkt(r: &DMatrix<f64>, grad: &[f64], phi: &[f64], lo: &[f64], hi: &[f64], phi0: &[f64]) -> bool {
+    let (m, k) = r.shape();
+    let tol_active = |i: usize| 1e-6 * phi0[i];
+    let free: Vec<usize> =
+        (0..m).filter(|&i| phi[i] > lo[i] + tol_active(i) && phi[i] < hi[i] - tol_active(i)).collect();
+    if free.len() < k {
+        return false;
+    }
+    let rf = DMatrix::from_fn(free.len(), k, |a, j| r[(free[a], j)]);
+    let gf = DVector::from_iterator(free.len(), free.iter().map(|&i| grad[i]));
+    let lambda = -rf.clone().svd(true, true).solve(&gf, 1e-12).expect("svd solve");
+    let g = DVector::from_column_slice(grad) + r * &lambda;
+    let scale = grad.iter().map(|v| v.abs()).fold(1e-12, f64::max);
+    for i in 0..m {
+        let gi = g[i] / scale;
+        if free.contains(&i) {
+            assert!(gi.abs() < 1e-5, "free muscle {i}: stationarity {gi}");
+        } else if phi[i] <= lo[i] + tol_active(i) {
+            assert!(gi > -1e-5, "muscle {i} at lower bound with g = {gi}");
+        } else {
+            assert!(gi < 1e-5, "muscle {i} at upper bound with g = {gi}");
+        }
+    }
+    true
+}
+
+#[test]
+fn min_norm_equals_moore_penrose_when_bounds_inactive() {
+    let mut rng = TestRng::new(1);
+    let (m, k) = (8, 3);
+    let mut checked = 0;
+    for _ in 0..200 {
+        let (r, phi0, _, _) = random_problem(&mut rng, m, k);
+        // Φ* = r c lies in range(r), so it is the minimum-norm solution of rᵀΦ = rᵀΦ*.
+        let c = DVector::from_fn(k, |_, _| rng.uniform(-20000.0, 20000.0));
+        let mut r = r;
+        for i in 0..m {
+            if (r.row(i) * &c)[0] < 0.0 {
+                r.row_mut(i).neg_mut();
+            }
+        }
+        let star = &r * c;
+        if star.min() < 20.0 {
+            continue;
+        }
+        let t = torque_of(&r, star.as_slice());
+        let pinv = r.transpose().pseudo_inverse(1e-12).expect("pinv");
+        let mp = &pinv * DVector::from_column_slice(&t);
+        let lo = vec![0.0; m];
+        let hi = vec![1e5; m];
+        let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(QpMode::MinNorm, phi0)).expect("new");
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
+            .expect("solve");
+        assert_eq!(rep.status, QpStatus::Solved);
+        for i in 0..m {
+            assert!((s.forces()[i] - mp[i]).abs() < 1e-6 * mp.amax(), "muscle {i}: {} vs MP {}", s.forces()[i], mp[i]);
+        }
+        checked += 1;
+    }
+    assert!(checked >= 10, "only {checked} cases had inactive bounds");
+}
+
+#[test]
+fn kkt_conditions_hold_on_random_feasible_problems() {
+    let mut rng = TestRng::new(2);
+    let (m, k) = (12, 4);
+    let mut checked = 0;
+    for case in 0..60 {
+        let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
+        let feas: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        let t = torque_of(&r, &feas);
+        let emg: Vec<f64> = (0..m).map(|i| rng.uniform(0.0, phi0[i])).collect();
+        for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+            let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(mode, phi0.clone())).expect("new");
+            let rep = s
+                .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&emg) })
+                .expect("solve");
+            assert_eq!(rep.status, QpStatus::Solved, "case {case} {mode:?}");
+            let phi = s.forces();
+            assert_within_bounds(phi, &lo, &hi);
+            let tnorm = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!(rep.torque_residual <= 1e-6 * tnorm, "case {case}: residual {}", rep.torque_residual);
+            let grad: Vec<f64> = match mode {
+                QpMode::MinNorm => phi.to_vec(),
+                QpMode::Hybrid => (0..m).map(|i| (phi[i] - emg[i]) / (phi0[i] * phi0[i])).collect(),
+            };
+            if check_kkt(&r, &grad, phi, &lo, &hi, &phi0) {
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 60, "KKT checked on only {checked} solves");
+}
+
+#[test]
+fn hybrid_returns_emg_forces_that_already_meet_the_torque() {
+    let mut rng = TestRng::new(3);
+    let (m, k) = (10, 3);
+    for _ in 0..20 {
+        let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
+        let emg: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        let t = torque_of(&r, &emg);
+        let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(QpMode::Hybrid, phi0.clone())).expect("new");
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&emg) })
+            .expect("solve");
+        assert_eq!(rep.status, QpStatus::Solved);
+        for i in 0..m {
+            assert!((s.forces()[i] - emg[i]).abs() < 1e-6 * phi0[i], "muscle {i}: {} vs {}", s.forces()[i], emg[i]);
+        }
+    }
+}
+
+#[test]
+fn unreachable_torque_is_penalised_to_the_closest_bounded_torque() {
+    // One coordinate, three flexors: the most they can do is Σ r Φ_max.
+    let r = DMatrix::from_column_slice(3, 1, &[0.02, 0.03, 0.04]);
+    let lo = [1.0, 2.0, 3.0];
+    let hi = [100.0, 200.0, 300.0];
+    let cap = 0.02 * 100.0 + 0.03 * 200.0 + 0.04 * 300.0;
+    for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+        let mut s = ForceSolver::new(3, 1, &ForceSolverConfig::new(mode, vec![500.0, 600.0, 700.0])).expect("new");
+        let t = [cap + 5.0];
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&lo) })
+            .expect("solve");
+        assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+        for i in 0..3 {
+            assert!((s.forces()[i] - hi[i]).abs() < 1e-4, "{mode:?} muscle {i}: {}", s.forces()[i]);
+        }
+        assert!((rep.torque_residual - 5.0).abs() < 1e-4, "residual {}", rep.torque_residual);
+        assert!((s.torque_error()[0] + 5.0).abs() < 1e-4);
+    }
+}
+
+#[test]
+fn penalised_torque_satisfies_bounded_least_squares_optimality() {
+    let mut rng = TestRng::new(4);
+    let (m, k) = (9, 3);
+    let mut penalised = 0;
+    for case in 0..40 {
+        let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
+        // Up to 1e5 times beyond reach, where the shifted penalised form matters.
+        let reach = [1.0, 1e2, 1e5][case % 3];
+        let t: Vec<f64> = (0..k).map(|_| reach * rng.uniform(-200.0, 200.0)).collect();
+        let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(QpMode::MinNorm, phi0.clone())).expect("new");
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
+            .expect("solve");
+        let phi = s.forces();
+        assert_within_bounds(phi, &lo, &hi);
+        if rep.status == QpStatus::Solved {
+            continue;
+        }
+        assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+        penalised += 1;
+        // Gradient of ½‖(rᵀΦ − T)/s‖² in z = Φ/φ₀: h_i = Σ_j (r_ij φ₀_i / s_j)(e_j / s_j),
+        // compared with the scaled residual's size (the penalty keeps ~1e-6 of it).
+        let e = s.torque_error();
+        let sc = s.row_scale();
+        let size = (0..k).map(|j| (e[j] / sc[j]).abs()).fold(1.0, f64::max);
+        for i in 0..m {
+            let h: f64 = (0..k).map(|j| r[(i, j)] * phi0[i] / sc[j] * e[j] / sc[j]).sum::<f64>() / size;
+            let at_lo = phi[i] <= lo[i] + 1e-6 * phi0[i];
+            let at_hi = phi[i] >= hi[i] - 1e-6 * phi0[i];
+            if at_lo && !at_hi {
+                assert!(h > -1e-4, "case {case}: muscle {i} at lower bound, h = {h}");
+            } else if at_hi && !at_lo {
+                assert!(h < 1e-4, "case {case}: muscle {i} at upper bound, h = {h}");
+            } else if !at_lo && !at_hi {
+                assert!(h.abs() < 1e-4, "case {case}: free muscle {i}, h = {h}");
+            }
+        }
+    }
+    assert!(penalised >= 20, "only {penalised} infeasible cases");
+}
+
+#[test]
+fn jointly_unreachable_torque_inside_the_row_hulls_is_found_by_clarabel() {
+    // One muscle on two joints: each row alone can reach 2 N·m, but (2, 0) needs Φ = 100
+    // and Φ = 0 at once. Least squares: min (0.02Φ − 2)² + (0.02Φ)² at Φ = 50 N.
+    let r = DMatrix::from_row_slice(1, 2, &[0.02, 0.02]);
+    let mut s = ForceSolver::new(1, 2, &ForceSolverConfig::new(QpMode::MinNorm, vec![100.0])).expect("new");
+    let rep = s
+        .solve(&QpProblem { moment_arms: &r, torque: &[2.0, 0.0], phi_min: &[0.0], phi_max: &[100.0], phi_emg: None })
+        .expect("solve");
+    assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+    assert_eq!(rep.clarabel_solves, 2);
+    assert!((s.forces()[0] - 50.0).abs() < 1e-4, "{}", s.forces()[0]);
+    assert!((rep.torque_residual - 2f64.sqrt()).abs() < 1e-6, "{}", rep.torque_residual);
+}
+
+#[test]
+fn torque_a_million_times_out_of_reach_is_still_penalised() {
+    let r = DMatrix::from_column_slice(3, 1, &[0.02, -0.03, 0.04]);
+    let lo = [1.0, 2.0, 3.0];
+    let hi = [100.0, 200.0, 300.0];
+    let cap = 0.02 * 100.0 - 0.03 * 2.0 + 0.04 * 300.0;
+    let mut s = ForceSolver::new(3, 1, &ForceSolverConfig::new(QpMode::MinNorm, vec![500.0; 3])).expect("new");
+    let t = [1e6 * cap];
+    let rep = s
+        .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None })
+        .expect("solve");
+    assert_eq!(rep.status, QpStatus::Penalised(PenaltyCause::Infeasible));
+    assert_eq!(rep.clarabel_solves, 1, "outside the row hull: the equality form is skipped");
+    let expect = [hi[0], lo[1], hi[2]];
+    for i in 0..3 {
+        assert!((s.forces()[i] - expect[i]).abs() < 1e-4 * hi[i], "muscle {i}: {}", s.forces()[i]);
+    }
+    assert!((rep.torque_residual - (t[0] - cap)).abs() < 1e-9 * t[0], "{}", rep.torque_residual);
+}
+
+/// Moment arms shaped like seed 001's arm: 39 muscles, 15 coordinates of which the last 3
+/// are prismatic (dimensionless r, a fraction of the line of action).
+fn arm_sized(rng: &mut TestRng) -> (DMatrix<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (mut r, phi0, lo, hi) = random_problem(rng, 39, 15);
+    for i in 0..39 {
+        for j in 12..15 {
+            if r[(i, j)] != 0.0 {
+                r[(i, j)] = r[(i, j)].signum() * rng.uniform(0.1, 0.9);
+            }
+        }
+    }
+    (r, phi0, lo, hi)
+}
+
+#[test]
+fn arm_sized_problems_are_solved_within_bounds() {
+    let mut rng = TestRng::new(5);
+    for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+        let (r0, phi0, _, _) = arm_sized(&mut rng);
+        let mut s = ForceSolver::new(39, 15, &ForceSolverConfig::new(mode, phi0.clone())).expect("new");
+        for step in 0..10 {
+            // Same solver across steps, new data each time (as along a trial).
+            let (mut r, _, lo, hi) = arm_sized(&mut rng);
+            for (a, b) in r.iter_mut().zip(r0.iter()) {
+                if *b == 0.0 {
+                    *a = 0.0;
+                }
+            }
+            let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let t = torque_of(&r, &feas);
+            let emg: Vec<f64> = (0..39).map(|i| rng.uniform(0.0, hi[i])).collect();
+            let rep = s
+                .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&emg) })
+                .expect("solve");
+            assert_eq!(rep.status, QpStatus::Solved, "{mode:?} step {step}");
+            assert_within_bounds(s.forces(), &lo, &hi);
+            let tnorm = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!(rep.torque_residual < 1e-6 * tnorm, "{mode:?} step {step}: {}", rep.torque_residual);
+            assert!(rep.iterations > 0);
+            // Twice the achievable torque on every coordinate cannot be met.
+            let big: Vec<f64> = t.iter().map(|v| 1e3 * v.signum() * v.abs().max(1.0)).collect();
+            let rep = s
+                .solve(&QpProblem { moment_arms: &r, torque: &big, phi_min: &lo, phi_max: &hi, phi_emg: Some(&emg) })
+                .expect("solve");
+            assert!(matches!(rep.status, QpStatus::Penalised(_)), "{mode:?} step {step}: {:?}", rep.status);
+            assert_within_bounds(s.forces(), &lo, &hi);
+        }
+    }
+}
+
+#[test]
+fn uncrossed_coordinate_is_solved_at_zero_torque_and_penalised_otherwise() {
+    let r = DMatrix::from_row_slice(3, 2, &[0.02, 0.0, -0.03, 0.0, 0.01, 0.0]);
+    let lo = [0.0; 3];
+    let hi = [500.0; 3];
+    let mut s = ForceSolver::new(3, 2, &ForceSolverConfig::new(QpMode::MinNorm, vec![500.0; 3])).expect("new");
+    let rep = s
+        .solve(&QpProblem { moment_arms: &r, torque: &[1.0, 0.0], phi_min: &lo, phi_max: &hi, phi_emg: None })
+        .expect("solve");
+    assert_eq!(rep.status, QpStatus::Solved);
+    assert!(rep.torque_residual < 1e-6);
+    let rep = s
+        .solve(&QpProblem { moment_arms: &r, torque: &[1.0, 2.0], phi_min: &lo, phi_max: &hi, phi_emg: None })
+        .expect("solve");
+    assert!(matches!(rep.status, QpStatus::Penalised(_)));
+    assert!((rep.torque_residual - 2.0).abs() < 1e-4, "{}", rep.torque_residual);
+}
+
+#[test]
+fn pinned_muscles_with_equal_bounds_stay_pinned() {
+    let r = DMatrix::from_column_slice(3, 1, &[0.02, -0.03, 0.04]);
+    let lo = [50.0, 0.0, 0.0];
+    let hi = [50.0, 400.0, 400.0];
+    let mut s = ForceSolver::new(3, 1, &ForceSolverConfig::new(QpMode::MinNorm, vec![400.0; 3])).expect("new");
+    let rep = s
+        .solve(&QpProblem { moment_arms: &r, torque: &[3.0], phi_min: &lo, phi_max: &hi, phi_emg: None })
+        .expect("solve");
+    assert!(matches!(rep.status, QpStatus::Solved | QpStatus::Penalised(_)), "{:?}", rep.status);
+    assert_eq!(s.forces()[0], 50.0);
+    assert!(rep.torque_residual < 1e-5, "{}", rep.torque_residual);
+}
+
+#[test]
+fn iterative_refinement_gives_the_same_forces() {
+    let mut rng = TestRng::new(6);
+    let (r, phi0, lo, hi) = arm_sized(&mut rng);
+    let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+    let t = torque_of(&r, &feas);
+    let p = QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None };
+    let plain = ForceSolverConfig::new(QpMode::MinNorm, phi0.clone());
+    let refined = ForceSolverConfig { iterative_refinement: true, ..plain.clone() };
+    let mut a = ForceSolver::new(39, 15, &plain).expect("new");
+    let mut b = ForceSolver::new(39, 15, &refined).expect("new");
+    assert_eq!(a.solve(&p).expect("solve").status, QpStatus::Solved);
+    assert_eq!(b.solve(&p).expect("solve").status, QpStatus::Solved);
+    for i in 0..39 {
+        assert!((a.forces()[i] - b.forces()[i]).abs() < 1e-6 * phi0[i], "muscle {i}");
+    }
+}
+
+#[test]
+fn declared_crossings_give_the_same_forces_as_the_dense_pattern() {
+    let mut rng = TestRng::new(7);
+    let (r, phi0, lo, hi) = arm_sized(&mut rng);
+    let cross: Vec<Vec<usize>> = (0..39).map(|i| (0..15).filter(|&j| r[(i, j)] != 0.0).rev().collect()).collect();
+    let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+    let t = torque_of(&r, &feas);
+    let big: Vec<f64> = t.iter().map(|v| 50.0 * v.signum() * v.abs().max(1.0)).collect();
+    for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+        let dense = ForceSolverConfig::new(mode, phi0.clone());
+        let sparse = ForceSolverConfig { crossings: Some(cross.clone()), ..dense.clone() };
+        let mut a = ForceSolver::new(39, 15, &dense).expect("new");
+        let mut b = ForceSolver::new(39, 15, &sparse).expect("new");
+        for torque in [&t, &big] {
+            let p = QpProblem { moment_arms: &r, torque, phi_min: &lo, phi_max: &hi, phi_emg: Some(&feas) };
+            let (ra, rb) = (a.solve(&p).expect("dense"), b.solve(&p).expect("sparse"));
+            assert_eq!(ra.status, rb.status);
+            for i in 0..39 {
+                assert!((a.forces()[i] - b.forces()[i]).abs() < 1e-6 * phi0[i], "{mode:?} muscle {i}");
+            }
+        }
+    }
+    // A moment arm outside the declared crossings is refused.
+    let mut r2 = r.clone();
+    let (i, j) = (0..15).map(|j| (0, j)).find(|&(i, j)| r[(i, j)] == 0.0).expect("an uncrossed coordinate");
+    r2[(i, j)] = 0.01;
+    let cfg = ForceSolverConfig { crossings: Some(cross.clone()), ..ForceSolverConfig::new(QpMode::MinNorm, phi0.clone()) };
+    let mut s = ForceSolver::new(39, 15, &cfg).expect("new");
+    let p = QpProblem { moment_arms: &r2, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None };
+    assert!(matches!(s.solve(&p), Err(QpError::OutsideCrossings { muscle: 0, coordinate, .. }) if coordinate == j));
+    let bad = ForceSolverConfig { crossings: Some(vec![vec![15]; 39]), ..cfg };
+    assert!(matches!(ForceSolver::new(39, 15, &bad), Err(QpError::BadCrossing { coordinate: 15, .. })));
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+    /// Whatever the torque, reachable or not: bounds hold, no error, and a Solved status
+    /// means the torque is met.
+    #[test]
+    fn bounds_always_hold(seed in 0u64..u64::MAX, reach in 0.0f64..6.0, hybrid in proptest::bool::ANY) {
+        let mut rng = TestRng::new(seed);
+        let (m, k) = (12, 4);
+        let (r, phi0, lo, hi) = random_problem(&mut rng, m, k);
+        let feas: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        let scale = 10f64.powf(reach) / 10.0;
+        let t: Vec<f64> = torque_of(&r, &feas).iter().map(|v| v * scale).collect();
+        let mode = if hybrid { QpMode::Hybrid } else { QpMode::MinNorm };
+        let mut s = ForceSolver::new(m, k, &ForceSolverConfig::new(mode, phi0)).expect("new");
+        let rep = s
+            .solve(&QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: Some(&feas) })
+            .expect("solve");
+        for i in 0..m {
+            proptest::prop_assert!(s.forces()[i] >= lo[i] && s.forces()[i] <= hi[i]);
+        }
+        let tnorm = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if rep.status == QpStatus::Solved {
+            proptest::prop_assert!(rep.torque_residual <= 1e-6 * tnorm.max(1.0), "residual {}", rep.torque_residual);
+        } else {
+            proptest::prop_assert!(matches!(rep.status, QpStatus::Penalised(_)));
+        }
+    }
+}
+
+#[test]
+fn bad_inputs_are_typed_errors() {
+    let r = DMatrix::from_column_slice(2, 1, &[0.02, -0.03]);
+    let mut s = ForceSolver::new(2, 1, &ForceSolverConfig::new(QpMode::Hybrid, vec![400.0; 2])).expect("new");
+    let ok_lo = [0.0, 0.0];
+    let ok_hi = [100.0, 100.0];
+    let base = QpProblem { moment_arms: &r, torque: &[1.0], phi_min: &ok_lo, phi_max: &ok_hi, phi_emg: Some(&ok_lo) };
+    assert!(matches!(s.solve(&QpProblem { torque: &[f64::NAN], ..base }), Err(QpError::NonFinite { what: "torque", .. })));
+    assert!(matches!(
+        s.solve(&QpProblem { phi_min: &[0.0, 200.0], ..base }),
+        Err(QpError::BoundsInverted { muscle: 1, .. })
+    ));
+    assert!(matches!(s.solve(&QpProblem { phi_min: &[-1.0, 0.0], ..base }), Err(QpError::NegativeBound { muscle: 0, .. })));
+    assert!(matches!(s.solve(&QpProblem { phi_emg: None, ..base }), Err(QpError::MissingEmg)));
+    assert!(matches!(s.solve(&QpProblem { torque: &[1.0, 2.0], ..base }), Err(QpError::Dimension { what: "torque", .. })));
+    assert!(matches!(
+        ForceSolver::new(2, 1, &ForceSolverConfig::new(QpMode::MinNorm, vec![400.0, 0.0])),
+        Err(QpError::NonPositivePhi0 { muscle: 1, .. })
+    ));
+    let msg = QpError::BoundsInverted { muscle: 4, min: 3.0, max: 2.0 }.to_string();
+    assert!(msg.contains("muscle 4") && msg.contains('3') && msg.contains('2'), "{msg}");
+    assert!(s.solve(&base).is_ok());
+}
