@@ -3,7 +3,8 @@
 use armstiff::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
 use armstiff::estimator::differentiator::{DerivativeSource, Differentiator};
 use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
-use armstiff::estimator::stiffness::{CartesianInput, CartesianStiffness, StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
+use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
 use nalgebra::DMatrix;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

@@ -1,6 +1,7 @@
 //! The stiffness assembly, the Cartesian congruence, the differentiator and the per-joint PT
 //! analysis allocate nothing per step.
-use armstiff::estimator::stiffness::{CartesianInput, CartesianStiffness, StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
+use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
 use armstiff::estimator::differentiator::{DerivativeSource, Differentiator};
 use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
 use nalgebra::DMatrix;

@@ -3,6 +3,7 @@
 //! PT analysis. The lead wires them to the arm and muscle models.
 pub mod qp;
 pub mod stiffness;
+pub mod cartesian;
 pub mod differentiator;
 pub mod joint_pt;
 

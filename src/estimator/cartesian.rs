@@ -1,0 +1,275 @@
+//! Cartesian stiffness at the markers by the conservative congruence transformation
+//! (Chen & Kao 2000, cited in seed 001 §2.1).
+//!
+//! y = f(q) are the marker coordinates, W = ∂y/∂q (square in seed 001's model, §2.4) and F the
+//! generalized force the environment applies to the arm at y (the FMU's `F_ext`, entering the
+//! inverse dynamics as T = … − WᵀF). In static equilibrium the muscles hold −WᵀF, so
+//! R = ∂(WᵀF)/∂q with dF = K_y dy the force needed to deflect the markers by dy:
+//! R = Wᵀ K_y W + Σ_i F_i ∂²y_i/∂q∂q (the geometric term K_g of Chen & Kao 2000), and therefore
+//! K_y = W⁻ᵀ (R − Σ_i F_i ∂²y_i/∂q∂q) W⁻¹.
+use super::stiffness::{check_mat, check_vec, StiffnessError};
+use nalgebra::DMatrix;
+
+/// Default limit on the 1-norm condition number of W above which it counts as singular.
+pub const DEFAULT_MAX_CONDITION: f64 = 1e12;
+
+/// Preallocated K_y = W⁻ᵀ (R − Σ_i F_i ∂²y_i/∂q²) W⁻¹ for k coordinates and k marker coordinates.
+#[derive(Clone, Debug)]
+pub struct CartesianStiffness {
+    k: usize,
+    max_condition: f64,
+    lu: DMatrix<f64>,
+    perm: Vec<usize>,
+    w_inv: DMatrix<f64>,
+    reduced: DMatrix<f64>,
+    tmp: DMatrix<f64>,
+    k_y: DMatrix<f64>,
+    condition: f64,
+}
+
+/// One step's data for [`CartesianStiffness::compute`].
+#[derive(Clone, Copy, Debug)]
+pub struct CartesianInput<'a> {
+    /// Joint stiffness R (k×k).
+    pub joint_stiffness: &'a DMatrix<f64>,
+    /// W = ∂y/∂q (k×k).
+    pub jacobian: &'a DMatrix<f64>,
+    /// ∂²y_i/∂q∂q, k matrices k×k.
+    pub marker_hessians: &'a [DMatrix<f64>],
+    /// Generalized force of the environment on the arm at y (k; N, or N·m for rotations).
+    pub external_force: &'a [f64],
+}
+
+impl CartesianStiffness {
+    /// Buffers for k coordinates, with the default condition-number limit.
+    pub fn new(k: usize) -> Self {
+        Self::with_max_condition(k, DEFAULT_MAX_CONDITION)
+    }
+
+    /// Buffers for k coordinates; W counts as singular when cond₁(W) exceeds `max_condition`.
+    pub fn with_max_condition(k: usize, max_condition: f64) -> Self {
+        let z = || DMatrix::zeros(k, k);
+        Self {
+            k,
+            max_condition,
+            lu: z(),
+            perm: (0..k).collect(),
+            w_inv: z(),
+            reduced: z(),
+            tmp: z(),
+            k_y: z(),
+            condition: f64::NAN,
+        }
+    }
+
+    /// Computes K_y; no allocation.
+    pub fn compute(&mut self, inp: &CartesianInput<'_>) -> Result<&DMatrix<f64>, StiffnessError> {
+        let k = self.k;
+        check_mat("joint_stiffness", inp.joint_stiffness, k, k)?;
+        check_mat("jacobian", inp.jacobian, k, k)?;
+        if inp.marker_hessians.len() != k {
+            return Err(StiffnessError::Dimension {
+                what: "marker_hessians",
+                expected: k,
+                got: inp.marker_hessians.len(),
+            });
+        }
+        for h in inp.marker_hessians {
+            check_mat("marker_hessian", h, k, k)?;
+        }
+        check_vec("external_force", inp.external_force, k)?;
+
+        self.invert(inp.jacobian)?;
+
+        self.reduced.copy_from(inp.joint_stiffness);
+        for (h, &f) in inp.marker_hessians.iter().zip(inp.external_force) {
+            for (a, b) in self.reduced.iter_mut().zip(h.iter()) {
+                *a -= f * b;
+            }
+        }
+        // Plain loops: nalgebra's dense products go through matrixmultiply, which allocates
+        // packing buffers. Column-major slices: column c of X is x[c·k..(c+1)·k].
+        let (red, inv) = (self.reduced.as_slice(), self.w_inv.as_slice());
+        let tmp = self.tmp.as_mut_slice();
+        tmp.fill(0.0);
+        for c in 0..k {
+            // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
+            let out = &mut tmp[c * k..(c + 1) * k];
+            for b in 0..k {
+                let f = inv[c * k + b];
+                for (o, x) in out.iter_mut().zip(&red[b * k..(b + 1) * k]) {
+                    *o += x * f;
+                }
+            }
+        }
+        let tmp = self.tmp.as_slice();
+        let ky = self.k_y.as_mut_slice();
+        for c in 0..k {
+            for a in 0..k {
+                // K_y[a, c] = W⁻¹[:, a] · tmp[:, c]
+                ky[c * k + a] = inv[a * k..(a + 1) * k].iter().zip(&tmp[c * k..(c + 1) * k]).map(|(x, y)| x * y).sum();
+            }
+        }
+        Ok(&self.k_y)
+    }
+
+    /// K_y of the last successful [`compute`](Self::compute) (N/m for positions).
+    pub fn stiffness(&self) -> &DMatrix<f64> {
+        &self.k_y
+    }
+
+    /// cond₁(W) of the last call (∞ when W had a zero pivot).
+    pub fn condition(&self) -> f64 {
+        self.condition
+    }
+
+    /// W⁻¹ by LU with partial pivoting in the preallocated buffers, and cond₁(W) = ‖W‖₁‖W⁻¹‖₁.
+    fn invert(&mut self, w: &DMatrix<f64>) -> Result<(), StiffnessError> {
+        let k = self.k;
+        let limit = self.max_condition;
+        self.lu.copy_from(w);
+        for (i, p) in self.perm.iter_mut().enumerate() {
+            *p = i;
+        }
+        let norm_w = (0..k).map(|c| w.column(c).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let lu = &mut self.lu;
+        for c in 0..k {
+            let (mut piv, mut best) = (c, lu[(c, c)].abs());
+            for rr in c + 1..k {
+                if lu[(rr, c)].abs() > best {
+                    best = lu[(rr, c)].abs();
+                    piv = rr;
+                }
+            }
+            if best == 0.0 {
+                self.condition = f64::INFINITY;
+                return Err(StiffnessError::SingularJacobian { condition: f64::INFINITY, limit });
+            }
+            if piv != c {
+                lu.swap_rows(piv, c);
+                self.perm.swap(piv, c);
+            }
+            let d = lu[(c, c)];
+            for rr in c + 1..k {
+                lu[(rr, c)] /= d;
+            }
+            // Column-wise update (contiguous in column-major storage).
+            for cc in c + 1..k {
+                let v = lu[(c, cc)];
+                for rr in c + 1..k {
+                    let f = lu[(rr, c)];
+                    lu[(rr, cc)] -= f * v;
+                }
+            }
+        }
+        // Column e of W⁻¹ solves L U x = P e.
+        for e in 0..k {
+            for i in 0..k {
+                let mut s = if self.perm[i] == e { 1.0 } else { 0.0 };
+                for j in 0..i {
+                    s -= lu[(i, j)] * self.w_inv[(j, e)];
+                }
+                self.w_inv[(i, e)] = s;
+            }
+            for i in (0..k).rev() {
+                let mut s = self.w_inv[(i, e)];
+                for j in i + 1..k {
+                    s -= lu[(i, j)] * self.w_inv[(j, e)];
+                }
+                self.w_inv[(i, e)] = s / lu[(i, i)];
+            }
+        }
+        let norm_inv =
+            (0..k).map(|c| self.w_inv.column(c).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let cond = norm_w * norm_inv;
+        self.condition = if cond.is_finite() { cond } else { f64::INFINITY };
+        // condition is never NaN here (non-finite values became ∞ above).
+        if self.condition > limit {
+            return Err(StiffnessError::SingularJacobian { condition: self.condition, limit });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Planar two-link arm: y = (l₁cos q₁ + l₂cos(q₁+q₂), l₁sin q₁ + l₂sin(q₁+q₂)) (m).
+    fn two_link(q: &[f64]) -> ([f64; 2], DMatrix<f64>, Vec<DMatrix<f64>>) {
+        let (l1, l2) = (0.3, 0.35);
+        let (s1, c1, s12, c12) = (q[0].sin(), q[0].cos(), (q[0] + q[1]).sin(), (q[0] + q[1]).cos());
+        let y = [l1 * c1 + l2 * c12, l1 * s1 + l2 * s12];
+        let w = DMatrix::from_row_slice(2, 2, &[-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12]);
+        let hx = DMatrix::from_row_slice(2, 2, &[-l1 * c1 - l2 * c12, -l2 * c12, -l2 * c12, -l2 * c12]);
+        let hy = DMatrix::from_row_slice(2, 2, &[-l1 * s1 - l2 * s12, -l2 * s12, -l2 * s12, -l2 * s12]);
+        (y, w, vec![hx, hy])
+    }
+
+    #[test]
+    fn cartesian_stiffness_inverts_the_congruence_of_a_loaded_spring() {
+        let q0 = [0.4, 1.1];
+        let k_y = DMatrix::from_row_slice(2, 2, &[800.0, 150.0, 150.0, 400.0]);
+        let f0 = [12.0, -30.0];
+        let (y0, w0, h0) = two_link(&q0);
+        // External load F(y) = F0 + K_y (y − y0); R = ∂(WᵀF)/∂q by central differences.
+        let load = |q: &[f64]| -> Vec<f64> {
+            let (y, w, _) = two_link(q);
+            let f = [
+                f0[0] + k_y[(0, 0)] * (y[0] - y0[0]) + k_y[(0, 1)] * (y[1] - y0[1]),
+                f0[1] + k_y[(1, 0)] * (y[0] - y0[0]) + k_y[(1, 1)] * (y[1] - y0[1]),
+            ];
+            (0..2).map(|j| w[(0, j)] * f[0] + w[(1, j)] * f[1]).collect()
+        };
+        let d = 1e-6;
+        let mut r = DMatrix::zeros(2, 2);
+        for j in 0..2 {
+            let (mut qp, mut qm) = (q0, q0);
+            qp[j] += d;
+            qm[j] -= d;
+            let (tp, tm) = (load(&qp), load(&qm));
+            for i in 0..2 {
+                r[(i, j)] = (tp[i] - tm[i]) / (2.0 * d);
+            }
+        }
+        let mut c = CartesianStiffness::new(2);
+        let got = c
+            .compute(&CartesianInput { joint_stiffness: &r, jacobian: &w0, marker_hessians: &h0, external_force: &f0 })
+            .expect("compute")
+            .clone();
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((got[(i, j)] - k_y[(i, j)]).abs() < 1e-4 * 800.0, "K_y[{i},{j}] {} vs {}", got[(i, j)], k_y[(i, j)]);
+            }
+        }
+        // Without the load term the result is wrong by W⁻ᵀ(ΣF_i H_i)W⁻¹, so the term matters.
+        let zero = [0.0, 0.0];
+        let plain = c
+            .compute(&CartesianInput { joint_stiffness: &r, jacobian: &w0, marker_hessians: &h0, external_force: &zero })
+            .expect("compute")
+            .clone();
+        assert!((plain - &k_y).amax() > 1.0);
+        assert!(c.condition() > 1.0 && c.condition().is_finite());
+    }
+
+    #[test]
+    fn singular_jacobian_is_an_error_naming_the_condition_number() {
+        // Straight arm (q₂ = 0): the two columns of W are parallel.
+        let (_, w, h) = two_link(&[0.3, 0.0]);
+        let r = DMatrix::identity(2, 2);
+        let mut c = CartesianStiffness::new(2);
+        let err = c
+            .compute(&CartesianInput { joint_stiffness: &r, jacobian: &w, marker_hessians: &h, external_force: &[0.0, 0.0] })
+            .unwrap_err();
+        match err {
+            StiffnessError::SingularJacobian { condition, .. } => assert!(condition > 1e12, "{condition}"),
+            other => panic!("unexpected {other:?}"),
+        }
+        assert!(err.to_string().contains("condition number"), "{err}");
+        let zero = DMatrix::zeros(2, 2);
+        assert!(matches!(
+            c.compute(&CartesianInput { joint_stiffness: &r, jacobian: &zero, marker_hessians: &h, external_force: &[0.0, 0.0] }),
+            Err(StiffnessError::SingularJacobian { condition, .. }) if condition.is_infinite()
+        ));
+    }
+}
