@@ -14,7 +14,8 @@
 //! R = rᵀ K_M r + Γ,  Γ = Σ_m Φ_m H_m,  K_M = diag(γ Φ_m / x₀_m)  (seed 001 Eqs. 7, 11, 12).
 //!
 //! Seed 001 writes B = ∂x/∂q = −r and T = BᵀΦ = −τ: BᵀK_M B = rᵀK_M r and dT/dq = R, the same
-//! matrix. R_min and R_max are the same formula with Φ_min and Φ_max (seed 001 §2.3: the muscle model at u = 0 and u = 1; Fig. 6).
+//! matrix. R_min and R_max are the same formula with Φ_min and Φ_max, the muscle model at
+//! u = 0 and u = 1 (seed 001 §2.3, Fig. 6).
 use nalgebra::DMatrix;
 use std::fmt;
 
