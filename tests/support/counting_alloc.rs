@@ -1,19 +1,28 @@
-//! A global allocator that counts allocations while enabled, for the allocation tests
-//! (included through `#[path]`; each test file holds a single test because the harness runs
-//! tests on parallel threads).
+//! A global allocator that counts the allocations of the calling thread while enabled, for the
+//! allocation tests (included through `#[path]`). Only the thread that calls [`count`] is
+//! counted: the test harness's own threads allocate at unpredictable moments (seen as a
+//! flaky 4 allocations / 900 B under a loaded parallel run when all threads were counted).
 #![allow(dead_code)]
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 pub struct Counting;
 
-static COUNTING: AtomicBool = AtomicBool::new(false);
+thread_local! {
+    // const-initialised Cell<bool>: no lazy initialisation, no destructor, safe in `alloc`.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 static BYTES: AtomicUsize = AtomicUsize::new(0);
 
+fn counting() -> bool {
+    COUNTING.try_with(|c| c.get()).unwrap_or(false)
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCS.fetch_add(1, Ordering::Relaxed);
             BYTES.fetch_add(layout.size(), Ordering::Relaxed);
         }
@@ -23,7 +32,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCS.fetch_add(1, Ordering::Relaxed);
             BYTES.fetch_add(new_size, Ordering::Relaxed);
         }
@@ -31,14 +40,12 @@ unsafe impl GlobalAlloc for Counting {
     }
 }
 
-
-/// Allocations (count, bytes) of one call of `f`.
+/// Allocations (count, bytes) made by this thread during one call of `f`.
 pub fn count<F: FnOnce()>(f: F) -> (usize, usize) {
     ALLOCS.store(0, Ordering::SeqCst);
     BYTES.store(0, Ordering::SeqCst);
-    COUNTING.store(true, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
     f();
-    COUNTING.store(false, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(false));
     (ALLOCS.load(Ordering::SeqCst), BYTES.load(Ordering::SeqCst))
 }
-
