@@ -7,6 +7,7 @@
 pub mod dynamics;
 pub mod kinematics;
 pub mod model;
+pub mod estimator;
 pub mod muscle;
 pub mod pt;
 pub mod pt_joint;
