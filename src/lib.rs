@@ -3,5 +3,6 @@
 //! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
+pub mod model;
 pub mod muscle;
 pub mod plot;
