@@ -3,6 +3,8 @@
 //! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
+pub mod geometry;
 pub mod model;
 pub mod muscle;
+pub mod osim;
 pub mod plot;

@@ -1,0 +1,90 @@
+//! Errors and the import report of the OpenSim importer. Every message names
+//! the element (its path in the document) and its line.
+use std::fmt;
+
+/// Where an element is: its path (e.g. `/OpenSimDocument/Model/JointSet/objects/CustomJoint[r_elbow]`)
+/// and its 1-based line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Location {
+    pub element_path: String,
+    pub line: u32,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} (line {})", self.element_path, self.line)
+    }
+}
+
+/// An element the importer does not support, by OpenSim type name and location.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Unsupported {
+    pub type_name: String,
+    pub name: String,
+    pub location: Location,
+    /// Why it matters ("used by muscle X's path", "constraint", …).
+    pub consequence: String,
+}
+
+impl fmt::Display for Unsupported {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "unsupported {} '{}' at {}: {}", self.type_name, self.name, self.location, self.consequence)
+    }
+}
+
+#[derive(Debug)]
+pub enum OsimError {
+    Io { path: String, source: std::io::Error },
+    /// Not well-formed XML.
+    Xml { line: u32, column: u32, message: String },
+    /// A required element or value is missing.
+    Missing { what: String, location: Location },
+    /// A value does not parse or is out of range.
+    BadValue { what: String, value: String, location: Location },
+    /// A socket or reference names something that does not exist.
+    UnknownReference { what: String, name: String, location: Location },
+    /// The model needs elements the importer does not support (refused unless
+    /// `allow_unsupported`).
+    Unsupported(Vec<Unsupported>),
+    /// The imported model does not fit the project's model format.
+    Mapping { message: String },
+}
+
+impl fmt::Display for OsimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OsimError::Io { path, source } => write!(f, "cannot read {path}: {source}"),
+            OsimError::Xml { line, column, message } => write!(f, "malformed XML at line {line}, column {column}: {message}"),
+            OsimError::Missing { what, location } => write!(f, "missing {what} at {location}"),
+            OsimError::BadValue { what, value, location } => write!(f, "bad {what} '{value}' at {location}"),
+            OsimError::UnknownReference { what, name, location } => write!(f, "unknown {what} '{name}' at {location}"),
+            OsimError::Unsupported(list) => {
+                write!(f, "the model needs {} unsupported element(s) (use allow_unsupported to drop them):", list.len())?;
+                for u in list {
+                    write!(f, "\n  {u}")?;
+                }
+                Ok(())
+            }
+            OsimError::Mapping { message } => write!(f, "cannot map the OpenSim model onto the model format: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for OsimError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            OsimError::Io { source, .. } => Some(source),
+            _ => None,
+        }
+    }
+}
+
+/// What the import did besides the model: unsupported elements (dropped or
+/// harmless) and other warnings.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ImportReport {
+    /// Unsupported elements that were dropped (with `allow_unsupported`) or
+    /// that do not affect kinematics and muscle paths (e.g. other forces).
+    pub unsupported: Vec<Unsupported>,
+    pub warnings: Vec<String>,
+}

@@ -1,0 +1,25 @@
+//! Import of OpenSim `.osim` models (OpenSim 4.x documents): bodies, joints
+//! (Weld, Pin, Custom with its SpatialTransform), coordinates, markers, wrap
+//! objects (cylinder, sphere, ellipsoid) and muscle paths (fixed, conditional
+//! and moving path points; path wraps), evaluated as OpenSim does, and mapped
+//! onto the project's model format. Unsupported elements are reported by name
+//! and location; a model that needs one is refused unless `allow_unsupported`.
+pub mod error;
+pub mod function;
+pub mod ir;
+pub mod kinematics;
+pub mod parse;
+pub mod path;
+mod xml;
+
+pub use error::{ImportReport, Location, OsimError, Unsupported};
+pub use ir::OsimModel;
+pub use parse::{parse_osim_str, ImportOptions};
+pub use path::{moment_arms_fd, muscle_length, PathState, PathWorkspace};
+
+/// Reads and parses an `.osim` file.
+pub fn read_osim(path: impl AsRef<std::path::Path>, options: ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
+    let p = path.as_ref();
+    let text = std::fs::read_to_string(p).map_err(|source| OsimError::Io { path: p.display().to_string(), source })?;
+    parse_osim_str(&text, options)
+}
