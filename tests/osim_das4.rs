@@ -2,8 +2,9 @@
 //! ../shared/reference: the supported elements only (WrapTorus and the two
 //! CoordinateCouplerConstraints are unsupported and dropped with
 //! `allow_unsupported`; elements whose path needs a dropped wrap, coordinates
-//! driven by a coupler, and the elements the reference README lists as
-//! unreliable are not validated).
+//! driven by a coupler are not validated). The elements the reference README
+//! calls physiologically unreliable (serratus, PL, PT, …) are validated too:
+//! the importer reproduces OpenSim, quirks included.
 mod common;
 use armstiff::osim::{kinematics::body_poses, kinematics::point_in_ground, moment_arms_fd, muscle_length, read_osim, ImportOptions, OsimError, OsimModel, PathWorkspace};
 use std::collections::HashMap;
@@ -21,11 +22,9 @@ fn col(h: &[String], n: &str) -> usize {
     h.iter().position(|x| x == n).unwrap_or_else(|| panic!("column {n}"))
 }
 
-/// Elements the reference README says not to validate against, and those
-/// whose path needs an unsupported (dropped) wrap.
+/// Elements whose path needs an unsupported (dropped) wrap.
 fn skipped(m: &OsimModel, element: &str) -> bool {
-    let unreliable = element.starts_with("serr_ant") || ["PL", "FCU", "ECRL", "PT"].contains(&element);
-    unreliable || m.muscle_index(element).is_none_or(|i| !m.muscles[i].dropped_wraps.is_empty())
+    m.muscle_index(element).is_none_or(|i| !m.muscles[i].dropped_wraps.is_empty())
 }
 
 /// Coordinates driven by the (unsupported) CoordinateCouplerConstraints.
@@ -119,7 +118,7 @@ fn das4_supported_element_lengths_match_opensim_within_0p1_mm() {
         }
     }
     eprintln!("das4: {n} element-pose lengths, worst error {worst:.3e} m");
-    assert!(n > 400, "only {n} lengths validated");
+    assert!(n > 650, "only {n} lengths validated");
     assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
 }
 
@@ -151,6 +150,6 @@ fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
         }
     }
     eprintln!("das4: {n} moment arms, worst error {worst:.3e} m");
-    assert!(n > 1000, "only {n} moment arms validated");
+    assert!(n > 2500, "only {n} moment arms validated");
     assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
 }
