@@ -3,7 +3,9 @@
 //! Physics modules are plain Rust and know nothing of FMI; the FMI layer is
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
+pub mod dynamics;
 pub mod geometry;
+pub mod kinematics;
 pub mod model;
 pub mod muscle;
 pub mod osim;
