@@ -68,6 +68,8 @@ pub enum MotionType {
 #[derive(Clone, Debug, PartialEq)]
 pub struct OsimCoordinate {
     pub name: String,
+    /// Index into `OsimModel::joints` (usize::MAX when its joint type is
+    /// unsupported and was dropped).
     pub joint: usize,
     pub motion: MotionType,
     /// rad or m

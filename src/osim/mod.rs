@@ -10,6 +10,7 @@ pub mod ir;
 pub mod kinematics;
 pub mod parse;
 pub mod path;
+pub mod to_model;
 mod xml;
 
 pub use error::{ImportReport, Location, OsimError, Unsupported};
@@ -22,4 +23,20 @@ pub fn read_osim(path: impl AsRef<std::path::Path>, options: ImportOptions) -> R
     let p = path.as_ref();
     let text = std::fs::read_to_string(p).map_err(|source| OsimError::Io { path: p.display().to_string(), source })?;
     parse_osim_str(&text, options)
+}
+
+/// Imports an `.osim` file into the project's model format with default
+/// options (unsupported elements the model needs are refused).
+pub fn import_osim(path: impl AsRef<std::path::Path>) -> Result<(crate::model::format::ModelFile, ImportReport), OsimError> {
+    import_osim_with(path, ImportOptions::default())
+}
+
+/// [`import_osim`] with options.
+pub fn import_osim_with(
+    path: impl AsRef<std::path::Path>,
+    options: ImportOptions,
+) -> Result<(crate::model::format::ModelFile, ImportReport), OsimError> {
+    let (m, mut report) = read_osim(path, options)?;
+    let file = to_model::to_model_file(&m, options, &mut report)?;
+    Ok((file, report))
 }

@@ -175,7 +175,7 @@ impl<'a, 'i> Parser<'a, 'i> {
             let axes = match type_name.as_str() {
                 "WeldJoint" => Vec::new(),
                 "PinJoint" => {
-                    let c = coordinates.iter().position(|c| coordinates[c.joint].joint == c.joint && joint_nodes[c.joint] == *j);
+                    let c = coordinates.iter().position(|c| joint_nodes[c.joint] == *j);
                     let Some(c) = c else { return Err(OsimError::Missing { what: "the coordinate of the PinJoint".into(), location: location(*j) }) };
                     vec![TransformAxis { kind: AxisKind::Rotation, axis: [0.0, 0.0, 1.0], coordinate: Some(c), function: OsimFunction::Linear { slope: 1.0, intercept: 0.0 } }]
                 }
@@ -246,6 +246,11 @@ impl<'a, 'i> Parser<'a, 'i> {
             value: name,
             location: location(model),
         })?;
+        // Coordinates refer to their joint in the sorted order.
+        for c in &mut coordinates {
+            let jname = name_of(joint_nodes[c.joint]);
+            c.joint = joints.iter().position(|j| j.name == jname).unwrap_or(usize::MAX);
+        }
 
         // Constraints: every one changes the kinematics.
         if let Some(objs) = child(model, "ConstraintSet").and_then(|c| child(c, "objects")) {

@@ -1,0 +1,236 @@
+//! Mapping an imported [`OsimModel`] onto the project's model format
+//! ([`ModelFile`]), with OpenSim's names.
+//!
+//! Muscle parameters (documented in the README):
+//! φ₀ = max_isometric_force, x₀ = optimal_fiber_length, tendon length =
+//! tendon_slack_length, pennation = pennation_angle_at_optimal;
+//! PCSA = φ₀ / 31.8 N/cm² (Virtual Muscle's specific tension), mass =
+//! PCSA·x₀·1060 kg/m³, x_max = 1.2 x₀ (median of seed 001 Table C ≈ 1.17),
+//! x_path = tendon length + x_max·x₀·cos(pennation), U_r = 0.8 (Table C),
+//! slow/fast fibre fractions 0.5/0.5.
+//!
+//! What the format cannot hold is refused by name (OsimError::Mapping) unless
+//! `allow_unsupported`, which maps it approximately with a warning each:
+//! path wraps (the engine has no wrapping yet: dropped), moving path points
+//! (fixed at their location at the default pose), SimmSplines of ≥ 3 points
+//! that differ from the format's natural spline by more than 1e-9 (mapped as
+//! natural splines), and all wrap objects (the format's wrap list is refused
+//! by the engine's validation, so none are written).
+use super::error::{ImportReport, OsimError};
+use super::function::OsimFunction;
+use super::ir::{AxisKind, BodyRef, FixedFrame, MotionType, OsimModel, PointKind};
+use super::kinematics::{body_poses, frame_pose};
+use super::parse::ImportOptions;
+use crate::model::format::*;
+use crate::model::function::Function;
+use crate::muscle::MuscleParams;
+use nalgebra::Point3;
+
+/// Virtual Muscle's specific tension, 31.8 N/cm² in N/m².
+pub const SPECIFIC_TENSION_N_M2: f64 = 31.8e4;
+/// Muscle density, kg/m³.
+pub const MUSCLE_DENSITY_KG_M3: f64 = 1060.0;
+/// x_max in units of x₀ (seed 001 Table C median ≈ 1.17).
+pub const X_MAX_REL: f64 = 1.2;
+/// Table C U_r.
+pub const U_R: f64 = 0.8;
+/// Reference height written as the subject's (an .osim file has none), m.
+pub const DEFAULT_HEIGHT_M: f64 = 1.75;
+
+/// The project's muscle parameters for OpenSim's four (see the module doc).
+pub fn muscle_params(phi0_n: f64, optimal_fiber_length_m: f64, tendon_slack_length_m: f64, pennation_rad: f64) -> MuscleParams {
+    let pcsa = phi0_n / SPECIFIC_TENSION_N_M2;
+    MuscleParams {
+        mass_kg: pcsa * optimal_fiber_length_m * MUSCLE_DENSITY_KG_M3,
+        tendon_length_m: tendon_slack_length_m,
+        optimal_fascicle_length_m: optimal_fiber_length_m,
+        pcsa_m2: pcsa,
+        phi0_n,
+        x_path_m: tendon_slack_length_m + X_MAX_REL * optimal_fiber_length_m * pennation_rad.cos(),
+        x_max_rel: X_MAX_REL,
+        u_r: U_R,
+        slow_fraction: 0.5,
+        fast_fraction: 0.5,
+        pennation_rad,
+    }
+}
+
+struct Mapper<'a> {
+    m: &'a OsimModel,
+    options: ImportOptions,
+    report: &'a mut ImportReport,
+    problems: Vec<String>,
+}
+
+impl Mapper<'_> {
+    /// Records something the format cannot hold exactly.
+    fn inexact(&mut self, what: String) {
+        if self.options.allow_unsupported {
+            self.report.warnings.push(what);
+        } else {
+            self.problems.push(what);
+        }
+    }
+
+    fn body_name(&self, b: BodyRef) -> String {
+        match b {
+            BodyRef::Ground => self.m.ground_name.clone(),
+            BodyRef::Body(i) => self.m.bodies[i].name.clone(),
+        }
+    }
+
+    fn frame(f: &FixedFrame) -> FrameSpec {
+        FrameSpec { translation_m: f.translation_m, rotation_xyz_rad: f.rotation_xyz_rad }
+    }
+
+    /// A point given in `frame`, expressed in the frame's body, m.
+    fn in_body(f: &FixedFrame, p: [f64; 3]) -> [f64; 3] {
+        let v = frame_pose(f.translation_m, f.rotation_xyz_rad) * Point3::from(p);
+        [v[0], v[1], v[2]]
+    }
+
+    fn function(&mut self, f: &OsimFunction, scale: f64, what: &str) -> FunctionSpec {
+        match f {
+            OsimFunction::Linear { slope, intercept } => FunctionSpec::Linear { slope: scale * slope, intercept: scale * intercept },
+            OsimFunction::Constant(c) => FunctionSpec::Constant { value: scale * c },
+            OsimFunction::PiecewiseLinear { x, y } => FunctionSpec::PiecewiseLinear { x: x.clone(), y: y.iter().map(|v| scale * v).collect() },
+            OsimFunction::Multiplier { scale: s, function } => self.function(function, scale * s, what),
+            OsimFunction::SimmSpline(s) => {
+                let (x, y) = (s.x(), s.y());
+                if x.len() == 2 {
+                    let slope = (y[1] - y[0]) / (x[1] - x[0]);
+                    return FunctionSpec::Linear { slope: scale * slope, intercept: scale * (y[0] - slope * x[0]) };
+                }
+                let spec = FunctionSpec::Spline { x: x.to_vec(), y: y.iter().map(|v| scale * v).collect() };
+                let natural = Function::from_spec(Some(&spec));
+                let mut worst = 0.0f64;
+                let (a, b) = (x[0], x[x.len() - 1]);
+                for i in 0..=2000 {
+                    let t = a + (b - a) * i as f64 / 2000.0;
+                    worst = worst.max((natural.eval(t).value - scale * s.value(t)).abs());
+                }
+                if worst > 1e-9 {
+                    self.inexact(format!("{what}: SimmSpline of {} points differs from the format's natural spline by up to {worst:.3e}", x.len()));
+                }
+                spec
+            }
+        }
+    }
+
+    fn run(mut self) -> Result<ModelFile, OsimError> {
+        let m = self.m;
+        let bodies: Vec<BodySpec> = m
+            .bodies
+            .iter()
+            .map(|b| BodySpec { name: b.name.clone(), mass_kg: b.mass_kg, com_m: b.mass_center_m, inertia_kg_m2: b.inertia_kg_m2 })
+            .collect();
+        let mut joints = Vec::new();
+        for j in &m.joints {
+            let mut transforms = Vec::new();
+            for (k, a) in j.axes.iter().enumerate() {
+                if a.coordinate.is_none() && a.function.value(0.0) == 0.0 {
+                    continue; // a zero constant motion is the identity
+                }
+                let function = self.function(&a.function, 1.0, &format!("joint {} axis {}", j.name, k + 1));
+                let function = match (&function, a.coordinate) {
+                    (FunctionSpec::Linear { slope, intercept }, Some(_)) if *slope == 1.0 && *intercept == 0.0 => None,
+                    _ => Some(function),
+                };
+                transforms.push(TransformSpec {
+                    kind: if a.kind == AxisKind::Rotation { TransformType::Rotation } else { TransformType::Translation },
+                    axis: a.axis,
+                    coordinate: a.coordinate.map(|c| m.coordinates[c].name.clone()),
+                    function,
+                });
+            }
+            joints.push(JointSpec {
+                name: j.name.clone(),
+                parent: self.body_name(j.parent.body),
+                child: m.bodies[j.child_body].name.clone(),
+                parent_frame: Self::frame(&j.parent),
+                child_frame: Self::frame(&j.child),
+                transforms,
+            });
+        }
+        let coordinates = m
+            .coordinates
+            .iter()
+            .map(|c| CoordinateSpec {
+                name: c.name.clone(),
+                kind: if c.motion == MotionType::Translational { CoordinateKind::Prismatic } else { CoordinateKind::Revolute },
+                min: c.range[0],
+                max: c.range[1],
+                default: c.default_value,
+                locked: c.locked,
+                clamped: c.clamped,
+                description: format!("OpenSim coordinate of joint {}", m.joints.get(c.joint).map_or("?", |j| j.name.as_str())),
+            })
+            .collect();
+        let markers = m
+            .markers
+            .iter()
+            .map(|k| MarkerSpec { name: k.name.clone(), body: self.body_name(k.frame.body), location_m: Self::in_body(&k.frame, k.location_m) })
+            .collect();
+        if !m.wrap_objects.is_empty() {
+            self.report.warnings.push(format!(
+                "{} wrap object(s) not written: the model format's engine does not wrap paths yet",
+                m.wrap_objects.len()
+            ));
+        }
+        let mut default_poses = Vec::new();
+        body_poses(m, &m.default_q(), &mut default_poses);
+        let mut muscles = Vec::new();
+        for mu in &m.muscles {
+            for w in &mu.wraps {
+                self.inexact(format!("muscle {}: path wrap over {} dropped (the engine does not wrap paths)", mu.name, m.wrap_objects[w.wrap_object].name));
+            }
+            let mut path = Vec::new();
+            for p in &mu.points {
+                let (location, conditional) = match &p.kind {
+                    PointKind::Fixed => (p.location_m, None),
+                    PointKind::Conditional { coordinate, range } => {
+                        (p.location_m, Some(ConditionalSpec { coordinate: m.coordinates[*coordinate].name.clone(), range: *range }))
+                    }
+                    PointKind::Moving { coordinates, functions } => {
+                        self.inexact(format!("muscle {}: MovingPathPoint {} fixed at its default-pose location", mu.name, p.name));
+                        let q0 = m.default_q();
+                        ([0, 1, 2].map(|k| functions[k].value(q0[coordinates[k]])), None)
+                    }
+                };
+                path.push(PathPointSpec { body: self.body_name(p.frame.body), location_m: Self::in_body(&p.frame, location), conditional });
+            }
+            muscles.push(MuscleSpec {
+                name: mu.name.clone(),
+                params: muscle_params(mu.max_isometric_force_n, mu.optimal_fiber_length_m, mu.tendon_slack_length_m, mu.pennation_angle_rad),
+                path,
+            });
+        }
+        if !self.problems.is_empty() {
+            return Err(OsimError::Mapping { message: self.problems.join("; ") });
+        }
+        self.report.warnings.push(format!(
+            "no marker coordinates y (an .osim model has none); subject height set to {DEFAULT_HEIGHT_M} m (reference for scaling only)"
+        ));
+        let total_mass: f64 = m.bodies.iter().map(|b| b.mass_kg).sum();
+        Ok(ModelFile {
+            name: m.name.clone(),
+            description: format!("Imported from the OpenSim model {}", m.name),
+            sources: vec![format!("OpenSim model {}", m.name)],
+            ground: m.ground_name.clone(),
+            gravity_m_s2: m.gravity_m_s2,
+            subject: SubjectSpec { height_m: DEFAULT_HEIGHT_M, mass_kg: total_mass },
+            bodies,
+            joints,
+            coordinates,
+            markers,
+            marker_coordinates: Vec::new(),
+            wrap_objects: Vec::new(),
+            muscles,
+        })
+    }
+}
+
+/// Maps an imported model onto the model format.
+pub fn to_model_file(m: &OsimModel, options: ImportOptions, report: &mut ImportReport) -> Result<ModelFile, OsimError> {
+    Mapper { m, options, report, problems: Vec::new() }.run()
+}

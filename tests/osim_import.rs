@@ -1,0 +1,150 @@
+//! The import into the project's model format (ModelFile → engine Model),
+//! and errors for malformed files.
+mod common;
+use armstiff::model::Model;
+use armstiff::osim::{import_osim, import_osim_with, parse_osim_str, ImportOptions, OsimError};
+
+#[test]
+fn arm26_is_refused_by_default_because_its_paths_need_wraps() {
+    let Some(dir) = common::shared_dir() else { return };
+    let err = import_osim(dir.join("models/arm26.osim")).unwrap_err();
+    let OsimError::Mapping { message } = &err else { panic!("expected Mapping, got {err}") };
+    for name in ["TRIlong", "TRIlat", "TRImed", "BIClong", "BRA"] {
+        assert!(message.contains(&format!("muscle {name}: path wrap")), "{message}");
+    }
+}
+
+#[test]
+fn arm26_maps_onto_the_engine_and_reproduces_opensim_where_no_wrap_touches() {
+    let Some(dir) = common::shared_dir() else { return };
+    let (file, report) = import_osim_with(dir.join("models/arm26.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    assert!(report.warnings.iter().any(|w| w.contains("TRIlong") && w.contains("dropped")));
+    let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
+    let mut ws = model.workspace();
+    let (h, rows) = common::read_reference_csv("arm26_reference.csv").unwrap();
+    let c = |n: &str| h.iter().position(|x| x == n).unwrap();
+    let (ish, iel) = (model.coordinate_index("r_shoulder_elev").unwrap(), model.coordinate_index("r_elbow_flex").unwrap());
+    let mut checked = 0;
+    for r in rows.iter().filter(|r| r[c("active_wraps")].is_empty()) {
+        let f = |n: &str| r[c(n)].parse::<f64>().unwrap();
+        let mut q = model.default_q();
+        q[ish] = f("shoulder_deg").to_radians();
+        q[iel] = f("elbow_deg").to_radians();
+        model.evaluate(&q, &mut ws).unwrap();
+        let mi = model.muscle_index(&r[c("muscle")]).unwrap();
+        assert!((ws.lengths[mi] - f("length_m")).abs() < 1e-9, "{} length", r[c("muscle")]);
+        assert!((ws.moment_arm(mi, ish) - f("ma_shoulder_fd_m")).abs() < 1e-6, "{} shoulder", r[c("muscle")]);
+        assert!((ws.moment_arm(mi, iel) - f("ma_elbow_fd_m")).abs() < 1e-6, "{} elbow", r[c("muscle")]);
+        checked += 1;
+    }
+    assert!(checked >= 40, "{checked}");
+}
+
+#[test]
+fn muscle_parameters_follow_the_documented_mapping() {
+    let p = armstiff::osim::to_model::muscle_params(318.0, 0.1, 0.2, 0.0);
+    assert!((p.pcsa_m2 - 1e-3).abs() < 1e-15, "PCSA = φ₀ / 31.8 N/cm²");
+    assert!((p.mass_kg - 1e-3 * 0.1 * 1060.0).abs() < 1e-12);
+    assert!((p.x_path_m - (0.2 + 1.2 * 0.1)).abs() < 1e-12);
+    assert_eq!((p.phi0_n, p.optimal_fascicle_length_m, p.tendon_length_m), (318.0, 0.1, 0.2));
+}
+
+const GOOD: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000">
+  <Model name="tiny">
+    <Ground name="ground"/>
+    <gravity>0 -9.81 0</gravity>
+    <BodySet><objects>
+      <Body name="link"><mass>1.5</mass><mass_center>0 -0.1 0</mass_center><inertia>0.01 0.002 0.01 0 0 0</inertia></Body>
+    </objects></BodySet>
+    <JointSet><objects>
+      <PinJoint name="pin">
+        <socket_parent_frame>ground_offset</socket_parent_frame>
+        <socket_child_frame>link_offset</socket_child_frame>
+        <coordinates><Coordinate name="theta"><default_value>0.2</default_value><range>-1 2</range></Coordinate></coordinates>
+        <frames>
+          <PhysicalOffsetFrame name="ground_offset"><socket_parent>/ground</socket_parent><translation>0 1 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>
+          <PhysicalOffsetFrame name="link_offset"><socket_parent>/bodyset/link</socket_parent><translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>
+        </frames>
+      </PinJoint>
+    </objects></JointSet>
+    <MarkerSet><objects><Marker name="tip"><socket_parent_frame>/bodyset/link</socket_parent_frame><location>0 -0.3 0</location></Marker></objects></MarkerSet>
+    <ForceSet><objects>
+      <Thelen2003Muscle name="flexor">
+        <GeometryPath name="geometrypath"><PathPointSet><objects>
+          <PathPoint name="o"><socket_parent_frame>/ground</socket_parent_frame><location>0.05 1 0</location></PathPoint>
+          <PathPoint name="i"><socket_parent_frame>/bodyset/link</socket_parent_frame><location>0.02 -0.2 0</location></PathPoint>
+        </objects></PathPointSet></GeometryPath>
+        <max_isometric_force>500</max_isometric_force><optimal_fiber_length>0.1</optimal_fiber_length>
+        <tendon_slack_length>0.05</tendon_slack_length><pennation_angle_at_optimal>0.1</pennation_angle_at_optimal>
+      </Thelen2003Muscle>
+    </objects></ForceSet>
+  </Model>
+</OpenSimDocument>
+"#;
+
+#[test]
+fn a_small_model_evaluates_the_same_in_the_importer_and_the_engine() {
+    let (m, report) = parse_osim_str(GOOD, ImportOptions::default()).unwrap();
+    assert!(report.unsupported.is_empty() && report.warnings.is_empty(), "{report:?}");
+    let mut report = report;
+    let file = armstiff::osim::to_model::to_model_file(&m, ImportOptions::default(), &mut report).unwrap();
+    let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
+    let mut ws = model.workspace();
+    let mut pws = armstiff::osim::PathWorkspace::new();
+    for theta in [-0.5, 0.0, 0.7, 1.5] {
+        model.evaluate(&[theta], &mut ws).unwrap();
+        let l = armstiff::osim::muscle_length(&m, 0, &[theta], &mut pws).length_m;
+        // Pin about z: insertion at R(θ)(0.02, −0.2) + (0, 1).
+        let (s, c) = f64::sin_cos(theta);
+        let ins = [0.02 * c + 0.2 * s, 1.0 + 0.02 * s - 0.2 * c];
+        let exact = ((ins[0] - 0.05).powi(2) + (ins[1] - 1.0).powi(2)).sqrt();
+        assert!((l - exact).abs() < 1e-12 && (ws.lengths[0] - exact).abs() < 1e-12, "θ = {theta}");
+    }
+}
+
+fn err_of(text: &str) -> String {
+    parse_osim_str(text, ImportOptions::default()).map(|_| ()).unwrap_err().to_string()
+}
+
+#[test]
+fn broken_xml_is_reported_with_its_line() {
+    let broken = GOOD.replace("</Body>", "</Bod>");
+    let e = err_of(&broken);
+    assert!(e.starts_with("malformed XML at line 7"), "{e}");
+}
+
+#[test]
+fn an_unknown_body_in_a_socket_is_named_with_its_location() {
+    let e = err_of(&GOOD.replace("<socket_parent>/bodyset/link</socket_parent>", "<socket_parent>/bodyset/lnk</socket_parent>"));
+    assert!(e.contains("unknown child frame '/bodyset/lnk'") && e.contains("PinJoint[pin]") && e.contains("line 10"), "{e}");
+}
+
+#[test]
+fn a_missing_coordinate_is_named() {
+    let e = err_of(&GOOD.replace(r#"<Coordinate name="theta"><default_value>0.2</default_value><range>-1 2</range></Coordinate>"#, ""));
+    assert!(e.contains("missing the coordinate of the PinJoint") && e.contains("PinJoint[pin]"), "{e}");
+    let moving = GOOD.replace(
+        r#"<PathPoint name="i"><socket_parent_frame>/bodyset/link</socket_parent_frame><location>0.02 -0.2 0</location></PathPoint>"#,
+        r#"<ConditionalPathPoint name="i"><socket_parent_frame>/bodyset/link</socket_parent_frame><location>0.02 -0.2 0</location><socket_coordinate>/jointset/pin/phi</socket_coordinate><range>0 1</range></ConditionalPathPoint>"#,
+    );
+    let e = err_of(&moving);
+    assert!(e.contains("unknown coordinate '/jointset/pin/phi'") && e.contains("ConditionalPathPoint[i]"), "{e}");
+}
+
+#[test]
+fn a_negative_mass_is_refused_with_its_value_and_line() {
+    let e = err_of(&GOOD.replace("<mass>1.5</mass>", "<mass>-1.5</mass>"));
+    assert!(e.contains("bad mass (kg, must be ≥ 0) '-1.5'") && e.contains("Body[link]/mass") && e.contains("line 7"), "{e}");
+}
+
+#[test]
+fn non_numbers_and_unsupported_elements_are_named() {
+    let e = err_of(&GOOD.replace("<location>0 -0.3 0</location>", "<location>0 x 0</location>"));
+    assert!(e.contains("bad location '0 x 0'") && e.contains("Marker[tip]/location"), "{e}");
+    let ball = GOOD.replace("<PinJoint name=\"pin\">", "<BallJoint name=\"pin\">").replace("</PinJoint>", "</BallJoint>");
+    let e = err_of(&ball);
+    assert!(e.contains("unsupported BallJoint 'pin'") && e.contains("line 10"), "{e}");
+    let e = err_of(&GOOD.replace("</JointSet>", "</JointSet><ConstraintSet><objects><CoordinateCouplerConstraint name=\"cc\"/></objects></ConstraintSet>"));
+    assert!(e.contains("unsupported CoordinateCouplerConstraint 'cc'"), "{e}");
+}
