@@ -148,3 +148,21 @@ fn non_numbers_and_unsupported_elements_are_named() {
     let e = err_of(&GOOD.replace("</JointSet>", "</JointSet><ConstraintSet><objects><CoordinateCouplerConstraint name=\"cc\"/></objects></ConstraintSet>"));
     assert!(e.contains("unsupported CoordinateCouplerConstraint 'cc'"), "{e}");
 }
+
+#[test]
+fn das4_maps_onto_the_format_and_only_its_inertias_fail_the_engine_validation() {
+    // DAS4's authors say its OpenSim version is for lengths and moment arms,
+    // not dynamics: 19 of its inertia tensors are not physical. The importer
+    // passes them through unchanged and the engine's validation names them.
+    let Some(dir) = common::shared_dir() else { return };
+    let err = import_osim(dir.join("models/das4_v4.osim")).unwrap_err();
+    assert!(matches!(err, OsimError::Unsupported(_)), "{err}");
+    let (file, report) = import_osim_with(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    assert!(report.warnings.iter().any(|w| w.contains("MovingPathPoint")), "{:?}", report.warnings);
+    assert_eq!(file.muscles.len(), 164);
+    assert_eq!(file.coordinates.len(), 41);
+    let err = Model::from_spec(file).unwrap_err();
+    let problems = err.problems();
+    assert!(!problems.is_empty());
+    assert!(problems.iter().all(|p| p.path.ends_with(".inertia_kg_m2")), "{err}");
+}
