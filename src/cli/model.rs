@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct ModelArgs {
-    /// Model file (JSON, the format of resources/default_arm.json); default: the embedded arm model.
+    /// Model file (JSON, the format of resources/default_arm.json, or an OpenSim .osim file); default: the embedded arm model.
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Pose as NAME=VALUE,… (degrees for revolute, metres for prismatic
@@ -21,6 +21,9 @@ pub struct ModelArgs {
 }
 
 pub fn run(args: &ModelArgs) -> Result<(), String> {
+    if let Some(p) = args.model.as_deref().filter(|p| armstiff::osim::is_osim_path(p)) {
+        return super::osim_model::run(p, args.pose.as_deref().unwrap_or(""), args.json);
+    }
     let model = match &args.model {
         Some(p) => Model::from_path(p).map_err(|e| e.to_string())?,
         None => default_model(),

@@ -198,9 +198,14 @@ impl Model {
         Model::from_spec(spec)
     }
 
-    /// Reads a model file (JSON).
+    /// Reads a model file (JSON, or an OpenSim `.osim` file through the importer).
     pub fn from_path(path: impl AsRef<Path>) -> Result<Model, ModelError> {
         let path = path.as_ref();
+        if crate::osim::is_osim_path(path) {
+            let (file, _report) = crate::osim::import_osim(path)
+                .map_err(|e| ModelError::Io { path: path.display().to_string(), message: e.to_string() })?;
+            return Model::from_spec(file);
+        }
         let text = std::fs::read_to_string(path)
             .map_err(|e| ModelError::Io { path: path.display().to_string(), message: e.to_string() })?;
         Model::from_json_str(&text)

@@ -5,6 +5,7 @@
 //! onto the project's model format. Unsupported elements are reported by name
 //! and location; a model that needs one is refused unless `allow_unsupported`.
 pub mod error;
+pub mod evaluate;
 pub mod function;
 pub mod ir;
 pub mod kinematics;
@@ -39,4 +40,9 @@ pub fn import_osim_with(
     let (m, mut report) = read_osim(path, options)?;
     let file = to_model::to_model_file(&m, options, &mut report)?;
     Ok((file, report))
+}
+
+/// Whether a path names an OpenSim model file (extension `.osim`, any case).
+pub fn is_osim_path(path: &std::path::Path) -> bool {
+    path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("osim"))
 }

@@ -1,0 +1,4 @@
+//! Subcommands of the `armstiff` binary: one module per subcommand, each with
+//! its clap args struct and `run()`.
+pub mod model;
+pub mod osim_model;
