@@ -6,7 +6,7 @@
 //! calls physiologically unreliable (serratus, PL, PT, …) are validated too:
 //! the importer reproduces OpenSim, quirks included.
 mod common;
-use armstiff::osim::{kinematics::body_poses, kinematics::point_in_ground, moment_arms_fd, muscle_length, read_osim, ImportOptions, OsimError, OsimModel, PathWorkspace};
+use armstiff::osim::{kinematics::body_poses, kinematics::point_in_ground, muscle_length, read_osim, ImportOptions, OsimError, OsimModel, PathWorkspace};
 use std::collections::HashMap;
 
 const TOL_M: f64 = 1e-4;
@@ -128,8 +128,6 @@ fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
     let qs = poses(&m);
     let (h, rows) = common::read_reference_csv("das4_reference.csv").unwrap();
     let mut ws = PathWorkspace::new();
-    let mut ma = vec![0.0; m.coordinates.len()];
-    let mut cache: HashMap<(String, String), Vec<f64>> = HashMap::new();
     let (mut n, mut worst, mut failures) = (0, 0.0f64, Vec::new());
     for r in &rows {
         let (pose, e, c) = (&r[0], &r[col(&h, "element")], &r[col(&h, "coordinate")]);
@@ -137,16 +135,20 @@ fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
             continue;
         }
         let Some(ci) = m.coordinate_index(c) else { continue };
-        let arms = cache.entry((pose.clone(), e.clone())).or_insert_with(|| {
-            moment_arms_fd(&m, m.muscle_index(e).unwrap(), &qs[pose], 1e-4, &mut ws, &mut ma);
-            ma.clone()
-        });
+        // −∂L/∂q by central differences with the reference's step (1e-4 rad).
+        let mi = m.muscle_index(e).unwrap();
+        let mut q = qs[pose].clone();
+        q[ci] += 1e-4;
+        let lp = muscle_length(&m, mi, &q, &mut ws).length_m;
+        q[ci] -= 2e-4;
+        let lm = muscle_length(&m, mi, &q, &mut ws).length_m;
+        let arm = -(lp - lm) / 2e-4;
         let reference: f64 = r[col(&h, "moment_arm_fd_m")].parse().unwrap();
-        let d = (arms[ci] - reference).abs();
+        let d = (arm - reference).abs();
         n += 1;
         worst = worst.max(d);
         if d > TOL_M {
-            failures.push(format!("{pose} {e} {c}: {:.6} vs {reference:.6}", arms[ci]));
+            failures.push(format!("{pose} {e} {c}: {arm:.6} vs {reference:.6}"));
         }
     }
     eprintln!("das4: {n} moment arms, worst error {worst:.3e} m");

@@ -92,9 +92,7 @@ pub fn wrap_cylinder(p1: V3, p2: V3, radius_m: f64, length_m: f64, quadrant: Qua
             }
         } else if s(r1a) {
             (r1, r2, far_side_wrap) = (r1a, r2b, a_b(true));
-        } else if s(r1b) {
-            (r1, r2, far_side_wrap) = (r1b, r2a, a_b(false));
-        } else if s(r2a) {
+        } else if s(r1b) || s(r2a) {
             (r1, r2, far_side_wrap) = (r1b, r2a, a_b(false));
         } else if s(r2b) {
             (r1, r2, far_side_wrap) = (r1a, r2b, a_b(true));

@@ -58,7 +58,8 @@ pub fn wrap_ellipsoid(p1_in: V3, p2_in: V3, radii_m: V3, quadrant: Quadrant, met
     }
     let l1 = (-bb + disc.sqrt()) / (2.0 * aa);
     let l2 = (-bb - disc.sqrt()) / (2.0 * aa);
-    if !(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0) {
+    let strictly_inside = |l: f64| 0.0 < l && l < 1.0;
+    if !strictly_inside(l1) || !strictly_inside(l2) {
         return WrapResult::none(WrapStatus::NoWrap);
     }
     let mut r1 = p2 + l1 * p1p2;

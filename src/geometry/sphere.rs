@@ -31,7 +31,8 @@ pub fn wrap_sphere(p1: V3, p2: V3, radius_m: f64, quadrant: Quadrant) -> WrapRes
     }
     let l1 = (-b + disc.sqrt()) / (2.0 * a);
     let l2 = (-b - disc.sqrt()) / (2.0 * a);
-    if !(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0) || l1 < l2 {
+    let strictly_inside = |l: f64| 0.0 < l && l < 1.0;
+    if !strictly_inside(l1) || !strictly_inside(l2) || l1 < l2 {
         return WrapResult::none(WrapStatus::NoWrap);
     }
     let p1p2 = unit(p1 - p2);

@@ -189,7 +189,7 @@ impl<'a, 'i> Parser<'a, 'i> {
                         };
                         let axis = vec3(ta, "axis")?;
                         let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-                        if !(n > 1e-12) {
+                        if n <= 1e-12 {
                             return Err(OsimError::BadValue { what: "axis (zero vector)".into(), value: format!("{axis:?}"), location: location(ta) });
                         }
                         let axis = [axis[0] / n, axis[1] / n, axis[2] / n];
