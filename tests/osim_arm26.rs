@@ -82,6 +82,10 @@ fn arm26_lengths_and_moment_arms_match_opensim_within_0p1_mm() {
         let mi = m.muscle_index(name).unwrap();
         let st = muscle_length(&m, mi, &q, &mut ws);
         let dl = (st.length_m - f("length_m")).abs();
+        let wraps = armstiff::osim::path::active_wrap_names(&m, &ws);
+        let expected: Vec<&str> = r[col(&h, "active_wraps")].split(';').filter(|s| !s.is_empty()).collect();
+        assert_eq!(wraps, expected, "{name} wraps in contact at ({}, {})", f("shoulder_deg"), f("elbow_deg"));
+        assert_eq!(st.n_current_points, f("n_current_path_points") as usize, "{name} current path size");
         moment_arms_fd(&m, mi, &q, 1e-4, &mut ws, &mut ma);
         let dma = (ma[ish] - f("ma_shoulder_fd_m")).abs().max((ma[iel] - f("ma_elbow_fd_m")).abs());
         worst = (worst.0.max(dl), worst.1.max(dma));
@@ -89,7 +93,7 @@ fn arm26_lengths_and_moment_arms_match_opensim_within_0p1_mm() {
             failures.push(format!(
                 "{name} at ({}, {}): L {:.6} vs {:.6}; r_sh {:.6} vs {:.6}; r_el {:.6} vs {:.6}; wraps {:?} vs '{}'",
                 f("shoulder_deg"), f("elbow_deg"), st.length_m, f("length_m"), ma[ish], f("ma_shoulder_fd_m"), ma[iel], f("ma_elbow_fd_m"),
-                st.active_wraps, r[col(&h, "active_wraps")]
+                wraps, r[col(&h, "active_wraps")]
             ));
         }
     }

@@ -41,18 +41,20 @@ fn cached_ground(p: &CurPoint, cache: &mut [Option<V3>]) -> V3 {
 pub struct PathState {
     /// m
     pub length_m: f64,
-    /// Names of the wrap objects the path is in contact with.
-    pub active_wraps: Vec<String>,
+    /// Number of path wraps in contact (names: [`active_wrap_names`]).
+    pub n_active_wraps: usize,
     /// Number of points of the current path (OpenSim's `getCurrentPath` size).
     pub n_current_points: usize,
 }
 
-/// Workspace reused across evaluations (no allocation after the first call).
+/// Workspace reused across evaluations (no allocation after the first call
+/// for a given muscle).
 #[derive(Default)]
 pub struct PathWorkspace {
     poses: Vec<Pose>,
     path: Vec<CurPoint>,
     cache: Vec<Option<V3>>,
+    qq: Vec<f64>,
 }
 
 impl PathWorkspace {
@@ -74,7 +76,9 @@ pub fn muscle_length(model: &OsimModel, muscle: usize, q: &[f64], ws: &mut PathW
 /// Moment arms r = −∂L/∂q (m or dimensionless for prismatic q) of muscle `m`
 /// for every coordinate, by central differences with step h (rad or m).
 pub fn moment_arms_fd(model: &OsimModel, muscle: usize, q: &[f64], h: f64, ws: &mut PathWorkspace, out: &mut [f64]) {
-    let mut qq = q.to_vec();
+    let mut qq = std::mem::take(&mut ws.qq);
+    qq.clear();
+    qq.extend_from_slice(q);
     for (i, o) in out.iter_mut().enumerate() {
         qq[i] = q[i] + h;
         let lp = muscle_length(model, muscle, &qq, ws).length_m;
@@ -83,6 +87,7 @@ pub fn moment_arms_fd(model: &OsimModel, muscle: usize, q: &[f64], h: f64, ws: &
         qq[i] = q[i];
         *o = -(lp - lm) / (2.0 * h);
     }
+    ws.qq = qq;
 }
 
 fn muscle_length_at_poses(model: &OsimModel, m: &OsimMuscle, q: &[f64], ws: &mut PathWorkspace) -> PathState {
@@ -113,13 +118,8 @@ fn muscle_length_at_poses(model: &OsimModel, m: &OsimMuscle, q: &[f64], ws: &mut
         apply_wraps(model, m, q, poses, path, cache);
     }
     let length_m = path_length(path, cache);
-    let mut active_wraps = Vec::new();
-    for (k, w) in m.wraps.iter().enumerate() {
-        if path.iter().any(|p| p.wrap.map(|(pw, _)| pw) == Some(k)) {
-            active_wraps.push(model.wrap_objects[w.wrap_object].name.clone());
-        }
-    }
-    PathState { length_m, active_wraps, n_current_points: path.len() }
+    let n_active_wraps = (0..m.wraps.len()).filter(|&k| path.iter().any(|p| p.wrap.map(|(pw, _)| pw) == Some(k))).count();
+    PathState { length_m, n_active_wraps, n_current_points: path.len() }
 }
 
 fn path_length(path: &[CurPoint], cache: &mut [Option<V3>]) -> f64 {
@@ -240,4 +240,10 @@ fn remove_wrap_points(path: &mut Vec<CurPoint>, pw_index: usize) {
 pub fn current_path(model: &OsimModel, muscle: usize, q: &[f64], ws: &mut PathWorkspace) -> Vec<([f64; 3], Option<String>)> {
     muscle_length(model, muscle, q, ws);
     ws.path.iter().map(|p| ([p.ground[0], p.ground[1], p.ground[2]], p.wrap.map(|(_, o)| model.wrap_objects[o].name.clone()))).collect()
+}
+
+/// Names of the wrap objects in contact with the path of the last
+/// evaluation in `ws` (of muscle `muscle`), in path order. Allocates.
+pub fn active_wrap_names(model: &OsimModel, ws: &PathWorkspace) -> Vec<String> {
+    ws.path.iter().filter(|p| p.tangent == 0).filter_map(|p| p.wrap.map(|(_, o)| model.wrap_objects[o].name.clone())).collect()
 }
