@@ -10,3 +10,4 @@ pub mod model;
 pub mod muscle;
 pub mod osim;
 pub mod plot;
+pub mod trial;

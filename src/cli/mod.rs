@@ -2,3 +2,4 @@
 //! its clap args struct and `run()`.
 pub mod model;
 pub mod osim_model;
+pub mod trial;
