@@ -166,3 +166,57 @@ fn das4_maps_onto_the_format_and_only_its_inertias_fail_the_engine_validation() 
     assert!(!problems.is_empty());
     assert!(problems.iter().all(|p| p.path.ends_with(".inertia_kg_m2")), "{err}");
 }
+
+#[test]
+fn das4_through_the_engine_reproduces_opensim_for_its_straight_elements() {
+    // DAS4's inertias are replaced by a valid diagonal tensor (kinematics and
+    // paths do not depend on them); its 245 SimmSplines map exactly.
+    let Some(dir) = common::shared_dir() else { return };
+    let (osim, _) = armstiff::osim::read_osim(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    let (mut file, _) = import_osim_with(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    for b in &mut file.bodies {
+        b.inertia_kg_m2 = [1e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0];
+    }
+    let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
+    let straight = |name: &str| {
+        osim.muscle_index(name).is_some_and(|i| {
+            let m = &osim.muscles[i];
+            m.wraps.is_empty() && m.dropped_wraps.is_empty() && m.points.iter().all(|p| !matches!(p.kind, armstiff::osim::ir::PointKind::Moving { .. }))
+        })
+    };
+    let (ph, prows) = common::read_reference_csv("das4_poses.csv").unwrap();
+    let mut ws = model.workspace();
+    let (lh, lrows) = common::read_reference_csv("das4_lengths.csv").unwrap();
+    let (rh, rrows) = common::read_reference_csv("das4_reference.csv").unwrap();
+    let c = |h: &[String], n: &str| h.iter().position(|x| x == n).unwrap();
+    let coupled = ["deviation", "flexion", "proximal_distal_r1", "proximal_distal_r3"];
+    let (mut nl, mut nr) = (0, 0);
+    for pr in &prows {
+        let mut q = model.default_q();
+        for (i, co) in model.coordinates.iter().enumerate() {
+            let k = ph.iter().position(|x| *x == format!("{}_deg", co.name)).map(|k| pr[k].parse::<f64>().unwrap().to_radians());
+            let k = k.or_else(|| ph.iter().position(|x| *x == format!("{}_m", co.name)).map(|k| pr[k].parse::<f64>().unwrap()));
+            q[i] = k.unwrap();
+        }
+        model.evaluate(&q, &mut ws).unwrap();
+        for r in lrows.iter().filter(|r| r[0] == pr[0] && straight(&r[c(&lh, "element")])) {
+            let mi = model.muscle_index(&r[c(&lh, "element")]).unwrap();
+            let want: f64 = r[c(&lh, "length_m")].parse().unwrap();
+            assert!((ws.lengths[mi] - want).abs() < 1e-7, "{} {}: {} vs {want}", pr[0], r[c(&lh, "element")], ws.lengths[mi]);
+            nl += 1;
+        }
+        for r in rrows.iter().filter(|r| r[0] == pr[0] && r[c(&rh, "fd_quality")] == "ok" && straight(&r[c(&rh, "element")])) {
+            let co = &r[c(&rh, "coordinate")];
+            if coupled.contains(&co.as_str()) {
+                continue;
+            }
+            let Some(j) = model.coordinate_index(co) else { continue };
+            let mi = model.muscle_index(&r[c(&rh, "element")]).unwrap();
+            let want: f64 = r[c(&rh, "moment_arm_fd_m")].parse().unwrap();
+            assert!((ws.moment_arm(mi, j) - want).abs() < 1e-6, "{} {} {co}: {} vs {want}", pr[0], r[c(&rh, "element")], ws.moment_arm(mi, j));
+            nr += 1;
+        }
+    }
+    assert!(nl >= 100 && nr >= 300, "{nl} lengths, {nr} moment arms");
+    eprintln!("das4 through the engine: {nl} lengths, {nr} exact moment arms checked");
+}

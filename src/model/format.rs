@@ -143,6 +143,11 @@ pub enum FunctionSpec {
     /// Piecewise linear through (x, y); x strictly increasing, ≥ 2 points;
     /// extrapolated linearly with the end slopes.
     PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
+    /// OpenSim's SimmSpline through (x, y): a cubic spline with
+    /// Forsythe–Malcolm–Moler end conditions (not natural), extrapolated
+    /// linearly with the end slopes; x strictly increasing, ≥ 2 points. Written
+    /// by the OpenSim importer so that imported joints stay exact.
+    SimmSpline { x: Vec<f64>, y: Vec<f64> },
 }
 
 /// Revolute (rad) or prismatic (m) coordinate.

@@ -18,6 +18,8 @@ pub enum Function {
     /// Natural cubic spline: knots x, values y, second derivatives m at the knots.
     Spline { x: Vec<f64>, y: Vec<f64>, m: Vec<f64> },
     PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
+    /// OpenSim's SimmSpline (coefficients as `OpenSim/Common/SimmSpline.cpp`).
+    SimmSpline(crate::osim::function::SimmSpline),
 }
 
 impl Function {
@@ -29,6 +31,7 @@ impl Function {
             Some(FunctionSpec::Constant { value }) => Function::Constant { value: *value },
             Some(FunctionSpec::Spline { x, y }) => Function::Spline { m: natural_spline_moments(x, y), x: x.clone(), y: y.clone() },
             Some(FunctionSpec::PiecewiseLinear { x, y }) => Function::PiecewiseLinear { x: x.clone(), y: y.clone() },
+            Some(FunctionSpec::SimmSpline { x, y }) => Function::SimmSpline(crate::osim::function::SimmSpline::new(x.clone(), y.clone())),
         }
     }
 
@@ -43,6 +46,10 @@ impl Function {
         match self {
             Function::Linear { slope, intercept } => FunctionValue { value: slope * x + intercept, d1: *slope, d2: 0.0 },
             Function::Constant { value } => FunctionValue { value: *value, d1: 0.0, d2: 0.0 },
+            Function::SimmSpline(sp) => {
+                let (value, d1, d2) = sp.value_and_derivatives(x);
+                FunctionValue { value, d1, d2 }
+            }
             Function::PiecewiseLinear { x: xs, y: ys } => {
                 let k = segment(xs, x);
                 let s = (ys[k + 1] - ys[k]) / (xs[k + 1] - xs[k]);

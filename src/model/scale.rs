@@ -46,7 +46,8 @@ fn scale_function(f: &FunctionSpec, out: f64, inp: f64) -> FunctionSpec {
         FunctionSpec::Spline { x, y } => FunctionSpec::Spline { x: x.iter().map(|v| v / inp).collect(), y: y.iter().map(|v| v * out).collect() },
         FunctionSpec::PiecewiseLinear { x, y } => {
             FunctionSpec::PiecewiseLinear { x: x.iter().map(|v| v / inp).collect(), y: y.iter().map(|v| v * out).collect() }
-        }
+        },
+        FunctionSpec::SimmSpline { x, y } => FunctionSpec::SimmSpline { x: x.iter().map(|v| v / inp).collect(), y: y.iter().map(|v| v * out).collect() }
     }
 }
 

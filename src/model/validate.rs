@@ -279,6 +279,7 @@ fn check_function(c: &mut Collector, path: &str, f: &FunctionSpec) {
         }
         FunctionSpec::Spline { x, y } => check_table(c, &format!("{path}.spline"), x, y),
         FunctionSpec::PiecewiseLinear { x, y } => check_table(c, &format!("{path}.piecewise_linear"), x, y),
+        FunctionSpec::SimmSpline { x, y } => check_table(c, &format!("{path}.simm_spline"), x, y),
     }
 }
 

@@ -126,6 +126,22 @@ impl SimmSpline {
         &self.y
     }
 
+    /// Value, first and second derivative (OpenSim's `calcDerivative`:
+    /// outside the knots the slope of the end and f″ = 0).
+    pub fn value_and_derivatives(&self, xv: f64) -> (f64, f64, f64) {
+        let n = self.x.len();
+        if xv < self.x[0] {
+            return (self.value(xv), self.b[0], 0.0);
+        }
+        if xv > self.x[n - 1] {
+            return (self.value(xv), self.b[n - 1], 0.0);
+        }
+        let k = if n < 3 { 0 } else { self.x.partition_point(|&xi| xi <= xv).saturating_sub(1).min(n - 2) };
+        let dx = xv - self.x[k];
+        let v = self.y[k] + dx * (self.b[k] + dx * (self.c[k] + dx * self.d[k]));
+        (v, self.b[k] + dx * (2.0 * self.c[k] + 3.0 * dx * self.d[k]), 2.0 * self.c[k] + 6.0 * dx * self.d[k])
+    }
+
     pub fn value(&self, xv: f64) -> f64 {
         let n = self.x.len();
         if xv < self.x[0] {
@@ -160,6 +176,20 @@ mod tests {
         for i in 0..=60 {
             let x = -1.0 + 2.4 * i as f64 / 60.0;
             assert!((s.value(x) - f(x)).abs() < 1e-10, "x = {x}");
+        }
+    }
+
+    #[test]
+    fn simm_spline_derivatives_match_central_differences() {
+        let s = SimmSpline::new(vec![-1.5708, -0.5, 0.0, 0.7, 1.5708], vec![0.1, -0.2, 0.05, 0.3, 0.0]);
+        let h = 1e-6;
+        for x in [-2.0, -1.0, -0.3, 0.2, 0.69, 1.2, 1.9] {
+            let (v, d1, d2) = s.value_and_derivatives(x);
+            assert!((v - s.value(x)).abs() < 1e-15);
+            let fd1 = (s.value(x + h) - s.value(x - h)) / (2.0 * h);
+            let fd2 = (s.value_and_derivatives(x + h).1 - s.value_and_derivatives(x - h).1) / (2.0 * h);
+            assert!((d1 - fd1).abs() < 1e-7, "d1 at {x}: {d1} vs {fd1}");
+            assert!((d2 - fd2).abs() < 1e-5, "d2 at {x}: {d2} vs {fd2}");
         }
     }
 

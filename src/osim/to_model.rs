@@ -12,17 +12,15 @@
 //! What the format cannot hold is refused by name (OsimError::Mapping) unless
 //! `allow_unsupported`, which maps it approximately with a warning each:
 //! path wraps (the engine has no wrapping yet: dropped), moving path points
-//! (fixed at their location at the default pose), SimmSplines of ≥ 3 points
-//! that differ from the format's natural spline by more than 1e-9 (mapped as
-//! natural splines), and all wrap objects (the format's wrap list is refused
-//! by the engine's validation, so none are written).
+//! (fixed at their location at the default pose), and all wrap objects (the
+//! format's wrap list is refused by the engine's validation, so none are
+//! written). SimmSplines map exactly onto the format's `simm_spline`.
 use super::error::{ImportReport, OsimError};
 use super::function::OsimFunction;
 use super::ir::{AxisKind, BodyRef, FixedFrame, MotionType, OsimModel, PointKind};
 use super::kinematics::{body_poses, frame_pose};
 use super::parse::ImportOptions;
 use crate::model::format::*;
-use crate::model::function::Function;
 use crate::muscle::MuscleParams;
 use nalgebra::Point3;
 
@@ -101,18 +99,7 @@ impl Mapper<'_> {
                     let slope = (y[1] - y[0]) / (x[1] - x[0]);
                     return FunctionSpec::Linear { slope: scale * slope, intercept: scale * (y[0] - slope * x[0]) };
                 }
-                let spec = FunctionSpec::Spline { x: x.to_vec(), y: y.iter().map(|v| scale * v).collect() };
-                let natural = Function::from_spec(Some(&spec));
-                let mut worst = 0.0f64;
-                let (a, b) = (x[0], x[x.len() - 1]);
-                for i in 0..=2000 {
-                    let t = a + (b - a) * i as f64 / 2000.0;
-                    worst = worst.max((natural.eval(t).value - scale * s.value(t)).abs());
-                }
-                if worst > 1e-9 {
-                    self.inexact(format!("{what}: SimmSpline of {} points differs from the format's natural spline by up to {worst:.3e}", x.len()));
-                }
-                spec
+                FunctionSpec::SimmSpline { x: x.to_vec(), y: y.iter().map(|v| scale * v).collect() }
             }
         }
     }
