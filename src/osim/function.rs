@@ -181,7 +181,7 @@ mod tests {
 
     #[test]
     fn simm_spline_derivatives_match_central_differences() {
-        let s = SimmSpline::new(vec![-1.5708, -0.5, 0.0, 0.7, 1.5708], vec![0.1, -0.2, 0.05, 0.3, 0.0]);
+        let s = SimmSpline::new(vec![-1.6, -0.5, 0.0, 0.7, 1.6], vec![0.1, -0.2, 0.05, 0.3, 0.0]);
         let h = 1e-6;
         for x in [-2.0, -1.0, -0.3, 0.2, 0.69, 1.2, 1.9] {
             let (v, d1, d2) = s.value_and_derivatives(x);

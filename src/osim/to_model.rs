@@ -87,12 +87,13 @@ impl Mapper<'_> {
         [v[0], v[1], v[2]]
     }
 
-    fn function(&mut self, f: &OsimFunction, scale: f64, what: &str) -> FunctionSpec {
+    /// The format's function for `scale · f` (exact for every supported kind).
+    fn function(f: &OsimFunction, scale: f64) -> FunctionSpec {
         match f {
             OsimFunction::Linear { slope, intercept } => FunctionSpec::Linear { slope: scale * slope, intercept: scale * intercept },
             OsimFunction::Constant(c) => FunctionSpec::Constant { value: scale * c },
             OsimFunction::PiecewiseLinear { x, y } => FunctionSpec::PiecewiseLinear { x: x.clone(), y: y.iter().map(|v| scale * v).collect() },
-            OsimFunction::Multiplier { scale: s, function } => self.function(function, scale * s, what),
+            OsimFunction::Multiplier { scale: s, function } => Self::function(function, scale * s),
             OsimFunction::SimmSpline(s) => {
                 let (x, y) = (s.x(), s.y());
                 if x.len() == 2 {
@@ -114,11 +115,11 @@ impl Mapper<'_> {
         let mut joints = Vec::new();
         for j in &m.joints {
             let mut transforms = Vec::new();
-            for (k, a) in j.axes.iter().enumerate() {
+            for a in &j.axes {
                 if a.coordinate.is_none() && a.function.value(0.0) == 0.0 {
                     continue; // a zero constant motion is the identity
                 }
-                let function = self.function(&a.function, 1.0, &format!("joint {} axis {}", j.name, k + 1));
+                let function = Self::function(&a.function, 1.0);
                 let function = match (&function, a.coordinate) {
                     (FunctionSpec::Linear { slope, intercept }, Some(_)) if *slope == 1.0 && *intercept == 0.0 => None,
                     _ => Some(function),
