@@ -220,3 +220,73 @@ fn das4_through_the_engine_reproduces_opensim_for_its_straight_elements() {
     assert!(nl >= 100 && nr >= 300, "{nl} lengths, {nr} moment arms");
     eprintln!("das4 through the engine: {nl} lengths, {nr} exact moment arms checked");
 }
+
+const CUSTOM: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000">
+  <Model name="custom">
+    <BodySet><objects>
+      <Body name="link"><mass>1</mass><mass_center>0 0 0</mass_center><inertia>0.01 0.01 0.01 0 0 0</inertia>
+        <components>
+          <PhysicalOffsetFrame name="tip_frame"><socket_parent>..</socket_parent><translation>0 -0.3 0</translation><orientation>0.3 0 0.2</orientation></PhysicalOffsetFrame>
+        </components>
+      </Body>
+    </objects></BodySet>
+    <JointSet><objects>
+      <CustomJoint name="cj">
+        <socket_parent_frame>/ground</socket_parent_frame>
+        <socket_child_frame>/bodyset/link</socket_child_frame>
+        <coordinates>
+          <Coordinate name="a"><default_value>0</default_value><range>-1 1</range></Coordinate>
+          <Coordinate name="s"><default_value>0</default_value><range>-0.1 0.1</range></Coordinate>
+        </coordinates>
+        <SpatialTransform>
+          <TransformAxis name="rotation1"><coordinates>a</coordinates><axis>0 0 1</axis>
+            <MultiplierFunction name="function"><function><SimmSpline><x>-1 -0.2 0.4 1</x><y>-0.8 -0.1 0.5 0.7</y></SimmSpline></function><scale>0.5</scale></MultiplierFunction></TransformAxis>
+          <TransformAxis name="rotation2"><coordinates>a</coordinates><axis>1 0 0</axis><LinearFunction name="function"><coefficients>0.3 0.1</coefficients></LinearFunction></TransformAxis>
+          <TransformAxis name="rotation3"><coordinates></coordinates><axis>0 1 0</axis><Constant name="function"><value>0.2</value></Constant></TransformAxis>
+          <TransformAxis name="translation1"><coordinates>s</coordinates><axis>1 0 0</axis>
+            <PiecewiseLinearFunction name="function"><x>-0.1 0 0.1</x><y>-0.05 0 0.2</y></PiecewiseLinearFunction></TransformAxis>
+          <TransformAxis name="translation2"><coordinates></coordinates><axis>0 1 0</axis><Constant name="function"><value>0</value></Constant></TransformAxis>
+          <TransformAxis name="translation3"><coordinates>s</coordinates><axis>0 0 1</axis><LinearFunction name="function"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>
+        </SpatialTransform>
+      </CustomJoint>
+    </objects></JointSet>
+    <ForceSet><objects>
+      <Millard2012EquilibriumMuscle name="m1">
+        <GeometryPath name="geometrypath"><PathPointSet><objects>
+          <PathPoint name="o"><socket_parent_frame>/ground</socket_parent_frame><location>0.1 0.2 0.05</location></PathPoint>
+          <PathPoint name="i"><socket_parent_frame>/bodyset/link/tip_frame</socket_parent_frame><location>0.02 0.01 0.03</location></PathPoint>
+        </objects></PathPointSet></GeometryPath>
+        <max_isometric_force>300</max_isometric_force><optimal_fiber_length>0.08</optimal_fiber_length>
+        <tendon_slack_length>0.1</tendon_slack_length><pennation_angle_at_optimal>0</pennation_angle_at_optimal>
+      </Millard2012EquilibriumMuscle>
+    </objects></ForceSet>
+  </Model>
+</OpenSimDocument>
+"#;
+
+#[test]
+fn custom_joint_functions_and_offset_frames_map_exactly_onto_the_engine() {
+    let (m, mut report) = parse_osim_str(CUSTOM, ImportOptions::default()).unwrap();
+    let file = armstiff::osim::to_model::to_model_file(&m, ImportOptions::default(), &mut report).unwrap();
+    let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
+    let mut ws = model.workspace();
+    let mut pws = armstiff::osim::PathWorkspace::new();
+    let mut ma = [0.0; 2];
+    for q in [[-0.9, -0.08], [-0.3, 0.01], [0.1, 0.03], [0.8, 0.09]] {
+        model.evaluate(&q, &mut ws).unwrap();
+        let l = armstiff::osim::muscle_length(&m, 0, &q, &mut pws).length_m;
+        assert!((ws.lengths[0] - l).abs() < 1e-12, "q = {q:?}: {} vs {l}", ws.lengths[0]);
+        armstiff::osim::moment_arms_fd(&m, 0, &q, 1e-6, &mut pws, &mut ma);
+        for j in 0..2 {
+            assert!((ws.moment_arm(0, j) - ma[j]).abs() < 1e-8, "q = {q:?}, r[{j}]: {} vs {}", ws.moment_arm(0, j), ma[j]);
+        }
+    }
+}
+
+#[test]
+fn opensim_3_documents_are_refused_by_name() {
+    let old = GOOD.replace("Version=\"40000\"", "Version=\"30000\"");
+    let e = err_of(&old);
+    assert!(e.contains("OpenSim 3.x") && e.contains("version 30000"), "{e}");
+}

@@ -83,7 +83,7 @@ pub fn xyz_angles(iso: &Isometry3<f64>) -> [f64; 3] {
 
 impl<'a, 'i> Parser<'a, 'i> {
     fn model(&mut self, model: Node<'a, 'i>, version: i64, options: ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
-        if version < 30000 || child(model, "JointSet").is_none() {
+        if version < 30500 || child(model, "JointSet").is_none() {
             // OpenSim 3.x keeps <Joint> inside each <Body>.
             return Err(OsimError::Unsupported(vec![Unsupported {
                 type_name: "OpenSimDocument".into(),
