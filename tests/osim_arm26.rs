@@ -100,3 +100,25 @@ fn arm26_lengths_and_moment_arms_match_opensim_within_0p1_mm() {
     eprintln!("arm26: worst length error {:.3e} m, worst moment-arm error {:.3e} m over {} rows", worst.0, worst.1, rows.len());
     assert!(failures.is_empty(), "{} of {} rows off:\n{}", failures.len(), rows.len(), failures.join("\n"));
 }
+
+#[test]
+fn arm26_second_derivatives_match_opensim_central_differences() {
+    let Some(m) = load() else { return };
+    let (h, rows) = common::read_reference_csv("arm26_reference.csv").unwrap();
+    let mut ws = PathWorkspace::new();
+    let mut hess = vec![0.0; 4];
+    let (ish, iel) = (m.coordinate_index("r_shoulder_elev").unwrap(), m.coordinate_index("r_elbow_flex").unwrap());
+    let mut worst = 0.0f64;
+    for r in &rows {
+        let f = |n: &str| r[col(&h, n)].parse::<f64>().unwrap();
+        let q = pose(&m, f("shoulder_deg"), f("elbow_deg"));
+        let mi = m.muscle_index(&r[col(&h, "muscle")]).unwrap();
+        armstiff::osim::length_hessian_fd(&m, mi, &q, 1e-4, &mut ws, &mut hess);
+        for (a, b, n) in [(ish, ish, "d2L_ss"), (ish, iel, "d2L_se"), (iel, iel, "d2L_ee")] {
+            let d = (hess[a * 2 + b] - f(n)).abs();
+            worst = worst.max(d);
+            assert!(d < 1e-5, "{} at ({}, {}) {n}: {} vs {}", r[col(&h, "muscle")], f("shoulder_deg"), f("elbow_deg"), hess[a * 2 + b], f(n));
+        }
+    }
+    eprintln!("arm26: worst d2L error {worst:.3e} m/rad²");
+}

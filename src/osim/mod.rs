@@ -17,7 +17,7 @@ mod xml;
 pub use error::{ImportReport, Location, OsimError, Unsupported};
 pub use ir::OsimModel;
 pub use parse::{parse_osim_str, ImportOptions};
-pub use path::{moment_arms_fd, muscle_length, PathState, PathWorkspace};
+pub use path::{length_hessian_fd, moment_arms_fd, muscle_length, PathState, PathWorkspace};
 
 /// Reads and parses an `.osim` file.
 pub fn read_osim(path: impl AsRef<std::path::Path>, options: ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {

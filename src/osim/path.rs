@@ -247,3 +247,38 @@ pub fn current_path(model: &OsimModel, muscle: usize, q: &[f64], ws: &mut PathWo
 pub fn active_wrap_names(model: &OsimModel, ws: &PathWorkspace) -> Vec<String> {
     ws.path.iter().filter(|p| p.tangent == 0).filter_map(|p| p.wrap.map(|(_, o)| model.wrap_objects[o].name.clone())).collect()
 }
+
+/// H = ∂²L/∂q∂q (m/rad², row-major n×n in `out`) of muscle `muscle` by
+/// central second differences with step h — the stencil of the OpenSim
+/// reference tables (diagonal (L₊ − 2L₀ + L₋)/h², off-diagonal
+/// (L₊₊ − L₊₋ − L₋₊ + L₋₋)/4h²). OpenSim's wrapped lengths are not smooth
+/// enough for an analytic Hessian to mean more than this.
+pub fn length_hessian_fd(model: &OsimModel, muscle: usize, q: &[f64], h: f64, ws: &mut PathWorkspace, out: &mut [f64]) {
+    let n = q.len();
+    let mut qq = std::mem::take(&mut ws.qq);
+    qq.clear();
+    qq.extend_from_slice(q);
+    let l0 = muscle_length(model, muscle, &qq, ws).length_m;
+    for i in 0..n {
+        qq[i] = q[i] + h;
+        let lp = muscle_length(model, muscle, &qq, ws).length_m;
+        qq[i] = q[i] - h;
+        let lm = muscle_length(model, muscle, &qq, ws).length_m;
+        qq[i] = q[i];
+        out[i * n + i] = (lp - 2.0 * l0 + lm) / (h * h);
+        for j in 0..i {
+            let mut corner = |si: f64, sj: f64, qq: &mut Vec<f64>| {
+                qq[i] = q[i] + si * h;
+                qq[j] = q[j] + sj * h;
+                let l = muscle_length(model, muscle, qq, ws).length_m;
+                qq[i] = q[i];
+                qq[j] = q[j];
+                l
+            };
+            let v = (corner(1.0, 1.0, &mut qq) - corner(1.0, -1.0, &mut qq) - corner(-1.0, 1.0, &mut qq) + corner(-1.0, -1.0, &mut qq)) / (4.0 * h * h);
+            out[i * n + j] = v;
+            out[j * n + i] = v;
+        }
+    }
+    ws.qq = qq;
+}
