@@ -19,9 +19,9 @@
 //! follows the humerus with the scapulohumeral rhythm of Inman, Saunders &
 //! Abbott (1944): the scapula rotates upwards as the humerus elevates, little
 //! in the first 30–60° (their "setting phase") and by one degree per two of
-//! gleno-humeral motion above; for this reach, which spans the first 55° of
-//! flexion, one degree of upward rotation (`ac_rx`, about the anterior axis,
-//! negative = upward) per four of `gh_ry` (≈ 13° over the reach). The four arm
+//! gleno-humeral motion above; for this reach, which spans 65° of gh_ry from
+//! near the trunk, one degree of upward rotation (`ac_rx`, about the anterior
+//! axis, negative = upward) per four of `gh_ry` (≈ 16° over the reach). The four arm
 //! coordinates gh_rx, gh_ry, gh_rz and elbow_rz take the smallest weighted
 //! change from the start posture that puts the fingertip on the path (a
 //! weighted minimum-norm solution, solved by Newton's method from the previous
@@ -328,6 +328,18 @@ mod tests {
         for &t in &[0.1, 0.3, 0.7, 0.9] {
             let fd = (min_jerk(t + h) - min_jerk(t - h)) / (2.0 * h);
             assert!((fd - min_jerk_rate(t)).abs() < 1e-8, "rate at {t}");
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn min_jerk_rises_monotonically_from_0_to_1(a in -0.5_f64..1.5, b in -0.5_f64..1.5) {
+            let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+            let (s_lo, s_hi) = (min_jerk(lo), min_jerk(hi));
+            proptest::prop_assert!((0.0..=1.0).contains(&s_lo) && (0.0..=1.0).contains(&s_hi));
+            proptest::prop_assert!(s_lo <= s_hi);
+            // Symmetry of the profile about its midpoint: s(τ) + s(1 − τ) = 1.
+            proptest::prop_assert!((min_jerk(lo) + min_jerk(1.0 - lo) - 1.0).abs() < 1e-12);
         }
     }
 

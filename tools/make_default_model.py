@@ -12,7 +12,9 @@ Sources of the numbers (each is cited again where it is used below):
 - Muscle parameters: seed 001 Table C (Yamaguchi et al. 1990), converted to SI.
 - Joint centres, joint axes, marker points, muscle attachment and via points:
   DAS4, the Dynamic Arm Simulator (`das4_v4.osim`, AbdnBiomechEng/arm-model, MIT licence;
-  authors: Dirk Jan (Ed) Chadwick, Dimitra Blana, A. J. (Ton) van den Bogert and colleagues),
+  model constructed by Dimitra Blana, based on the Delft shoulder and elbow model and Wendy
+  Murray's hand model; Blana, Hincapie, Chadwick & Kirsch 2008, J Biomech 41:1714; Blana,
+  Chadwick, van den Bogert & Murray 2016, Comput Methods Biomech Biomed Engin),
   evaluated at DAS4's default pose and re-expressed in this model's frames.
 - Segment inertial parameters of humerus, forearm and hand: de Leva (1996), J Biomech 29:1223-1230,
   Table 4 (adult males, 73.0 kg, 1.741 m). Clavicle and scapula are not in de Leva: DAS4's values.
@@ -634,10 +636,11 @@ BRACHIALIS_VIA_ANGLE = math.radians(30.0)
 # range (DAS4's brachioradialis itself has -9.8 mm at extension). One humerus via point in front
 # of the distal humerus, (distance from the elbow centre, angle anterior of the humeral axis),
 # keeps them anterior over the whole range. The distance sets the peak moment arm (reached near
-# 90 deg): biceps 4.5 cm (iterated against Murray et al.'s 4.7 cm; DAS4 has 5.3 cm at 90 deg),
+# 90 deg): biceps 5.5 cm, beyond the radial tuberosity's 5.3 cm from the axis, so the peak is the
+# tuberosity's distance, as in DAS4 (5.3 cm at 90 deg; Murray et al. 2002: 4.7 cm; iterated),
 # brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
 # lateral supracondylar ridge, about 7 cm above the epicondyle).
-FLEXOR_VIA = {"biceps_long_head": (0.045, math.radians(20.0)), "biceps_short_head": (0.045, math.radians(20.0)),
+FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0)),
               "brachioradialis": (0.07, math.radians(20.0))}
 
 # Subclavius (no DAS4 element). Gray's Anatomy (41st ed., 2016, pectoral girdle): arises from the
@@ -779,6 +782,9 @@ def inertia6(I):
 # ----------------------------------------------------------------------------- assembly
 
 
+NOTES = {}  # muscle -> via points added (printed by --check)
+
+
 def build(das):
     F = Frames(das)
     X = F.X
@@ -793,8 +799,9 @@ def build(das):
             "(coordinates, marker coordinates), Table A (muscles), Table C (muscle parameters, after "
             "Yamaguchi et al. 1990)",
             "DAS4 Dynamic Arm Simulator, das4_v4.osim, AbdnBiomechEng/arm-model, MIT licence "
-            "(Chadwick, Blana, van den Bogert, Kirsch and colleagues): joint centres and axes, markers, "
-            "muscle attachment and via points, clavicle and scapula inertia",
+            "(constructed by D. Blana from the Delft shoulder and elbow model and W. Murray's hand model; "
+            "Blana, Hincapie, Chadwick, Kirsch 2008, J Biomech 41:1714): joint centres and axes, markers, "
+            "muscle attachment and via points, clavicle and scapula mass and centre of mass",
             "de Leva P. (1996) Adjustments to Zatsiorsky-Seluyanov's segment inertia parameters, "
             "J Biomech 29:1223-1230, Table 4 (males): humerus, forearm, hand inertia",
             "Gray's Anatomy, 41st ed. (2016): subclavius attachments",
@@ -871,6 +878,7 @@ def build(das):
         name = row[0]
         mus = {"name": name, "params": table_c_params(row), "path": []}
         if name == "subclavius":
+            mus["_notes"] = ["authored from anatomy (no DAS4 element), see SUBCLAVIUS_*"]
             mus["path"] = [
                 {"body": "thorax", "location_m": SUBCLAVIUS_ORIGIN_THORAX},
                 {"body": "clavicle", "location_m": [0.0, -0.008, round(SUBCLAVIUS_INSERTION_FRACTION * sc_len, 6)]},
@@ -903,7 +911,7 @@ def build(das):
             lift_through_surfaces(fk, q_def, mus, surfaces, das.wraps[el])
         for p in mus["path"]:
             p["location_m"] = r6(p["location_m"])
-        mus.pop("_notes", None)
+        NOTES[name] = mus.pop("_notes", [])
         model["muscles"].append(mus)
     return model, F
 
@@ -951,6 +959,7 @@ def add_retinaculum_vias(F, mus, wrap_names, tori):
         k = next(i for i, p in enumerate(mus["path"]) if p["body"] == body)
         mus["path"].insert(k, {"body": "hand", "location_m": v_hand})
         mus["path"].insert(k, {"body": "forearm", "location_m": v_fore})
+        mus.setdefault("_notes", []).append("retinacular via points for DAS4 torus '%s'" % name)
 
 
 def elbow_to(F, body, p_elbow):
@@ -961,6 +970,7 @@ def elbow_to(F, body, p_elbow):
 
 def add_extensor_vias(F, mus, R):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
+    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.3f m" % R)
     a = math.radians(10.0)
     # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
     # on the other side of the axis so that the chord lengthens from extension on.
@@ -973,6 +983,7 @@ def add_extensor_vias(F, mus, R):
 def add_flexor_via(F, mus, dist, angle):
     """One humerus via point before the insertion, at `dist` from the elbow centre and `angle`
     anterior of the humeral axis, in the plane of the insertion (its z along the flexion axis)."""
+    mus.setdefault("_notes", []).append("anterior humeral via point %.3f m from the elbow centre" % dist)
     ins = mus["path"][-1]
     z = F.to_body("forearm", vadd(F.origin[ins["body"]], mvec(F.E[ins["body"]], ins["location_m"])))[2]
     v_h = elbow_to(F, "humerus", [dist * math.cos(angle), -dist * math.sin(angle), z])
@@ -980,6 +991,7 @@ def add_flexor_via(F, mus, dist, angle):
 
 
 def add_brachialis_vias(F, mus):
+    mus.setdefault("_notes", []).append("anterior distal-humerus via point and forearm-axis via point")
     ins = mus["path"][-1]["location_m"]
     a = BRACHIALIS_VIA_ANGLE
     v_h = elbow_to(F, "humerus", [BRACHIALIS_VIA_R * math.cos(a), -BRACHIALIS_VIA_R * math.sin(a), 0.0])
@@ -1045,6 +1057,8 @@ def main():
         f.write("\n")
     print("wrote", a.out, file=sys.stderr)
     if a.check:
+        for name, notes in NOTES.items():
+            print("%-32s %s" % (name, "; ".join(notes) if notes else "DAS4 points only"))
         check(model)
 
 
