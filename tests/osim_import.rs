@@ -278,8 +278,8 @@ fn custom_joint_functions_and_offset_frames_map_exactly_onto_the_engine() {
         let l = armstiff::osim::muscle_length(&m, 0, &q, &mut pws).length_m;
         assert!((ws.lengths[0] - l).abs() < 1e-12, "q = {q:?}: {} vs {l}", ws.lengths[0]);
         armstiff::osim::moment_arms_fd(&m, 0, &q, 1e-6, &mut pws, &mut ma);
-        for j in 0..2 {
-            assert!((ws.moment_arm(0, j) - ma[j]).abs() < 1e-8, "q = {q:?}, r[{j}]: {} vs {}", ws.moment_arm(0, j), ma[j]);
+        for (j, fd) in ma.iter().enumerate() {
+            assert!((ws.moment_arm(0, j) - fd).abs() < 1e-8, "q = {q:?}, r[{j}]: {} vs {fd}", ws.moment_arm(0, j));
         }
     }
 }
