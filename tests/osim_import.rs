@@ -290,3 +290,12 @@ fn opensim_3_documents_are_refused_by_name() {
     let e = err_of(&old);
     assert!(e.contains("OpenSim 3.x") && e.contains("version 30000"), "{e}");
 }
+
+#[test]
+fn coordinate_defaults_are_opensims() {
+    let (m, _) = parse_osim_str(&GOOD.replace("<range>-1 2</range>", ""), ImportOptions::default()).unwrap();
+    let c = &m.coordinates[0];
+    assert_eq!((c.range, c.clamped, c.locked), ([-10.0, 10.0], false, false));
+    let e = err_of(&GOOD.replace("<range>-1 2</range>", "<range>2 -1</range>"));
+    assert!(e.contains("range (min > max)") && e.contains("Coordinate[theta]"), "{e}");
+}

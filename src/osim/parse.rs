@@ -146,7 +146,8 @@ impl<'a, 'i> Parser<'a, 'i> {
         for (ji, j) in joint_nodes.iter().enumerate() {
             if let Some(cs) = child(*j, "coordinates") {
                 for c in elements(cs) {
-                    let range = numbers(c, "range").unwrap_or_else(|_| vec![-1e9, 1e9]);
+                    // OpenSim's defaults (Coordinate.cpp): range [−10, 10], unclamped, unlocked.
+                    let range = if child(c, "range").is_some() { numbers(c, "range")? } else { vec![-10.0, 10.0] };
                     let range = if range.len() == 2 { [range[0], range[1]] } else { return Err(OsimError::BadValue { what: "range (2 numbers)".into(), value: format!("{range:?}"), location: location(c) }) };
                     if range[0] > range[1] {
                         return Err(OsimError::BadValue { what: "range (min > max)".into(), value: format!("{range:?}"), location: location(c) });
@@ -158,7 +159,7 @@ impl<'a, 'i> Parser<'a, 'i> {
                         range,
                         default_value: opt_number(c, "default_value", 0.0)?,
                         locked: opt_bool(c, "locked", false)?,
-                        clamped: opt_bool(c, "clamped", true)?,
+                        clamped: opt_bool(c, "clamped", false)?,
                     });
                     coord_nodes.push(c);
                 }
