@@ -36,6 +36,13 @@ fn cached_ground(p: &CurPoint, cache: &mut [Option<V3>]) -> V3 {
     }
 }
 
+/// OpenSim's ConditionalPathPoint::isActive: the range widened by 1e-5.
+pub const CONDITIONAL_TOLERANCE: f64 = 1e-5;
+
+fn conditional_active(value: f64, range: &[f64; 2]) -> bool {
+    value >= range[0] - CONDITIONAL_TOLERANCE && value <= range[1] + CONDITIONAL_TOLERANCE
+}
+
 /// Evaluation result of one muscle.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PathState {
@@ -98,7 +105,7 @@ fn muscle_length_at_poses(model: &OsimModel, m: &OsimMuscle, q: &[f64], ws: &mut
     cache.clear();
     cache.resize(2 * m.wraps.len(), None);
     let active = |k: &PointKind| match k {
-        PointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+        PointKind::Conditional { coordinate, range } => conditional_active(q[*coordinate], range),
         _ => true,
     };
     for (i, p) in m.points.iter().enumerate() {
@@ -145,7 +152,7 @@ fn apply_wraps(model: &OsimModel, m: &OsimMuscle, q: &[f64], poses: &[Pose], pat
     let max_iterations = if n < 2 { 1 } else { 8 };
     let mut last_length = f64::INFINITY;
     let is_active = |i: usize| match &m.points[i].kind {
-        PointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+        PointKind::Conditional { coordinate, range } => conditional_active(q[*coordinate], range),
         _ => true,
     };
     for kk in 0..max_iterations {

@@ -177,7 +177,10 @@ impl Mapper<'_> {
                 let (location, conditional) = match &p.kind {
                     PointKind::Fixed => (p.location_m, None),
                     PointKind::Conditional { coordinate, range } => {
-                        (p.location_m, Some(ConditionalSpec { coordinate: m.coordinates[*coordinate].name.clone(), range: *range }))
+                        // OpenSim counts the point active within 1e-5 of its range.
+                        let tol = super::path::CONDITIONAL_TOLERANCE;
+                        let range = [range[0] - tol, range[1] + tol];
+                        (p.location_m, Some(ConditionalSpec { coordinate: m.coordinates[*coordinate].name.clone(), range }))
                     }
                     PointKind::Moving { coordinates, functions } => {
                         self.inexact(format!("muscle {}: MovingPathPoint {} fixed at its default-pose location", mu.name, p.name));
