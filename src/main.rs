@@ -10,12 +10,15 @@ enum Cli {
     Trial(cli::trial::TrialArgs),
     /// Evaluate a model at a pose: coordinates, marker coordinates, muscle lengths and moment arms.
     Model(cli::model::ModelArgs),
+    /// Convert an OpenSim .osim model into the project's JSON model format.
+    ImportOsim(cli::import_osim::ImportOsimArgs),
 }
 
 fn main() {
     let result = match Cli::parse() {
         Cli::Trial(args) => cli::trial::run(&args),
         Cli::Model(args) => cli::model::run(&args),
+        Cli::ImportOsim(args) => cli::import_osim::run(&args),
     };
     if let Err(e) = result {
         eprintln!("armstiff: {e}");

@@ -85,3 +85,19 @@ fn errors_go_to_stderr_with_a_failure_status() {
     let (ok, _, err) = armstiff(&["model", "--model", "/nonexistent/x.osim"]);
     assert!(!ok && err.contains("cannot read /nonexistent/x.osim"), "{err}");
 }
+
+#[test]
+fn import_osim_writes_a_json_model_that_loads_or_refuses_by_name() {
+    let Some(dir) = common::shared_dir() else { return };
+    let f = dir.join("models/arm26.osim").display().to_string();
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &f]);
+    assert!(!ok && err.contains("muscle TRIlong: path wrap over TRI dropped"), "{err}");
+    let out = std::env::temp_dir().join(format!("armstiff_import_{}.json", std::process::id()));
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &f, "--allow-unsupported", "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(err.contains("warning: muscle BIClong: path wrap over BIClonghh dropped"), "{err}");
+    let model = armstiff::model::Model::from_path(&out).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.muscles.len(), 6);
+    assert_eq!(model.coordinates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["r_shoulder_elev", "r_elbow_flex"]);
+    std::fs::remove_file(&out).ok();
+}
