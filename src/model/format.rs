@@ -143,10 +143,10 @@ pub enum FunctionSpec {
     /// Piecewise linear through (x, y); x strictly increasing, ≥ 2 points;
     /// extrapolated linearly with the end slopes.
     PiecewiseLinear { x: Vec<f64>, y: Vec<f64> },
-    /// OpenSim's SimmSpline through (x, y): a cubic spline with
-    /// Forsythe–Malcolm–Moler end conditions (not natural), extrapolated
-    /// linearly with the end slopes; x strictly increasing, ≥ 2 points. Written
-    /// by the OpenSim importer so that imported joints stay exact.
+    /// OpenSim's SimmSpline: the cubic spline of Forsythe, Malcolm & Moler
+    /// (1977) whose end third derivatives match the cubics through the first
+    /// and last four points (the parabola through 3 points, the line
+    /// for 2); extrapolated linearly with the end slopes.
     SimmSpline { x: Vec<f64>, y: Vec<f64> },
 }
 
