@@ -5,10 +5,12 @@
 
 // Physics and data, no FFI.
 pub mod dynamics;
+pub mod estimator;
+pub mod geometry;
 pub mod kinematics;
 pub mod model;
-pub mod estimator;
 pub mod muscle;
+pub mod osim;
 pub mod pt;
 pub mod pt_joint;
 pub mod trial;

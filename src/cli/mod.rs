@@ -1,7 +1,9 @@
 //! Subcommands of the `armstiff` binary: one module per subcommand, each with
 //! its clap args struct and `run()`.
+pub mod import_osim;
 pub mod lump;
 pub mod model;
 pub mod muscle;
+pub mod osim_model;
 pub mod pt;
 pub mod trial;
