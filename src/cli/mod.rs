@@ -4,6 +4,5 @@ pub mod import_osim;
 pub mod lump;
 pub mod model;
 pub mod muscle;
-pub mod osim_model;
 pub mod pt;
 pub mod trial;

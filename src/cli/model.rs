@@ -21,9 +21,6 @@ pub struct ModelArgs {
 }
 
 pub fn run(args: &ModelArgs) -> Result<(), String> {
-    if let Some(p) = args.model.as_deref().filter(|p| armstiff::osim::is_osim_path(p)) {
-        return super::osim_model::run(p, args.pose.as_deref().unwrap_or(""), args.json);
-    }
     let model = match &args.model {
         Some(p) => Model::from_path(p).map_err(|e| e.to_string())?,
         None => default_model(),

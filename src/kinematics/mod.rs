@@ -5,6 +5,7 @@ pub(crate) mod chain;
 pub mod fk;
 pub mod markers;
 pub mod path;
+pub(crate) mod wrap_path;
 
 pub use fk::FkState;
 pub mod ik;

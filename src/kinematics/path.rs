@@ -14,12 +14,18 @@
 //! Path points are an enum (`PathPointKind`) so conditional, moving and
 //! wrap-surface points change only the point and segment stage here.
 use super::fk::FkState;
+use super::wrap_path::WrapScratch;
 use crate::model::compile::{Model, PathPointKind, V3};
 use nalgebra::{DMatrix, DVector};
 
+/// Step of the central differences on wrapped paths, rad or m: OpenSim's
+/// reference tables use the same (their `_fd_` moment arms and ∂²L/∂q²), and
+/// it is large against the wrap geometry's iteration tolerances.
+pub const WRAP_FD_STEP: f64 = 1e-4;
+
 /// Preallocated buffers for one muscle at a time.
 #[derive(Clone, Debug)]
-pub struct PathScratch {
+pub(crate) struct MuscleScratch {
     r_max: usize,
     active: Vec<usize>,
     pts: Vec<V3>,
@@ -31,22 +37,52 @@ pub struct PathScratch {
     ua: Vec<V3>,
     g: Vec<f64>,
     h: Vec<f64>,
+    pub(crate) wrap: WrapScratch,
+}
+
+/// Preallocated buffers of [`muscle_paths`]: one muscle's scratch and, for
+/// the Hessians of wrapped paths, a second kinematic state and B at q ± h·e_j.
+#[derive(Clone, Debug)]
+pub struct PathScratch {
+    pub(crate) core: MuscleScratch,
+    fk2: FkState,
+    q2: Vec<f64>,
+    b_plus: DMatrix<f64>,
+    b_minus: DMatrix<f64>,
+    /// Lengths at q ± h·e_j and the off-diagonal corner sums, per muscle, m.
+    l_plus: Vec<f64>,
+    l_minus: Vec<f64>,
+    corner: Vec<f64>,
+    any_wraps: bool,
 }
 
 impl PathScratch {
     pub fn new(model: &Model) -> PathScratch {
         let r_max = model.muscles.iter().map(|m| m.elems.len()).max().unwrap_or(0).max(1);
         let p_max = model.muscles.iter().map(|m| m.path.len()).max().unwrap_or(0).max(2);
+        let any_wraps = model.muscles.iter().any(|m| !m.wraps.is_empty());
+        let (nm, nq) = if any_wraps { (model.nm(), model.nq()) } else { (0, 0) };
         PathScratch {
-            r_max,
-            active: Vec::with_capacity(p_max),
-            pts: vec![V3::zeros(); p_max],
-            jac: vec![V3::zeros(); p_max * r_max],
-            set: Vec::with_capacity(r_max),
-            e: vec![V3::zeros(); r_max],
-            ua: vec![V3::zeros(); r_max],
-            g: vec![0.0; r_max],
-            h: vec![0.0; r_max * r_max],
+            core: MuscleScratch {
+                r_max,
+                active: Vec::with_capacity(p_max),
+                pts: vec![V3::zeros(); p_max],
+                jac: vec![V3::zeros(); p_max * r_max],
+                set: Vec::with_capacity(r_max),
+                e: vec![V3::zeros(); r_max],
+                ua: vec![V3::zeros(); r_max],
+                g: vec![0.0; r_max],
+                h: vec![0.0; r_max * r_max],
+                wrap: WrapScratch::new(model),
+            },
+            fk2: FkState::new(model),
+            q2: vec![0.0; model.nq()],
+            b_plus: DMatrix::zeros(nm, nq),
+            b_minus: DMatrix::zeros(nm, nq),
+            l_plus: vec![0.0; nm],
+            l_minus: vec![0.0; nm],
+            corner: vec![0.0; nm],
+            any_wraps,
         }
     }
 }
@@ -63,93 +99,234 @@ pub(crate) fn muscle_paths(
     mut hess: Option<&mut [DMatrix<f64>]>,
 ) {
     b.as_mut_slice().fill(0.0);
-    let rm = s.r_max;
     let want_h = hess.is_some();
     for (mi, m) in model.muscles.iter().enumerate() {
-        s.active.clear();
-        for (pi, p) in m.path.iter().enumerate() {
-            let on = match &p.kind {
-                PathPointKind::Fixed => true,
-                PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
-            };
-            if on {
-                s.active.push(pi);
-            }
-        }
-        let np = s.active.len();
-        let rel = &m.elems[..];
-        let r = rel.len();
-        for (a, &pi) in s.active.iter().enumerate() {
-            let p = &m.path[pi];
-            let mut local = p.location_m;
-            for (a, o) in p.offsets.iter().enumerate() {
-                if let Some(k) = o {
-                    local[a] += fk.theta[*k];
-                }
-            }
-            let pw = fk.point(p.body, &local);
-            s.pts[a] = pw;
-            for (t, &k) in rel.iter().enumerate() {
-                s.jac[a * rm + t] = if m.point_moves[pi * r + t] { fk.point_derivative(model, k, &pw) } else { V3::zeros() };
-            }
-        }
-        s.g[..r].fill(0.0);
-        if want_h {
-            s.h[..r * r].fill(0.0);
-        }
-        let mut len = 0.0;
-        for sg in 0..np - 1 {
-            let (pa, pb) = (s.active[sg], s.active[sg + 1]);
-            let d = s.pts[sg + 1] - s.pts[sg];
-            let l = d.norm();
-            len += l;
-            s.set.clear();
-            for t in 0..r {
-                if m.point_moves[pa * r + t] != m.point_moves[pb * r + t] {
-                    s.set.push(t);
-                }
-            }
-            if s.set.is_empty() || l <= 0.0 {
-                continue;
-            }
-            let u = d * (1.0 / l);
-            let sq = 1.0 / l.sqrt();
-            let (ja, jb) = (sg * rm, (sg + 1) * rm);
-            for (i, &t) in s.set.iter().enumerate() {
-                let dd = s.jac[jb + t] - s.jac[ja + t];
-                let ud = u.dot(&dd);
-                s.g[t] += ud;
-                s.e[i] = (dd - u * ud) * sq;
-                s.ua[i] = if m.slot_rotation[t] { u.cross(&fk.axis[rel[t]]) } else { V3::zeros() };
-            }
-            if !want_h {
-                continue;
-            }
-            let n = s.set.len();
-            for i in 0..n {
-                let t = s.set[i];
-                let (et, ct) = (s.e[i], s.ua[i]);
-                let (ta, tb) = (m.point_moves[pa * r + t], m.point_moves[pb * r + t]);
-                for j in i..n {
-                    let v = s.set[j];
-                    // (u × a_t)·J_X,v = u·(a_t × J_X,v), for the point X rotation t moves.
-                    let jv = if tb { s.jac[jb + v] } else if ta { -s.jac[ja + v] } else { V3::zeros() };
-                    s.h[t * r + v] += et.dot(&s.e[j]) + ct.dot(&jv);
-                }
-            }
-        }
+        let wrapped = !m.wraps.is_empty();
+        let c = &mut s.core;
+        let len = one_muscle(model, m, q, fk, c, want_h && !wrapped);
         lengths[mi] = len;
+        let r = m.elems.len();
         let h_out = hess.as_deref_mut().map(|h| &mut h[mi]);
+        if wrapped {
+            if m.envelope_b {
+                super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, m.simple);
+            }
+            continue;
+        }
         if want_h {
             for t in 0..r {
                 for v in 0..t {
-                    s.h[t * r + v] = s.h[v * r + t];
+                    c.h[t * r + v] = c.h[v * r + t];
                 }
             }
         }
-        let hs = if want_h { Some(&s.h[..r * r]) } else { None };
-        super::chain::add_to_q(model, fk, rel, &s.g[..r], hs, b, mi, h_out, m.simple);
+        let hs = if want_h { Some(&c.h[..r * r]) } else { None };
+        super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], hs, b, mi, h_out, m.simple);
     }
+    if s.any_wraps {
+        wrapped_derivatives(model, q, s, lengths, b, hess);
+    }
+}
+
+/// Derivatives of the wrapped paths, with the second kinematic state in `s`
+/// (allocation-free). Envelope paths (`Muscle::envelope_b`): H_m =
+/// (B(q + h e_j) − B(q − h e_j)) / 2h of their exact B, symmetrised. Other
+/// wrapped paths: OpenSim's wrap geometry does not return the stationary
+/// tangent points (a single cylinder's are not refined, several wraps are
+/// refined to 0.1° only and use the tangent points cached in the first pass),
+/// so the envelope formula misses the tangent points' motion (0.5 mm on
+/// arm26 BIClong); B and H_m are central differences of the length with
+/// OpenSim's stencil: (L₊ − L₋)/2h, (L₊ − 2L₀ + L₋)/h², (L₊₊ − L₊₋ − L₋₊ + L₋₋)/4h².
+fn wrapped_derivatives(model: &Model, q: &[f64], s: &mut PathScratch, lengths: &DVector<f64>, b: &mut DMatrix<f64>, mut hess: Option<&mut [DMatrix<f64>]>) {
+    use crate::model::compile::Muscle;
+    let h = WRAP_FD_STEP;
+    let want_h = hess.is_some();
+    let nq = model.nq();
+    if let Some(hess) = hess.as_deref_mut() {
+        for (mi, m) in model.muscles.iter().enumerate() {
+            if !m.wraps.is_empty() {
+                hess[mi].fill(0.0);
+            }
+        }
+    }
+    // Envelope paths need nothing here unless Hessians are wanted.
+    let needs = |m: &Muscle, j: usize| !m.wraps.is_empty() && (want_h || !m.envelope_b) && m.coordinates.binary_search(&j).is_ok();
+    for j in 0..nq {
+        if !model.muscles.iter().any(|m| needs(m, j)) {
+            continue;
+        }
+        for sign in [1.0, -1.0] {
+            s.q2.copy_from_slice(q);
+            s.q2[j] += sign * h;
+            s.fk2.update(model, &s.q2);
+            let (lout, bout) = if sign > 0.0 { (&mut s.l_plus, &mut s.b_plus) } else { (&mut s.l_minus, &mut s.b_minus) };
+            for (mi, m) in model.muscles.iter().enumerate() {
+                if !needs(m, j) {
+                    continue;
+                }
+                lout[mi] = one_muscle(model, m, &s.q2, &s.fk2, &mut s.core, false);
+                if m.envelope_b {
+                    for c in 0..nq {
+                        bout[(mi, c)] = 0.0;
+                    }
+                    super::chain::add_to_q(model, &s.fk2, &m.elems, &s.core.g[..m.elems.len()], None, bout, mi, None, m.simple);
+                }
+            }
+        }
+        for (mi, m) in model.muscles.iter().enumerate() {
+            if !needs(m, j) {
+                continue;
+            }
+            if m.envelope_b {
+                if let Some(hess) = hess.as_deref_mut() {
+                    for &i in &m.coordinates {
+                        hess[mi][(i, j)] = (s.b_plus[(mi, i)] - s.b_minus[(mi, i)]) / (2.0 * h);
+                    }
+                }
+            } else {
+                b[(mi, j)] = (s.l_plus[mi] - s.l_minus[mi]) / (2.0 * h);
+                if let Some(hess) = hess.as_deref_mut() {
+                    hess[mi][(j, j)] = (s.l_plus[mi] - 2.0 * lengths[mi] + s.l_minus[mi]) / (h * h);
+                }
+            }
+        }
+    }
+    let Some(hess) = hess else { return };
+    let by_differences = |m: &Muscle, i: usize, j: usize| {
+        !m.wraps.is_empty() && !m.envelope_b && m.coordinates.binary_search(&i).is_ok() && m.coordinates.binary_search(&j).is_ok()
+    };
+    for j in 0..nq {
+        for i in 0..j {
+            if !model.muscles.iter().any(|m| by_differences(m, i, j)) {
+                continue;
+            }
+            s.corner.fill(0.0);
+            for (si, sj) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                s.q2.copy_from_slice(q);
+                s.q2[i] += si * h;
+                s.q2[j] += sj * h;
+                s.fk2.update(model, &s.q2);
+                for (mi, m) in model.muscles.iter().enumerate() {
+                    if by_differences(m, i, j) {
+                        s.corner[mi] += si * sj * one_muscle(model, m, &s.q2, &s.fk2, &mut s.core, false);
+                    }
+                }
+            }
+            for (mi, m) in model.muscles.iter().enumerate() {
+                if by_differences(m, i, j) {
+                    let v = s.corner[mi] / (4.0 * h * h);
+                    hess[mi][(i, j)] = v;
+                    hess[mi][(j, i)] = v;
+                }
+            }
+        }
+    }
+    for (mi, m) in model.muscles.iter().enumerate() {
+        if !m.envelope_b || m.wraps.is_empty() {
+            continue;
+        }
+        for (a, &i) in m.coordinates.iter().enumerate() {
+            for &j in &m.coordinates[..a] {
+                let v = 0.5 * (hess[mi][(i, j)] + hess[mi][(j, i)]);
+                hess[mi][(i, j)] = v;
+                hess[mi][(j, i)] = v;
+            }
+        }
+    }
+}
+
+/// The current path of muscle `mi` at the kinematic state `fk` (ground, m),
+/// each point with the wrap object index it is a tangent point of (None for
+/// a path point). For diagnostics and drawing; allocates.
+pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s: &mut PathScratch) -> Vec<(V3, Option<usize>)> {
+    let m = &model.muscles[mi];
+    one_muscle(model, m, q, fk, &mut s.core, false);
+    if m.wraps.is_empty() {
+        return s.core.active.iter().enumerate().map(|(a, _)| (s.core.pts[a], None)).collect();
+    }
+    super::wrap_path::current_points(&s.core.wrap).collect()
+}
+
+/// Length (m) of muscle `m` at q; fills `s.g` (∂x/∂θ over its slots) and,
+/// with `want_h` (paths without wraps only), `s.h` (upper triangle).
+fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
+    let rm = s.r_max;
+    s.active.clear();
+    for (pi, p) in m.path.iter().enumerate() {
+        let on = match &p.kind {
+            PathPointKind::Fixed => true,
+            PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+        };
+        if on {
+            s.active.push(pi);
+        }
+    }
+    let np = s.active.len();
+    let rel = &m.elems[..];
+    let r = rel.len();
+    for (a, &pi) in s.active.iter().enumerate() {
+        let p = &m.path[pi];
+        let mut local = p.location_m;
+        for (a, o) in p.offsets.iter().enumerate() {
+            if let Some(k) = o {
+                local[a] += fk.theta[*k];
+            }
+        }
+        let pw = fk.point(p.body, &local);
+        s.pts[a] = pw;
+        for (t, &k) in rel.iter().enumerate() {
+            s.jac[a * rm + t] = if m.point_moves[pi * r + t] { fk.point_derivative(model, k, &pw) } else { V3::zeros() };
+        }
+    }
+    if !m.wraps.is_empty() {
+        return super::wrap_path::wrapped_path(model, m, q, fk, &s.active, &s.pts, &s.jac, rm, &mut s.wrap, &mut s.g);
+    }
+    s.g[..r].fill(0.0);
+    if want_h {
+        s.h[..r * r].fill(0.0);
+    }
+    let mut len = 0.0;
+    for sg in 0..np.saturating_sub(1) {
+        let (pa, pb) = (s.active[sg], s.active[sg + 1]);
+        let d = s.pts[sg + 1] - s.pts[sg];
+        let l = d.norm();
+        len += l;
+        s.set.clear();
+        for t in 0..r {
+            if m.point_moves[pa * r + t] != m.point_moves[pb * r + t] {
+                s.set.push(t);
+            }
+        }
+        if s.set.is_empty() || l <= 0.0 {
+            continue;
+        }
+        let u = d * (1.0 / l);
+        let sq = 1.0 / l.sqrt();
+        let (ja, jb) = (sg * rm, (sg + 1) * rm);
+        for (i, &t) in s.set.iter().enumerate() {
+            let dd = s.jac[jb + t] - s.jac[ja + t];
+            let ud = u.dot(&dd);
+            s.g[t] += ud;
+            s.e[i] = (dd - u * ud) * sq;
+            s.ua[i] = if m.slot_rotation[t] { u.cross(&fk.axis[rel[t]]) } else { V3::zeros() };
+        }
+        if !want_h {
+            continue;
+        }
+        let n = s.set.len();
+        for i in 0..n {
+            let t = s.set[i];
+            let (et, ct) = (s.e[i], s.ua[i]);
+            let (ta, tb) = (m.point_moves[pa * r + t], m.point_moves[pb * r + t]);
+            for j in i..n {
+                let v = s.set[j];
+                // (u × a_t)·J_X,v = u·(a_t × J_X,v), for the point X rotation t moves.
+                let jv = if tb { s.jac[jb + v] } else if ta { -s.jac[ja + v] } else { V3::zeros() };
+                s.h[t * r + v] += et.dot(&s.e[j]) + ct.dot(&jv);
+            }
+        }
+    }
+    len
 }
 
 #[cfg(test)]

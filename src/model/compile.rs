@@ -5,6 +5,7 @@ use super::error::{ModelError, Problem};
 use super::format::*;
 use super::function::Function;
 use super::validate::validate;
+use crate::geometry::{Quadrant, WrapMethod};
 use crate::muscle::MuscleParams;
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use std::collections::HashMap;
@@ -160,6 +161,37 @@ pub struct PathPoint {
     pub offsets: [Option<usize>; 3],
 }
 
+/// Shape of a wrap surface, m (centred at its frame's origin; a cylinder
+/// along the frame's z axis).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WrapShape {
+    Cylinder { radius_m: f64, length_m: f64 },
+    Sphere { radius_m: f64 },
+    Ellipsoid { radii_m: V3 },
+}
+
+/// A wrap surface fixed to a body (None = ground).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WrapObject {
+    pub name: String,
+    pub body: Option<usize>,
+    /// Wrap frame in body axes.
+    pub frame: Iso,
+    pub shape: WrapShape,
+    pub quadrant: Quadrant,
+    pub active: bool,
+}
+
+/// A wrap surface applied to a muscle path (OpenSim PathWrap).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathWrap {
+    /// Index into `Model::wrap_objects`.
+    pub object: usize,
+    /// First and last path point (indices into `Muscle::path`, inclusive).
+    pub points: [usize; 2],
+    pub method: WrapMethod,
+}
+
 /// A muscle-tendon unit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Muscle {
@@ -175,6 +207,14 @@ pub struct Muscle {
     pub point_moves: Vec<bool>,
     /// `slot_rotation[t]`: motion `elems[t]` is a rotation.
     pub slot_rotation: Vec<bool>,
+    /// Wrap surfaces of the path, in application order.
+    pub wraps: Vec<PathWrap>,
+    /// `wrap_moves[w * elems.len() + t]`: motion `elems[t]` moves the body of wrap w.
+    pub wrap_moves: Vec<bool>,
+    /// B of this wrapped path by the envelope theorem (one sphere wrap,
+    /// quadrant "all": OpenSim's tangent points are then the exact
+    /// stationary ones); other wrapped paths use central differences.
+    pub envelope_b: bool,
     /// Coordinates the length can depend on (sorted): B's row and H_m are
     /// zero outside them, so Γ = Σ Φ_m H_m can be summed over these blocks.
     pub coordinates: Vec<usize>,
@@ -197,6 +237,7 @@ pub struct Model {
     pub coordinates: Vec<Coordinate>,
     pub markers: Vec<Marker>,
     pub marker_coordinates: Vec<MarkerCoordinate>,
+    pub wrap_objects: Vec<WrapObject>,
     pub muscles: Vec<Muscle>,
     /// `elems[point_elem_start..]` are the `PointOffset` motions.
     pub point_elem_start: usize,
@@ -407,6 +448,25 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
         AxisName::Z => 2,
     };
 
+    let wrap_index: HashMap<&str, usize> = spec.wrap_objects.iter().enumerate().map(|(i, w)| (w.name.as_str(), i)).collect();
+    let wrap_objects: Vec<WrapObject> = spec
+        .wrap_objects
+        .iter()
+        .map(|w| WrapObject {
+            name: w.name.clone(),
+            body: resolve(&w.body),
+            frame: Iso::from_frame(&w.frame),
+            shape: match w.shape {
+                WrapShapeSpec::Cylinder { radius_m, length_m } => WrapShape::Cylinder { radius_m, length_m },
+                WrapShapeSpec::Sphere { radius_m } => WrapShape::Sphere { radius_m },
+                WrapShapeSpec::Ellipsoid { radii_m } => WrapShape::Ellipsoid { radii_m: V3::from(radii_m) },
+            },
+            // Validated: the name parses.
+            quadrant: w.quadrant.as_deref().and_then(Quadrant::parse).unwrap_or(Quadrant::All),
+            active: w.active,
+        })
+        .collect();
+
     let muscles: Vec<Muscle> = spec
         .muscles
         .iter()
@@ -434,18 +494,38 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
                     p.body.map(|b| ancestor[b * ne + k]).unwrap_or(false)
                 }
             };
+            let last = path.len().saturating_sub(1);
+            let wraps: Vec<PathWrap> = m
+                .wraps
+                .iter()
+                .map(|w| PathWrap {
+                    object: wrap_index[w.wrap_object.as_str()],
+                    points: w.points.unwrap_or([0, last]),
+                    method: match w.method {
+                        WrapMethodSpec::Hybrid => WrapMethod::Hybrid,
+                        WrapMethodSpec::Midpoint => WrapMethod::Midpoint,
+                        WrapMethodSpec::Axial => WrapMethod::Axial,
+                    },
+                })
+                .collect();
+            // A tangent point moves with its wrap body (joint motions only).
+            let wrap_moved = |k: usize, w: &PathWrap| k < point_elem_start && wrap_objects[w.object].body.is_some_and(|b| ancestor[b * ne + k]);
             let elems_m: Vec<usize> = (0..ne)
                 .filter(|&k| {
-                    let n = path.iter().filter(|p| moves(k, p)).count();
-                    n > 0 && n < path.len()
+                    let n = path.iter().filter(|p| moves(k, p)).count() + wraps.iter().filter(|w| wrap_moved(k, w)).count();
+                    n > 0 && n < path.len() + wraps.len()
                 })
                 .collect();
             let point_moves = path.iter().flat_map(|p| elems_m.iter().map(move |&k| moves(k, p))).collect();
+            let wrap_moves = wraps.iter().flat_map(|w| elems_m.iter().map(move |&k| wrap_moved(k, w))).collect();
+            let envelope_b = wraps.len() == 1
+                && matches!(wrap_objects[wraps[0].object].shape, WrapShape::Sphere { .. })
+                && wrap_objects[wraps[0].object].quadrant == Quadrant::All;
             let slot_rotation = elems_m.iter().map(|&k| elems[k].kind == ElemKind::Rotation).collect();
             let mut coordinates: Vec<usize> = elems_m.iter().filter_map(|&k| elems[k].coordinate).collect();
             coordinates.sort_unstable();
             coordinates.dedup();
-            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation, coordinates }
+            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation, wraps, wrap_moves, envelope_b, coordinates }
         })
         .collect();
 
@@ -461,6 +541,7 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
         coordinates,
         markers,
         marker_coordinates: Vec::new(),
+        wrap_objects,
         muscles,
         point_elem_start,
         ancestor,

@@ -67,6 +67,8 @@ pub enum EvalError {
     /// Marker coordinate `index` is an orientation angle at the gimbal-lock
     /// pose of Rx·Ry·Rz (β = ±90°), where α and γ and their derivatives are undefined.
     GimbalLock { index: usize },
+    /// A muscle index beyond the model's muscles.
+    UnknownMuscle { index: usize, count: usize },
 }
 
 impl fmt::Display for EvalError {
@@ -77,6 +79,7 @@ impl fmt::Display for EvalError {
             EvalError::GimbalLock { index } => {
                 write!(f, "marker coordinate y[{index}] is an orientation angle at the gimbal-lock pose (beta = ±90°) where it is undefined")
             }
+            EvalError::UnknownMuscle { index, count } => write!(f, "muscle index {index} is out of range (the model has {count} muscles)"),
         }
     }
 }

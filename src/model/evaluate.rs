@@ -54,4 +54,16 @@ impl Model {
         markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), Some(&mut ws.y_hessians))?;
         Ok(())
     }
+
+    /// The current path of muscle `muscle` at q after wrapping: ground
+    /// points (m), each with the name of the wrap object it is a tangent
+    /// point of (None for a path point). Diagnostics and drawing; allocates.
+    pub fn current_path(&self, muscle: usize, q: &[f64], ws: &mut ModelWorkspace) -> Result<Vec<([f64; 3], Option<String>)>, EvalError> {
+        if muscle >= self.nm() {
+            return Err(EvalError::UnknownMuscle { index: muscle, count: self.nm() });
+        }
+        self.forward_kinematics(q, ws)?;
+        let pts = path::current_path(self, muscle, q, &ws.fk, &mut ws.path);
+        Ok(pts.into_iter().map(|(p, o)| ([p[0], p[1], p[2]], o.map(|o| self.wrap_objects[o].name.clone()))).collect())
+    }
 }

@@ -41,8 +41,8 @@ pub struct ModelFile {
     /// Marker coordinates y, in model order.
     #[serde(default)]
     pub marker_coordinates: Vec<MarkerCoordinateSpec>,
-    /// Wrap surfaces. Parsed so that the OpenSim importer can write them; the
-    /// engine does not wrap paths yet and validation refuses a model that has any.
+    /// Wrap surfaces (OpenSim WrapCylinder, WrapSphere, WrapEllipsoid) that
+    /// muscle paths name in their `wraps`.
     #[serde(default)]
     pub wrap_objects: Vec<WrapObjectSpec>,
     #[serde(default)]
@@ -236,18 +236,50 @@ pub struct OrientationCoordinateSpec {
 }
 
 /// A wrap surface fixed to a body (OpenSim WrapCylinder, WrapEllipsoid,
-/// WrapSphere). The engine does not wrap paths yet (issue 7).
+/// WrapSphere). The shape is centred at the origin of `frame` (translation in
+/// body axes, m; body-fixed X-Y-Z rotation, rad, OpenSim's
+/// `xyz_body_rotation`); a cylinder's axis is the frame's z axis.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WrapObjectSpec {
     pub name: String,
+    /// Body (or ground) the surface is fixed to.
     pub body: String,
     #[serde(default)]
     pub frame: FrameSpec,
     pub shape: WrapShapeSpec,
-    /// OpenSim quadrant ("all", "+x", "-y", …).
-    #[serde(default)]
+    /// OpenSim quadrant: the half-space of the wrap frame the path keeps to
+    /// ("all", "x", "+x", "-x", "y", …); omitted = "all".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quadrant: Option<String>,
+    /// An inactive surface is skipped (OpenSim's `active`).
+    #[serde(default = "default_true")]
+    pub active: bool,
+}
+
+/// A wrap surface applied to a muscle path (OpenSim PathWrap).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathWrapSpec {
+    /// Name of an entry of `wrap_objects`.
+    pub wrap_object: String,
+    /// First and last path point (0-based indices into `path`, inclusive)
+    /// between which the path may wrap; omitted = the whole path.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<[usize; 2]>,
+    /// Wrapping method (ellipsoids only; OpenSim PathWrap `method`).
+    #[serde(default)]
+    pub method: WrapMethodSpec,
+}
+
+/// OpenSim PathWrap `method` names.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WrapMethodSpec {
+    #[default]
+    Hybrid,
+    Midpoint,
+    Axial,
 }
 
 /// Shape of a wrap surface, m.
@@ -267,6 +299,11 @@ pub struct MuscleSpec {
     pub params: MuscleParams,
     /// Origin, via points, insertion (≥ 2 points), in path order.
     pub path: Vec<PathPointSpec>,
+    /// Wrap surfaces the path wraps over, applied in this order (OpenSim's
+    /// GeometryPath algorithm: up to 8 passes, each wrap placed on the
+    /// segment of its point range that must wrap or lengthens least).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wraps: Vec<PathWrapSpec>,
 }
 
 /// A path point on a body. With `conditional`, the point is part of the path

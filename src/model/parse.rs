@@ -86,6 +86,11 @@ fn muscle_inner(path: &str, v: &Value, out: &mut Vec<Problem>) -> bool {
             check::<PathPointSpec>(&format!("{path}.path[{k}]"), p, out);
         }
     }
+    if let Some(ws) = v.get("wraps").and_then(Value::as_array) {
+        for (k, w) in ws.iter().enumerate() {
+            check::<PathWrapSpec>(&format!("{path}.wraps[{k}]"), w, out);
+        }
+    }
     out.len() > before
 }
 

@@ -45,6 +45,9 @@ impl Collector {
     }
 }
 
+/// Most wraps one muscle path may have (OpenSim's arm and shoulder models use ≤ 4).
+pub const MAX_PATH_WRAPS: usize = 16;
+
 /// All problems of `m` (empty when the model is valid).
 pub fn validate(m: &ModelFile) -> Vec<Problem> {
     let mut c = Collector(Vec::new());
@@ -205,9 +208,38 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
         }
     }
 
+    c.unique("wrap_objects", m.wrap_objects.iter().map(|w| w.name.as_str()));
     for (i, w) in m.wrap_objects.iter().enumerate() {
-        c.push(format!("wrap_objects[{i}]"), format!("wrap object \"{}\": path wrapping is not supported by this engine yet", w.name));
+        let p = format!("wrap_objects[{i}]");
+        if !body_or_ground(&w.body) {
+            c.push(format!("{p}.body"), format!("unknown body \"{}\" (bodies: {})", w.body, list(&bodies)));
+        }
+        c.finite3(&format!("{p}.frame.translation_m"), &w.frame.translation_m);
+        c.finite3(&format!("{p}.frame.rotation_xyz_rad"), &w.frame.rotation_xyz_rad);
+        if let Some(q) = &w.quadrant {
+            if crate::geometry::Quadrant::parse(q).is_none() {
+                c.push(format!("{p}.quadrant"), format!("unknown quadrant \"{q}\" (all, x, +x, -x, y, +y, -y, z, +z, -z)"));
+            }
+        }
+        let mut positive = |field: &str, v: f64| {
+            if !(v.is_finite() && v > 0.0) {
+                c.push(format!("{p}.shape.{field}"), format!("must be finite and positive, got {v}"));
+            }
+        };
+        match &w.shape {
+            WrapShapeSpec::Cylinder { radius_m, length_m } => {
+                positive("cylinder.radius_m", *radius_m);
+                positive("cylinder.length_m", *length_m);
+            }
+            WrapShapeSpec::Sphere { radius_m } => positive("sphere.radius_m", *radius_m),
+            WrapShapeSpec::Ellipsoid { radii_m } => {
+                for (k, r) in radii_m.iter().enumerate() {
+                    positive(&format!("ellipsoid.radii_m[{k}]"), *r);
+                }
+            }
+        }
     }
+    let wrap_names: std::collections::HashSet<&str> = m.wrap_objects.iter().map(|w| w.name.as_str()).collect();
 
     for (i, mu) in m.muscles.iter().enumerate() {
         let p = format!("muscles[{i}]");
@@ -243,6 +275,21 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
                 }
                 if c.finite3(&format!("{pp}.conditional.range"), &cond.range) && cond.range[0] > cond.range[1] {
                     c.push(format!("{pp}.conditional.range"), format!("lower end {} is greater than upper end {}", cond.range[0], cond.range[1]));
+                }
+            }
+        }
+        if mu.wraps.len() > MAX_PATH_WRAPS {
+            c.push(format!("{p}.wraps"), format!("at most {MAX_PATH_WRAPS} wraps per path, has {}", mu.wraps.len()));
+        }
+        for (k, w) in mu.wraps.iter().enumerate() {
+            let pw = format!("{p}.wraps[{k}]");
+            if !wrap_names.contains(w.wrap_object.as_str()) {
+                let names: Vec<&str> = m.wrap_objects.iter().map(|w| w.name.as_str()).collect();
+                c.push(format!("{pw}.wrap_object"), format!("unknown wrap object \"{}\" (wrap objects: {})", w.wrap_object, names.join(", ")));
+            }
+            if let Some([a, b]) = w.points {
+                if a > b || b > last {
+                    c.push(format!("{pw}.points"), format!("[{a}, {b}] must satisfy first ≤ last ≤ {last} (the path's last point index)"));
                 }
             }
         }

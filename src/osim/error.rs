@@ -81,10 +81,16 @@ impl std::error::Error for OsimError {
 
 /// What the import did besides the model: unsupported elements (dropped or
 /// harmless) and other warnings.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ImportReport {
     /// Unsupported elements that were dropped (with `allow_unsupported`) or
     /// that do not affect kinematics and muscle paths (e.g. other forces).
     pub unsupported: Vec<Unsupported>,
     pub warnings: Vec<String>,
+    /// Names of the marker coordinates y written into the model file
+    /// (`MARKER.AXIS`), in model order.
+    pub marker_coordinates: Vec<String>,
+    /// Smallest singular value of W = ∂y/∂q at the default pose for those y
+    /// (m/rad, or dimensionless for prismatic coordinates); None without y.
+    pub marker_coordinates_sigma_min: Option<f64>,
 }

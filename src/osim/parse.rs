@@ -2,19 +2,60 @@
 use super::error::{ImportReport, Location, OsimError, Unsupported};
 use super::function::{OsimFunction, SimmSpline};
 use super::ir::*;
-use super::kinematics::frame_pose;
+use super::frame::frame_pose;
 use super::xml::{child, elements, location, name_of, number, numbers, opt_bool, opt_number, opt_text, opt_vec3, text, vec3};
 use crate::geometry::{Quadrant, WrapMethod};
 use nalgebra::Isometry3;
+use crate::model::format::AxisName;
 use roxmltree::{Document, Node};
 use std::collections::HashMap;
 
 /// Import options.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ImportOptions {
     /// Drop unsupported elements that the model needs (wraps used by a path,
     /// constraints) with a report entry each, instead of refusing the model.
     pub allow_unsupported: bool,
+    /// Which marker position components become the model's marker
+    /// coordinates y (an `.osim` file has markers but no y).
+    pub marker_coordinates: MarkerCoordinateChoice,
+}
+
+/// Choice of the marker coordinates y of an imported model.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum MarkerCoordinateChoice {
+    /// nq ground-axis components of the model's markers, chosen greedily to
+    /// maximise the smallest singular value of W = ∂y/∂q at the default pose
+    /// (square, well-conditioned W); reported in `ImportReport`.
+    #[default]
+    Auto,
+    /// These components, in this order: (marker name, axis).
+    Explicit(Vec<(String, AxisName)>),
+}
+
+impl MarkerCoordinateChoice {
+    /// Parses `marker.axis,marker.axis,…` (axis x, y or z; the marker name is
+    /// everything before the last dot).
+    pub fn parse_list(text: &str) -> Result<MarkerCoordinateChoice, String> {
+        let mut out = Vec::new();
+        for item in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+            let (marker, axis) = item.rsplit_once('.').ok_or_else(|| format!("marker coordinate \"{item}\" is not MARKER.AXIS"))?;
+            let axis = match axis {
+                "x" | "X" => AxisName::X,
+                "y" | "Y" => AxisName::Y,
+                "z" | "Z" => AxisName::Z,
+                _ => return Err(format!("marker coordinate \"{item}\": axis \"{axis}\" is not x, y or z")),
+            };
+            if marker.is_empty() {
+                return Err(format!("marker coordinate \"{item}\": empty marker name"));
+            }
+            out.push((marker.to_string(), axis));
+        }
+        if out.is_empty() {
+            return Err("empty list of marker coordinates".into());
+        }
+        Ok(MarkerCoordinateChoice::Explicit(out))
+    }
 }
 
 const MUSCLE_TYPES: [&str; 4] =
@@ -28,7 +69,7 @@ enum FrameDef<'a, 'i> {
 }
 
 /// Parses `.osim` text.
-pub fn parse_osim_str(text_in: &str, options: ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
+pub fn parse_osim_str(text_in: &str, options: &ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
     let doc = Document::parse(text_in).map_err(|e| {
         let p = e.pos();
         OsimError::Xml { line: p.row, column: p.col, message: e.to_string() }
@@ -82,7 +123,7 @@ pub fn xyz_angles(iso: &Isometry3<f64>) -> [f64; 3] {
 }
 
 impl<'a, 'i> Parser<'a, 'i> {
-    fn model(&mut self, model: Node<'a, 'i>, version: i64, options: ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
+    fn model(&mut self, model: Node<'a, 'i>, version: i64, options: &ImportOptions) -> Result<(OsimModel, ImportReport), OsimError> {
         if version < 30500 || child(model, "JointSet").is_none() {
             // OpenSim 3.x keeps <Joint> inside each <Body>.
             return Err(OsimError::Unsupported(vec![Unsupported {
@@ -429,7 +470,7 @@ impl<'a, 'i> Parser<'a, 'i> {
         coord_index: &HashMap<String, usize>,
         wrap_index: &HashMap<String, usize>,
         unsupported_wraps: &HashMap<String, Node>,
-        options: ImportOptions,
+        options: &ImportOptions,
     ) -> Result<OsimMuscle, OsimError> {
         let name = name_of(f);
         let gp = child(f, "GeometryPath").ok_or_else(|| OsimError::Missing { what: "<GeometryPath>".into(), location: location(f) })?;

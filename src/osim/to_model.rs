@@ -9,16 +9,18 @@
 //! x_path = tendon length + x_max·x₀·cos(pennation), U_r = 0.8 (Table C),
 //! slow/fast fibre fractions 0.5/0.5.
 //!
-//! What the format cannot hold is refused by name (OsimError::Mapping) unless
-//! `allow_unsupported`, which maps it approximately with a warning each:
-//! path wraps (the engine has no wrapping yet: dropped), moving path points
-//! (fixed at their location at the default pose), and all wrap objects (the
-//! format's wrap list is refused by the engine's validation, so none are
-//! written). SimmSplines map exactly onto the format's `simm_spline`.
+//! Wrap objects and path wraps map exactly (the OpenSim 1-based path-point
+//! range becomes 0-based `points`). What the format cannot hold is refused
+//! by name (OsimError::Mapping) unless `allow_unsupported`, which maps it
+//! approximately with a warning each: moving path points in a frame rotated
+//! against their body (fixed at their default-pose location). SimmSplines
+//! map exactly onto the format's `simm_spline`. Marker coordinates y are
+//! chosen by `marker_choice` (an .osim file has none).
 use super::error::{ImportReport, OsimError};
 use super::function::OsimFunction;
-use super::ir::{AxisKind, BodyRef, FixedFrame, MotionType, OsimModel, PointKind};
-use super::kinematics::{body_poses, frame_pose};
+use super::ir::{AxisKind, BodyRef, FixedFrame, MotionType, OsimModel, PointKind, WrapShape};
+use crate::geometry::{Quadrant, WrapMethod};
+use super::frame::frame_pose;
 use super::parse::ImportOptions;
 use crate::model::format::*;
 use crate::muscle::MuscleParams;
@@ -55,7 +57,7 @@ pub fn muscle_params(phi0_n: f64, optimal_fiber_length_m: f64, tendon_slack_leng
 
 struct Mapper<'a> {
     m: &'a OsimModel,
-    options: ImportOptions,
+    options: &'a ImportOptions,
     report: &'a mut ImportReport,
     problems: Vec<String>,
 }
@@ -159,18 +161,43 @@ impl Mapper<'_> {
             .iter()
             .map(|k| MarkerSpec { name: k.name.clone(), body: self.body_name(k.frame.body), location_m: Self::in_body(&k.frame, k.location_m) })
             .collect();
-        if !m.wrap_objects.is_empty() {
-            self.report.warnings.push(format!(
-                "{} wrap object(s) not written: the model format's engine does not wrap paths yet",
-                m.wrap_objects.len()
-            ));
-        }
-        let mut default_poses = Vec::new();
-        body_poses(m, &m.default_q(), &mut default_poses);
+        let wrap_objects: Vec<WrapObjectSpec> = m
+            .wrap_objects
+            .iter()
+            .map(|w| WrapObjectSpec {
+                name: w.name.clone(),
+                body: self.body_name(w.frame.body),
+                frame: Self::frame(&w.frame),
+                shape: match w.shape {
+                    WrapShape::Cylinder { radius_m, length_m } => WrapShapeSpec::Cylinder { radius_m, length_m },
+                    WrapShape::Sphere { radius_m } => WrapShapeSpec::Sphere { radius_m },
+                    WrapShape::Ellipsoid { radii_m } => WrapShapeSpec::Ellipsoid { radii_m },
+                },
+                quadrant: if w.quadrant == Quadrant::All { None } else { Some(w.quadrant_name.trim().to_string()) },
+                active: w.active,
+            })
+            .collect();
         let mut muscles = Vec::new();
         for mu in &m.muscles {
+            let n_pts = mu.points.len();
+            let mut wraps = Vec::new();
             for w in &mu.wraps {
-                self.inexact(format!("muscle {}: path wrap over {} dropped (the engine does not wrap paths)", mu.name, m.wrap_objects[w.wrap_object].name));
+                // OpenSim's range: 1-based, values < 1 meaning the first / last point.
+                let first = if w.range[0] < 1 { 0 } else { (w.range[0] - 1) as usize };
+                let last = if w.range[1] < 1 { n_pts.saturating_sub(1) } else { ((w.range[1] - 1) as usize).min(n_pts.saturating_sub(1)) };
+                if first > last {
+                    self.inexact(format!("muscle {}: path wrap over {} has an empty range {:?}; dropped", mu.name, m.wrap_objects[w.wrap_object].name, w.range));
+                    continue;
+                }
+                wraps.push(PathWrapSpec {
+                    wrap_object: m.wrap_objects[w.wrap_object].name.clone(),
+                    points: if first == 0 && last + 1 == n_pts { None } else { Some([first, last]) },
+                    method: match w.method {
+                        WrapMethod::Hybrid => WrapMethodSpec::Hybrid,
+                        WrapMethod::Midpoint => WrapMethodSpec::Midpoint,
+                        WrapMethod::Axial => WrapMethodSpec::Axial,
+                    },
+                });
             }
             let mut path = Vec::new();
             for p in &mu.points {
@@ -178,7 +205,7 @@ impl Mapper<'_> {
                     PointKind::Fixed => (p.location_m, None, None),
                     PointKind::Conditional { coordinate, range } => {
                         // OpenSim counts the point active within 1e-5 of its range.
-                        let tol = super::path::CONDITIONAL_TOLERANCE;
+                        let tol = super::CONDITIONAL_TOLERANCE;
                         let range = [range[0] - tol, range[1] + tol];
                         (p.location_m, Some(ConditionalSpec { coordinate: m.coordinates[*coordinate].name.clone(), range }), None)
                     }
@@ -213,16 +240,15 @@ impl Mapper<'_> {
                 name: mu.name.clone(),
                 params: muscle_params(mu.max_isometric_force_n, mu.optimal_fiber_length_m, mu.tendon_slack_length_m, mu.pennation_angle_rad),
                 path,
+                wraps,
             });
         }
         if !self.problems.is_empty() {
             return Err(OsimError::Mapping { message: self.problems.join("; ") });
         }
-        self.report.warnings.push(format!(
-            "no marker coordinates y (an .osim model has none); subject height set to {DEFAULT_HEIGHT_M} m (reference for scaling only)"
-        ));
+        self.report.warnings.push(format!("subject height set to {DEFAULT_HEIGHT_M} m (reference for scaling only)"));
         let total_mass: f64 = m.bodies.iter().map(|b| b.mass_kg).sum();
-        Ok(ModelFile {
+        let mut file = ModelFile {
             name: m.name.clone(),
             description: format!("Imported from the OpenSim model {}", m.name),
             sources: vec![format!("OpenSim model {}", m.name)],
@@ -234,13 +260,18 @@ impl Mapper<'_> {
             coordinates,
             markers,
             marker_coordinates: Vec::new(),
-            wrap_objects: Vec::new(),
+            wrap_objects,
             muscles,
-        })
+        };
+        let (ys, sigma) = super::marker_choice::choose(&file, &self.options.marker_coordinates, &mut self.report.warnings)?;
+        self.report.marker_coordinates = ys.iter().map(|y| y.name.clone()).collect();
+        self.report.marker_coordinates_sigma_min = sigma;
+        file.marker_coordinates = ys;
+        Ok(file)
     }
 }
 
 /// Maps an imported model onto the model format.
-pub fn to_model_file(m: &OsimModel, options: ImportOptions, report: &mut ImportReport) -> Result<ModelFile, OsimError> {
+pub fn to_model_file(m: &OsimModel, options: &ImportOptions, report: &mut ImportReport) -> Result<ModelFile, OsimError> {
     Mapper { m, options, report, problems: Vec::new() }.run()
 }

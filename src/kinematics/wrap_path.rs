@@ -1,0 +1,239 @@
+//! Muscle paths over wrap surfaces, as OpenSim 4.6 computes them
+//! (opensim-core `GeometryPath.cpp`: `applyWrapObjects`, `calcPathLength`,
+//! `calcLengthAfterPathComputation`): starting from the active path points,
+//! up to 8 passes over the path's wraps, each wrap placed on the segment of
+//! its point range that must wrap (`Mandatory`) or lengthens least, the
+//! tangent points given by `crate::geometry` in the wrap frame.
+//!
+//! OpenSim 4.6 caches a point's ground location at its first use within a
+//! realization: the tangent points move during the passes, but path lengths
+//! and length changes keep using the location first cached (the wrap
+//! computations use the current one). Reproduced on purpose — it alone is
+//! 3.8 mm on arm26 TRIlong at 90° shoulder elevation.
+//!
+//! First derivative (envelope theorem): with the tangent points free on the
+//! surface the wrapped length is stationary in their positions, so
+//! ∂x/∂θ = Σ over the straight segments of u·(J_B − J_A), a tangent point
+//! moving as a point fixed to its wrap body and the surface arcs contributing
+//! nothing. The Hessian of a wrapped path is the central difference of this
+//! B (`path.rs`).
+use super::fk::FkState;
+use crate::geometry::{wrap_cylinder, wrap_ellipsoid, wrap_sphere, WrapResult, WrapStatus};
+use crate::model::compile::{Model, Muscle, WrapShape, M3, V3};
+use crate::model::validate::MAX_PATH_WRAPS;
+
+/// One point of the current (wrapped) path, in ground (m).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CurPoint {
+    ground: V3,
+    /// (index into `Muscle::path`, index into the active list) of a path point;
+    /// None for a tangent point.
+    point: Option<(usize, usize)>,
+    /// For tangent points: (path wrap index, wrap object index).
+    wrap: Option<(usize, usize)>,
+    /// 0 for the first tangent point of its wrap, 1 for the second.
+    tangent: usize,
+    /// Second tangent point only: the surface length before it, m.
+    surface_length_m: f64,
+}
+
+/// Buffers of one wrapped path (capacities fixed at creation).
+#[derive(Clone, Debug)]
+pub(crate) struct WrapScratch {
+    pub(crate) cur: Vec<CurPoint>,
+    cache: Vec<Option<V3>>,
+}
+
+impl WrapScratch {
+    pub(crate) fn new(model: &Model) -> WrapScratch {
+        let p_max = model.muscles.iter().map(|m| m.path.len() + 2 * m.wraps.len()).max().unwrap_or(0).max(2);
+        WrapScratch { cur: Vec::with_capacity(p_max), cache: Vec::with_capacity(2 * MAX_PATH_WRAPS) }
+    }
+}
+
+fn cached_ground(p: &CurPoint, cache: &mut [Option<V3>]) -> V3 {
+    match p.wrap {
+        None => p.ground,
+        Some((pw, _)) => *cache[2 * pw + p.tangent].get_or_insert(p.ground),
+    }
+}
+
+fn same_object(a: &CurPoint, b: &CurPoint) -> bool {
+    matches!((a.wrap, b.wrap), (Some((_, o1)), Some((_, o2))) if o1 == o2)
+}
+
+fn path_length(path: &[CurPoint], cache: &mut [Option<V3>]) -> f64 {
+    let mut len = 0.0;
+    for w in path.windows(2) {
+        if same_object(&w[0], &w[1]) {
+            len += w[1].surface_length_m;
+        } else {
+            len += (cached_ground(&w[1], cache) - cached_ground(&w[0], cache)).norm();
+        }
+    }
+    len
+}
+
+/// Length (m) of muscle `m`'s wrapped path at q, and ∂x/∂θ over its slots in
+/// `g` (zeroed first). `active`, `pts`, `jac` (stride `rm`) are the active
+/// path points, their ground positions and their slot Jacobians.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn wrapped_path(
+    model: &Model,
+    m: &Muscle,
+    q: &[f64],
+    fk: &FkState,
+    active: &[usize],
+    pts: &[V3],
+    jac: &[V3],
+    rm: usize,
+    ws: &mut WrapScratch,
+    g: &mut [f64],
+) -> f64 {
+    let r = m.elems.len();
+    ws.cur.clear();
+    for (a, &pi) in active.iter().enumerate() {
+        ws.cur.push(CurPoint { ground: pts[a], point: Some((pi, a)), wrap: None, tangent: 0, surface_length_m: 0.0 });
+    }
+    ws.cache.clear();
+    ws.cache.resize(2 * m.wraps.len(), None);
+    if !ws.cur.is_empty() {
+        apply_wraps(model, m, q, fk, &mut ws.cur, &mut ws.cache);
+    }
+    let len = path_length(&ws.cur, &mut ws.cache);
+    g[..r].fill(0.0);
+    let jac_of = |p: &CurPoint, pos: &V3, t: usize| -> V3 {
+        match (p.point, p.wrap) {
+            (Some((_, a)), _) => jac[a * rm + t],
+            (None, Some((w, _))) if m.wrap_moves[w * r + t] => fk.point_derivative(model, m.elems[t], pos),
+            _ => V3::zeros(),
+        }
+    };
+    for i in 1..ws.cur.len() {
+        let (pa, pb) = (ws.cur[i - 1], ws.cur[i]);
+        if same_object(&pa, &pb) {
+            continue;
+        }
+        let ga = cached_ground(&pa, &mut ws.cache);
+        let gb = cached_ground(&pb, &mut ws.cache);
+        let d = gb - ga;
+        let l = d.norm();
+        if l == 0.0 {
+            continue;
+        }
+        let u = d / l;
+        for (t, gt) in g.iter_mut().enumerate().take(r) {
+            *gt += u.dot(&(jac_of(&pb, &gb, t) - jac_of(&pa, &ga, t)));
+        }
+    }
+    len
+}
+
+/// Ground rotation and origin (m) of a wrap object's frame.
+fn wrap_frame(model: &Model, object: usize, fk: &FkState) -> (M3, V3) {
+    let w = &model.wrap_objects[object];
+    (fk.body_rotation(w.body) * w.frame.rot, fk.point(w.body, &w.frame.pos))
+}
+
+fn is_active(m: &Muscle, q: &[f64], i: usize) -> bool {
+    match &m.path[i].kind {
+        crate::model::compile::PathPointKind::Fixed => true,
+        crate::model::compile::PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+    }
+}
+
+fn apply_wraps(model: &Model, m: &Muscle, q: &[f64], fk: &FkState, path: &mut Vec<CurPoint>, cache: &mut [Option<V3>]) {
+    let n = m.wraps.len().min(MAX_PATH_WRAPS);
+    let single_wrap = n == 1;
+    let mut order = [0usize; MAX_PATH_WRAPS];
+    let mut result = [WrapStatus::NoWrap; MAX_PATH_WRAPS];
+    for (i, o) in order.iter_mut().enumerate().take(n) {
+        *o = i;
+    }
+    let max_iterations = if n < 2 { 1 } else { 8 };
+    let mut last_length = f64::INFINITY;
+    for kk in 0..max_iterations {
+        for i in 0..n {
+            result[i] = WrapStatus::NoWrap;
+            let pw_index = order[i];
+            let pw = &m.wraps[pw_index];
+            let wo = &model.wrap_objects[pw.object];
+            remove_wrap_points(path, pw_index);
+            if !wo.active {
+                continue;
+            }
+            let [wrap_start, wrap_end] = pw.points;
+            // As OpenSim: the first and last active points of the range; none ends all wrapping.
+            let Some(jfwd) = (wrap_start..=wrap_end).find(|&j| is_active(m, q, j)) else { return };
+            let Some(jrev) = (wrap_start..=wrap_end).rev().find(|&j| is_active(m, q, j)) else { return };
+            let start = path.iter().position(|p| p.point.map(|(pi, _)| pi) == Some(jfwd));
+            let end = path.iter().position(|p| p.point.map(|(pi, _)| pi) == Some(jrev));
+            let (Some(start), Some(end)) = (start, end) else { return };
+            let (rot, origin) = wrap_frame(model, pw.object, fk);
+            let to_ground = |v: &V3| rot * v + origin;
+            let mut best: Option<(usize, WrapResult)> = None;
+            let mut min_change = f64::INFINITY;
+            for pt1 in start..end {
+                let pt2 = pt1 + 1;
+                if same_object(&path[pt1], &path[pt2]) {
+                    continue;
+                }
+                let a = rot.tr_mul(&(path[pt1].ground - origin));
+                let b = rot.tr_mul(&(path[pt2].ground - origin));
+                let wr = match wo.shape {
+                    WrapShape::Cylinder { radius_m, length_m } => wrap_cylinder(a, b, radius_m, length_m, wo.quadrant, single_wrap),
+                    WrapShape::Ellipsoid { radii_m } => wrap_ellipsoid(a, b, radii_m, wo.quadrant, pw.method),
+                    WrapShape::Sphere { radius_m } => wrap_sphere(a, b, radius_m, wo.quadrant),
+                };
+                result[i] = wr.status;
+                match wr.status {
+                    WrapStatus::Mandatory => {
+                        best = Some((pt1, wr));
+                        break;
+                    }
+                    WrapStatus::Wrapped => {
+                        let g1 = cached_ground(&path[pt1], cache);
+                        let g2 = cached_ground(&path[pt2], cache);
+                        let straight = (g2 - g1).norm();
+                        let wrapped = (to_ground(&wr.r1) - g1).norm() + wr.surface_length_m + (g2 - to_ground(&wr.r2)).norm();
+                        let change = wrapped - straight;
+                        if change < min_change {
+                            best = Some((pt1, wr));
+                            min_change = change;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            if let Some((pt1, wr)) = best {
+                let id = Some((pw_index, pw.object));
+                path.insert(pt1 + 1, CurPoint { ground: to_ground(&wr.r1), point: None, wrap: id, tangent: 0, surface_length_m: 0.0 });
+                path.insert(pt1 + 2, CurPoint { ground: to_ground(&wr.r2), point: None, wrap: id, tangent: 1, surface_length_m: wr.surface_length_m });
+            }
+        }
+        let length = path_length(path, cache);
+        // OpenSim's convergence test on the path length, 0.5 mm.
+        if (length - last_length).abs() < 0.0005 {
+            break;
+        }
+        last_length = length;
+        if kk == 0 && n > 1 && result[0] == WrapStatus::NoWrap && result[1] == WrapStatus::InsideRadius {
+            order.swap(0, 1);
+            remove_wrap_points(path, 0);
+        }
+    }
+}
+
+fn remove_wrap_points(path: &mut Vec<CurPoint>, pw_index: usize) {
+    if let Some(j) = path.iter().position(|p| p.wrap.map(|(pw, _)| pw) == Some(pw_index)) {
+        path.remove(j);
+        if j < path.len() {
+            path.remove(j);
+        }
+    }
+}
+
+/// The current path in `ws`: ground points (m) with the wrap object index of tangent points.
+pub(crate) fn current_points(ws: &WrapScratch) -> impl Iterator<Item = (V3, Option<usize>)> + '_ {
+    ws.cur.iter().map(|p| (p.ground, p.wrap.map(|(_, o)| o)))
+}
