@@ -4,18 +4,39 @@
 //! `allow_unsupported`; elements whose path needs a dropped wrap, coordinates
 //! driven by a coupler are not validated). The elements the reference README
 //! calls physiologically unreliable (serratus, PL, PT, …) are validated too:
-//! the importer reproduces OpenSim, quirks included.
+//! the engine reproduces OpenSim, quirks included. Lengths and moment arms
+//! come from the ENGINE (`import_osim_with` → `Model`), DAS4's non-physical
+//! inertias replaced (kinematics and paths do not use them).
 mod common;
-use armstiff::osim::{kinematics::body_poses, kinematics::point_in_ground, muscle_length, read_osim, ImportOptions, OsimError, OsimModel, PathWorkspace};
+use armstiff::model::Model;
+use armstiff::osim::{import_osim_with, read_osim, ImportOptions, OsimError, OsimModel};
 use std::collections::HashMap;
+use std::sync::OnceLock;
 
 const TOL_M: f64 = 1e-4;
 
+fn options() -> ImportOptions {
+    ImportOptions { allow_unsupported: true, ..Default::default() }
+}
+
 fn load() -> Option<OsimModel> {
     let dir = common::shared_dir()?;
-    let (m, report) = read_osim(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).expect("das4 imports with allow_unsupported");
+    let (m, report) = read_osim(dir.join("models/das4_v4.osim"), &options()).expect("das4 imports with allow_unsupported");
     assert!(!report.warnings.is_empty());
     Some(m)
+}
+
+/// The engine model of DAS4 (built once per test binary).
+fn engine() -> Option<&'static Model> {
+    static MODEL: OnceLock<Model> = OnceLock::new();
+    let dir = common::shared_dir()?;
+    Some(MODEL.get_or_init(|| {
+        let (mut file, _) = import_osim_with(dir.join("models/das4_v4.osim"), &options()).expect("das4 maps onto the format");
+        for b in &mut file.bodies {
+            b.inertia_kg_m2 = [1e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0];
+        }
+        Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"))
+    }))
 }
 
 fn col(h: &[String], n: &str) -> usize {
@@ -32,7 +53,7 @@ fn coupled(c: &str) -> bool {
     ["deviation", "flexion", "proximal_distal_r1", "proximal_distal_r3"].contains(&c)
 }
 
-fn poses(m: &OsimModel) -> HashMap<String, Vec<f64>> {
+fn poses(m: &Model) -> HashMap<String, Vec<f64>> {
     let (h, rows) = common::read_reference_csv("das4_poses.csv").unwrap();
     let mut out = HashMap::new();
     for r in rows {
@@ -54,7 +75,7 @@ fn poses(m: &OsimModel) -> HashMap<String, Vec<f64>> {
 #[test]
 fn das4_is_refused_by_default_naming_the_unsupported_elements() {
     let Some(dir) = common::shared_dir() else { return };
-    let err = read_osim(dir.join("models/das4_v4.osim"), ImportOptions::default()).unwrap_err();
+    let err = read_osim(dir.join("models/das4_v4.osim"), &ImportOptions::default()).unwrap_err();
     let OsimError::Unsupported(list) = &err else { panic!("expected Unsupported, got {err}") };
     let msg = err.to_string();
     assert!(list.iter().any(|u| u.type_name == "WrapTorus"), "{msg}");
@@ -81,14 +102,14 @@ fn das4_coordinates_match_opensim() {
 
 #[test]
 fn das4_markers_match_opensim_at_the_default_pose() {
-    let Some(m) = load() else { return };
+    let Some(m) = engine() else { return };
     let (h, rows) = common::read_reference_csv("das4_markers.csv").unwrap();
-    let mut p = Vec::new();
-    body_poses(&m, &m.default_q(), &mut p);
+    let mut ws = m.workspace();
+    m.forward_kinematics(&m.default_q(), &mut ws).unwrap();
     assert_eq!(m.markers.len(), rows.len());
     for r in &rows {
         let mk = m.markers.iter().find(|k| k.name == r[0]).unwrap_or_else(|| panic!("marker {}", r[0]));
-        let g = point_in_ground(&mk.frame, mk.location_m, &p);
+        let g = ws.fk.point(mk.body, &mk.location_m);
         for (i, n) in ["ground_x_m_default", "ground_y_m_default", "ground_z_m_default"].iter().enumerate() {
             let v: f64 = r[col(&h, n)].parse().unwrap();
             assert!((g[i] - v).abs() < 1e-6, "marker {} {n}: {} vs {v}", r[0], g[i]);
@@ -98,60 +119,59 @@ fn das4_markers_match_opensim_at_the_default_pose() {
 
 #[test]
 fn das4_supported_element_lengths_match_opensim_within_0p1_mm() {
-    let Some(m) = load() else { return };
-    let qs = poses(&m);
+    let (Some(osim), Some(m)) = (load(), engine()) else { return };
+    let qs = poses(m);
     let (h, rows) = common::read_reference_csv("das4_lengths.csv").unwrap();
-    let mut ws = PathWorkspace::new();
+    let mut ws = m.workspace();
     let (mut n, mut worst, mut failures) = (0, 0.0f64, Vec::new());
-    for r in &rows {
-        let e = &r[col(&h, "element")];
-        if skipped(&m, e) {
-            continue;
-        }
-        let q = &qs[&r[0]];
-        let l = muscle_length(&m, m.muscle_index(e).unwrap(), q, &mut ws).length_m;
-        let d = (l - r[col(&h, "length_m")].parse::<f64>().unwrap()).abs();
-        n += 1;
-        worst = worst.max(d);
-        if d > TOL_M {
-            failures.push(format!("{} {e}: {l:.6} vs {}", r[0], r[col(&h, "length_m")]));
+    for (pose, q) in &qs {
+        m.evaluate_lengths(q, &mut ws).unwrap();
+        for r in rows.iter().filter(|r| &r[0] == pose) {
+            let e = &r[col(&h, "element")];
+            if skipped(&osim, e) {
+                continue;
+            }
+            let l = ws.lengths[m.muscle_index(e).unwrap()];
+            let d = (l - r[col(&h, "length_m")].parse::<f64>().unwrap()).abs();
+            n += 1;
+            worst = worst.max(d);
+            if d > TOL_M {
+                failures.push(format!("{} {e}: {l:.6} vs {}", r[0], r[col(&h, "length_m")]));
+            }
         }
     }
-    eprintln!("das4: {n} element-pose lengths, worst error {worst:.3e} m");
+    eprintln!("das4 (engine): {n} element-pose lengths, worst error {worst:.3e} m");
     assert!(n > 650, "only {n} lengths validated");
     assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
 }
 
 #[test]
 fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
-    let Some(m) = load() else { return };
-    let qs = poses(&m);
+    let (Some(osim), Some(m)) = (load(), engine()) else { return };
+    let qs = poses(m);
     let (h, rows) = common::read_reference_csv("das4_reference.csv").unwrap();
-    let mut ws = PathWorkspace::new();
+    let mut ws = m.workspace();
     let (mut n, mut worst, mut failures) = (0, 0.0f64, Vec::new());
-    for r in &rows {
-        let (pose, e, c) = (&r[0], &r[col(&h, "element")], &r[col(&h, "coordinate")]);
-        if r[col(&h, "fd_quality")] != "ok" || skipped(&m, e) || coupled(c) {
-            continue;
-        }
-        let Some(ci) = m.coordinate_index(c) else { continue };
-        // −∂L/∂q by central differences with the reference's step (1e-4 rad).
-        let mi = m.muscle_index(e).unwrap();
-        let mut q = qs[pose].clone();
-        q[ci] += 1e-4;
-        let lp = muscle_length(&m, mi, &q, &mut ws).length_m;
-        q[ci] -= 2e-4;
-        let lm = muscle_length(&m, mi, &q, &mut ws).length_m;
-        let arm = -(lp - lm) / 2e-4;
-        let reference: f64 = r[col(&h, "moment_arm_fd_m")].parse().unwrap();
-        let d = (arm - reference).abs();
-        n += 1;
-        worst = worst.max(d);
-        if d > TOL_M {
-            failures.push(format!("{pose} {e} {c}: {arm:.6} vs {reference:.6}"));
+    for (pose, q) in &qs {
+        // B: exact for straight paths, OpenSim's central differences for wrapped ones.
+        m.evaluate_lengths(q, &mut ws).unwrap();
+        for r in rows.iter().filter(|r| &r[0] == pose) {
+            let (e, c) = (&r[col(&h, "element")], &r[col(&h, "coordinate")]);
+            if r[col(&h, "fd_quality")] != "ok" || skipped(&osim, e) || coupled(c) {
+                continue;
+            }
+            let Some(ci) = m.coordinate_index(c) else { continue };
+            let arm = ws.moment_arm(m.muscle_index(e).unwrap(), ci);
+            let reference: f64 = r[col(&h, "moment_arm_fd_m")].parse().unwrap();
+            let d = (arm - reference).abs();
+            n += 1;
+            worst = worst.max(d);
+            if d > TOL_M {
+                failures.push(format!("{pose} {e} {c}: {arm:.6} vs {reference:.6}"));
+            }
         }
     }
-    eprintln!("das4: {n} moment arms, worst error {worst:.3e} m");
+    eprintln!("das4 (engine): {n} moment arms, worst error {worst:.3e} m");
     assert!(n > 2500, "only {n} moment arms validated");
     assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
 }
