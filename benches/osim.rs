@@ -1,6 +1,8 @@
-//! Path lengths of imported OpenSim models (OpenSim-faithful wrapping):
-//! all six arm26 muscles, and all 164 DAS4 elements, at one pose.
-use armstiff::osim::{muscle_length, read_osim, ImportOptions, PathWorkspace};
+//! Imported OpenSim models evaluated by the engine (OpenSim-faithful
+//! wrapping): arm26 (6 muscles, 4 wrap surfaces) lengths + B and the full
+//! evaluate (y, W, x, B, H_m); DAS4 (164 elements) lengths + B.
+use armstiff::model::Model;
+use armstiff::osim::{import_osim_with, ImportOptions};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -15,22 +17,25 @@ fn bench(c: &mut Criterion) {
         eprintln!("skipped: ../shared/models not found");
         return;
     };
-    for (file, label) in [("arm26.osim", "arm26: 6 muscle lengths"), ("das4_v4.osim", "das4: 164 element lengths")] {
-        let (m, _) = read_osim(dir.join(file), ImportOptions { allow_unsupported: true }).expect("model imports");
+    for (file, label) in [("arm26.osim", "arm26"), ("das4_v4.osim", "das4")] {
+        let options = ImportOptions { allow_unsupported: true, ..Default::default() };
+        let (mut spec, _) = import_osim_with(dir.join(file), &options).expect("model imports");
+        // DAS4's inertias are not physical; the paths do not use them.
+        for b in &mut spec.bodies {
+            b.inertia_kg_m2 = [1e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0];
+        }
+        let m = Model::from_spec(spec).expect("model compiles");
         let mut q = m.default_q();
         if let Some(i) = m.coordinate_index("r_shoulder_elev") {
             q[i] = 1.2;
         }
-        let mut ws = PathWorkspace::new();
-        c.bench_function(label, |b| {
-            b.iter(|| {
-                let mut total = 0.0;
-                for i in 0..m.muscles.len() {
-                    total += muscle_length(&m, i, black_box(&q), &mut ws).length_m;
-                }
-                total
-            })
+        let mut ws = m.workspace();
+        c.bench_function(&format!("{label}: lengths and B of {} muscles", m.nm()), |b| {
+            b.iter(|| m.evaluate_lengths(black_box(&q), &mut ws).map(|_| ws.lengths[0]))
         });
+        if label == "arm26" {
+            c.bench_function("arm26: evaluate (y, W, x, B, H_m)", |b| b.iter(|| m.evaluate(black_box(&q), &mut ws).map(|_| ws.lengths[0])));
+        }
     }
 }
 

@@ -1,13 +1,14 @@
-//! Prints the wrapped path of one muscle of an .osim model at a pose:
+//! Prints the wrapped path of one muscle of a model (.osim or JSON) at a
+//! pose, as the engine computes it:
 //! `cargo run --example osim_path -- MODEL.osim MUSCLE coord=deg,...`
-use armstiff::osim::{path::current_path, muscle_length, read_osim, ImportOptions, PathWorkspace};
+use armstiff::model::Model;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 3 {
-        return Err("usage: osim_path MODEL.osim MUSCLE [coord=deg,...]".into());
+        return Err("usage: osim_path MODEL MUSCLE [coord=deg,...]".into());
     }
-    let (m, _) = read_osim(&args[1], ImportOptions { allow_unsupported: true })?;
+    let m = Model::from_path(&args[1])?;
     let mi = m.muscle_index(&args[2]).ok_or("unknown muscle")?;
     let mut q = m.default_q();
     if let Some(p) = args.get(3) {
@@ -17,9 +18,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             q[i] = v.parse::<f64>()?.to_radians();
         }
     }
-    let mut ws = PathWorkspace::new();
-    println!("L {:.9}", muscle_length(&m, mi, &q, &mut ws).length_m);
-    for (i, (p, w)) in current_path(&m, mi, &q, &mut ws).iter().enumerate() {
+    let mut ws = m.workspace();
+    m.evaluate_lengths(&q, &mut ws)?;
+    println!("L {:.9}", ws.lengths[mi]);
+    for (i, (p, w)) in m.current_path(mi, &q, &mut ws)?.iter().enumerate() {
         println!("{i} {:?} [{:.6}, {:.6}, {:.6}]", w, p[0], p[1], p[2]);
     }
     Ok(())

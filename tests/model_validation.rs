@@ -87,7 +87,12 @@ fn functions_conditionals_and_wraps_are_checked() {
     v["joints"][0]["transforms"][3]["function"] = json!({"spline": {"x": [0.0, 0.0, 1.0], "y": [0.0, 1.0]}});
     v["muscles"][2]["path"][1]["conditional"]["range"] = json!([1.0, 0.5]);
     v["muscles"][2]["path"][0]["conditional"] = json!({"coordinate": "el_rz", "range": [0.0, 1.0]});
-    v["wrap_objects"] = json!([{"name": "humerus_cyl", "body": "upper", "shape": {"cylinder": {"radius_m": 0.02, "length_m": 0.1}}}]);
+    v["wrap_objects"] = json!([
+        {"name": "humerus_cyl", "body": "upper", "shape": {"cylinder": {"radius_m": 0.02, "length_m": 0.1}}},
+        {"name": "bad", "body": "uper", "shape": {"ellipsoid": {"radii_m": [0.02, -0.01, 0.03]}}, "quadrant": "+w"},
+        {"name": "humerus_cyl", "body": "upper", "shape": {"sphere": {"radius_m": 0.0}}}
+    ]);
+    v["muscles"][0]["wraps"] = json!([{"wrap_object": "humerus_cyl"}, {"wrap_object": "nowhere", "points": [2, 1]}]);
     v["coordinates"].as_array_mut().unwrap().push(json!({"name": "idle", "kind": "revolute", "min": 0, "max": 1, "default": 0}));
     v["muscles"][1]["path"][2]["moving"]["x"]["coordinate"] = json!("elx");
     v["muscles"][1]["path"][2]["moving"]["z"]["function"] = json!({"piecewise_linear": {"x": [0.0], "y": [1.0]}});
@@ -97,7 +102,13 @@ fn functions_conditionals_and_wraps_are_checked() {
     has(&ps, "joints[0].transforms[3].function.spline.x[1]: x must be strictly increasing");
     has(&ps, "muscles[2].path[1].conditional.range: lower end 1 is greater than upper end 0.5");
     has(&ps, "muscles[2].path[0].conditional: origin and insertion cannot be conditional");
-    has(&ps, "wrap_objects[0]: wrap object \"humerus_cyl\": path wrapping is not supported");
+    has(&ps, "wrap_objects[1].body: unknown body \"uper\"");
+    has(&ps, "wrap_objects[1].shape.ellipsoid.radii_m[1]: must be finite and positive, got -0.01");
+    has(&ps, "wrap_objects[1].quadrant: unknown quadrant \"+w\"");
+    has(&ps, "wrap_objects[2].name: duplicate name \"humerus_cyl\"");
+    has(&ps, "wrap_objects[2].shape.sphere.radius_m: must be finite and positive, got 0");
+    has(&ps, "muscles[0].wraps[1].wrap_object: unknown wrap object \"nowhere\"");
+    has(&ps, "muscles[0].wraps[1].points: [2, 1] must satisfy first ≤ last");
     has(&ps, "coordinates[7]: coordinate \"idle\" drives no joint transform");
     has(&ps, "muscles[1].path[2].moving.x.coordinate: unknown coordinate \"elx\"");
     has(&ps, "muscles[1].path[2].moving.z.function.piecewise_linear.x: needs at least 2 points");

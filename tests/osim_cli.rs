@@ -20,7 +20,9 @@ fn arm26_json_matches_opensim_at_a_reference_pose() {
     assert_eq!(coords.iter().map(|c| c["name"].as_str().unwrap()).collect::<Vec<_>>(), ["r_shoulder_elev", "r_elbow_flex"]);
     assert_eq!(coords[1]["kind"], "revolute");
     assert!((coords[1]["value"].as_f64().unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-    assert_eq!(v["y"].as_array().unwrap().len(), 0);
+    // Two marker coordinates chosen by the importer (nq = 2).
+    assert_eq!(v["y"].as_array().unwrap().len(), 2);
+    assert_eq!(v["marker_coordinates"].as_array().unwrap().len(), 2);
     let (h, rows) = common::read_reference_csv("arm26_reference.csv").unwrap();
     let c = |n: &str| h.iter().position(|x| x == n).unwrap();
     let muscles = v["muscles"].as_array().unwrap();
@@ -42,20 +44,10 @@ fn osim_and_its_json_mapping_give_the_same_output() {
     let Some(dir) = common::shared_dir() else { return };
     let tmp = std::env::temp_dir().join(format!("armstiff_osim_cli_{}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
-    // arm26 without its wraps: a model the format holds exactly.
-    let text = std::fs::read_to_string(dir.join("models/arm26.osim")).unwrap();
-    let mut stripped = String::new();
-    let mut rest = text.as_str();
-    while let Some(i) = rest.find("<PathWrapSet>") {
-        stripped.push_str(&rest[..i]);
-        let j = rest[i..].find("</PathWrapSet>").unwrap() + i + "</PathWrapSet>".len();
-        rest = &rest[j..];
-    }
-    stripped.push_str(rest);
-    let osim = tmp.join("arm26_nowrap.osim");
-    std::fs::write(&osim, &stripped).unwrap();
+    // arm26 with its wraps: the format holds it exactly.
+    let osim = dir.join("models/arm26.osim");
     let (file, _) = armstiff::osim::import_osim(&osim).unwrap();
-    let json = tmp.join("arm26_nowrap.json");
+    let json = tmp.join("arm26.json");
     std::fs::write(&json, serde_json::to_string_pretty(&file).unwrap()).unwrap();
     let pose = "r_shoulder_elev=45,r_elbow_flex=70";
     let (ok1, out1, e1) = armstiff(&["model", "--model", osim.to_str().unwrap(), "--pose", pose, "--json"]);
@@ -63,6 +55,7 @@ fn osim_and_its_json_mapping_give_the_same_output() {
     assert!(ok1 && ok2, "{e1} {e2}");
     let (a, b): (Value, Value) = (serde_json::from_str(&out1).unwrap(), serde_json::from_str(&out2).unwrap());
     assert_eq!(a["coordinates"], b["coordinates"]);
+    assert_eq!(a["y"], b["y"]);
     for (ma, mb) in a["muscles"].as_array().unwrap().iter().zip(b["muscles"].as_array().unwrap()) {
         assert_eq!(ma["name"], mb["name"]);
         assert!((ma["length"].as_f64().unwrap() - mb["length"].as_f64().unwrap()).abs() < 1e-12);
@@ -90,14 +83,27 @@ fn errors_go_to_stderr_with_a_failure_status() {
 fn import_osim_writes_a_json_model_that_loads_or_refuses_by_name() {
     let Some(dir) = common::shared_dir() else { return };
     let f = dir.join("models/arm26.osim").display().to_string();
-    let (ok, _, err) = armstiff(&["import-osim", "--model", &f]);
-    assert!(!ok && err.contains("muscle TRIlong: path wrap over TRI dropped"), "{err}");
     let out = std::env::temp_dir().join(format!("armstiff_import_{}.json", std::process::id()));
-    let (ok, _, err) = armstiff(&["import-osim", "--model", &f, "--allow-unsupported", "--out", out.to_str().unwrap()]);
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &f, "--out", out.to_str().unwrap()]);
     assert!(ok, "{err}");
-    assert!(err.contains("warning: muscle BIClong: path wrap over BIClonghh dropped"), "{err}");
+    assert!(err.contains("marker coordinates y: ") && err.contains("smallest singular value"), "{err}");
     let model = armstiff::model::Model::from_path(&out).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(model.muscles.len(), 6);
+    assert_eq!(model.wrap_objects.len(), 4);
     assert_eq!(model.coordinates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["r_shoulder_elev", "r_elbow_flex"]);
+    assert_eq!(model.ny(), 2);
+    // An explicit list, in order.
+    let marker = &model.markers[0].name;
+    let list = format!("{marker}.z,{marker}.x");
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &f, "--marker-coordinates", &list, "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let model = armstiff::model::Model::from_path(&out).unwrap();
+    assert_eq!(model.marker_coordinates.iter().map(|y| y.name.clone()).collect::<Vec<_>>(), list.split(',').collect::<Vec<_>>());
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &f, "--marker-coordinates", "elbow.w"]);
+    assert!(!ok && err.contains("--marker-coordinates") && err.contains("axis \"w\""), "{err}");
+    // DAS4 needs WrapTorus: refused by name unless --allow-unsupported.
+    let das4 = dir.join("models/das4_v4.osim").display().to_string();
+    let (ok, _, err) = armstiff(&["import-osim", "--model", &das4]);
+    assert!(!ok && err.contains("WrapTorus"), "{err}");
     std::fs::remove_file(&out).ok();
 }

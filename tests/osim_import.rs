@@ -2,42 +2,67 @@
 //! and errors for malformed files.
 mod common;
 use armstiff::model::Model;
-use armstiff::osim::{import_osim, import_osim_with, parse_osim_str, ImportOptions, OsimError};
+use armstiff::model::format::AxisName;
+use armstiff::osim::{import_osim, import_osim_with, parse_osim_str, ImportOptions, MarkerCoordinateChoice, OsimError};
+#[path = "support/osim_poses.rs"]
+mod osim_poses;
 
 #[test]
-fn arm26_is_refused_by_default_because_its_paths_need_wraps() {
+fn arm26_imports_with_its_wraps_and_automatic_marker_coordinates() {
     let Some(dir) = common::shared_dir() else { return };
-    let err = import_osim(dir.join("models/arm26.osim")).unwrap_err();
-    let OsimError::Mapping { message } = &err else { panic!("expected Mapping, got {err}") };
+    let (file, report) = import_osim(dir.join("models/arm26.osim")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(file.wrap_objects.len(), 4);
     for name in ["TRIlong", "TRIlat", "TRImed", "BIClong", "BRA"] {
-        assert!(message.contains(&format!("muscle {name}: path wrap")), "{message}");
+        let m = file.muscles.iter().find(|m| m.name == name).unwrap();
+        assert!(!m.wraps.is_empty(), "{name} keeps its path wraps");
     }
+    // nq = 2 components of arm26's 3 markers, named MARKER.AXIS, well conditioned.
+    assert_eq!(file.marker_coordinates.len(), 2);
+    assert_eq!(report.marker_coordinates, file.marker_coordinates.iter().map(|y| y.name.clone()).collect::<Vec<_>>());
+    let sigma = report.marker_coordinates_sigma_min.unwrap();
+    assert!(sigma > 0.05, "σ_min(W) = {sigma} m/rad");
+    // Greedy choice: no other pair of components has a larger σ_min.
+    let all: Vec<(String, AxisName)> = file.markers.iter().flat_map(|m| [AxisName::X, AxisName::Y, AxisName::Z].map(|a| (m.name.clone(), a))).collect();
+    let first = import_osim_with(dir.join("models/arm26.osim"), &ImportOptions { marker_coordinates: MarkerCoordinateChoice::Explicit(vec![all[0].clone(), all[1].clone()]), ..Default::default() }).unwrap().1;
+    assert!(first.marker_coordinates_sigma_min.unwrap() <= sigma + 1e-12);
+    // The JSON written round-trips to the same model file.
+    let text = serde_json::to_string_pretty(&file).unwrap();
+    assert_eq!(Model::from_json_str(&text).unwrap().spec, file);
 }
 
 #[test]
-fn arm26_maps_onto_the_engine_and_reproduces_opensim_where_no_wrap_touches() {
+fn explicit_marker_coordinates_are_used_in_order_and_unknown_markers_refused() {
     let Some(dir) = common::shared_dir() else { return };
-    let (file, report) = import_osim_with(dir.join("models/arm26.osim"), ImportOptions { allow_unsupported: true }).unwrap();
-    assert!(report.warnings.iter().any(|w| w.contains("TRIlong") && w.contains("dropped")));
-    let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
+    let (file, _) = import_osim(dir.join("models/arm26.osim")).unwrap();
+    let names: Vec<String> = file.markers.iter().map(|m| m.name.clone()).collect();
+    let list = format!("{}.z,{}.x,{}.y", names[2], names[1], names[0]);
+    let choice = MarkerCoordinateChoice::parse_list(&list).unwrap();
+    let (file, report) = import_osim_with(dir.join("models/arm26.osim"), &ImportOptions { marker_coordinates: choice, ..Default::default() }).unwrap();
+    assert_eq!(report.marker_coordinates, list.split(',').map(String::from).collect::<Vec<_>>());
+    assert_eq!(file.marker_coordinates[0].position.as_ref().unwrap().axis, AxisName::Z);
+    let bad = MarkerCoordinateChoice::parse_list("nowhere.x").unwrap();
+    let err = import_osim_with(dir.join("models/arm26.osim"), &ImportOptions { marker_coordinates: bad, ..Default::default() }).unwrap_err();
+    assert!(err.to_string().contains("unknown marker \"nowhere\""), "{err}");
+}
+
+#[test]
+fn arm26_import_to_model_to_inverse_kinematics_round_trip() {
+    let Some(dir) = common::shared_dir() else { return };
+    let model = Model::from_path(dir.join("models/arm26.osim")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.ny(), model.nq());
     let mut ws = model.workspace();
-    let (h, rows) = common::read_reference_csv("arm26_reference.csv").unwrap();
-    let c = |n: &str| h.iter().position(|x| x == n).unwrap();
-    let (ish, iel) = (model.coordinate_index("r_shoulder_elev").unwrap(), model.coordinate_index("r_elbow_flex").unwrap());
-    let mut checked = 0;
-    for r in rows.iter().filter(|r| r[c("active_wraps")].is_empty()) {
-        let f = |n: &str| r[c(n)].parse::<f64>().unwrap();
-        let mut q = model.default_q();
-        q[ish] = f("shoulder_deg").to_radians();
-        q[iel] = f("elbow_deg").to_radians();
-        model.evaluate(&q, &mut ws).unwrap();
-        let mi = model.muscle_index(&r[c("muscle")]).unwrap();
-        assert!((ws.lengths[mi] - f("length_m")).abs() < 1e-9, "{} length", r[c("muscle")]);
-        assert!((ws.moment_arm(mi, ish) - f("ma_shoulder_fd_m")).abs() < 1e-6, "{} shoulder", r[c("muscle")]);
-        assert!((ws.moment_arm(mi, iel) - f("ma_elbow_fd_m")).abs() < 1e-6, "{} elbow", r[c("muscle")]);
-        checked += 1;
+    let mut ik = armstiff::kinematics::IkWorkspace::new(&model);
+    for target in [[0.3, 0.4], [1.2, 1.8], [-0.4, 0.1], [2.0, 2.2]] {
+        model.evaluate_markers(&target, &mut ws).unwrap();
+        let y: Vec<f64> = ws.y.iter().copied().collect();
+        // As in tracking: start near the solution (the previous frame's q).
+        let mut q = vec![target[0] + 0.05, target[1] - 0.05];
+        let report = model.inverse_kinematics(&y, &mut q, &armstiff::kinematics::IkOptions::default(), &mut ik).unwrap_or_else(|e| panic!("{e}"));
+        assert!(report.converged, "{report:?}");
+        for j in 0..2 {
+            assert!((q[j] - target[j]).abs() < 1e-6, "q[{j}] = {} vs {}", q[j], target[j]);
+        }
     }
-    assert!(checked >= 40, "{checked}");
 }
 
 #[test]
@@ -84,17 +109,17 @@ const GOOD: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
 "#;
 
 #[test]
-fn a_small_model_evaluates_the_same_in_the_importer_and_the_engine() {
-    let (m, report) = parse_osim_str(GOOD, ImportOptions::default()).unwrap();
+fn a_small_model_evaluates_to_the_analytic_length_in_the_engine() {
+    let (m, report) = parse_osim_str(GOOD, &ImportOptions::default()).unwrap();
     assert!(report.unsupported.is_empty() && report.warnings.is_empty(), "{report:?}");
     let mut report = report;
-    let file = armstiff::osim::to_model::to_model_file(&m, ImportOptions::default(), &mut report).unwrap();
+    let file = armstiff::osim::to_model::to_model_file(&m, &ImportOptions::default(), &mut report).unwrap();
     let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
     let mut ws = model.workspace();
-    let mut pws = armstiff::osim::PathWorkspace::new();
+    assert_eq!(model.ny(), 1, "one coordinate: one marker coordinate");
     for theta in [-0.5, 0.0, 0.7, 1.5] {
         model.evaluate(&[theta], &mut ws).unwrap();
-        let l = armstiff::osim::muscle_length(&m, 0, &[theta], &mut pws).length_m;
+        let l = ws.lengths[0];
         // Pin about z: insertion at R(θ)(0.02, −0.2) + (0, 1).
         let (s, c) = f64::sin_cos(theta);
         let ins = [0.02 * c + 0.2 * s, 1.0 + 0.02 * s - 0.2 * c];
@@ -104,7 +129,7 @@ fn a_small_model_evaluates_the_same_in_the_importer_and_the_engine() {
 }
 
 fn err_of(text: &str) -> String {
-    parse_osim_str(text, ImportOptions::default()).map(|_| ()).unwrap_err().to_string()
+    parse_osim_str(text, &ImportOptions::default()).map(|_| ()).unwrap_err().to_string()
 }
 
 #[test]
@@ -157,7 +182,7 @@ fn das4_maps_onto_the_format_and_only_its_inertias_fail_the_engine_validation() 
     let Some(dir) = common::shared_dir() else { return };
     let err = import_osim(dir.join("models/das4_v4.osim")).unwrap_err();
     assert!(matches!(err, OsimError::Unsupported(_)), "{err}");
-    let (file, report) = import_osim_with(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    let (file, report) = import_osim_with(dir.join("models/das4_v4.osim"), &ImportOptions { allow_unsupported: true, ..Default::default() }).unwrap();
     // DAS4's MovingPathPoints sit in unrotated frames, so they map exactly onto
     // the format's moving points and need no warning.
     assert!(!report.warnings.iter().any(|w| w.contains("MovingPathPoint")), "{:?}", report.warnings);
@@ -175,8 +200,8 @@ fn das4_through_the_engine_reproduces_opensim_for_its_straight_elements() {
     // DAS4's inertias are replaced by a valid diagonal tensor (kinematics and
     // paths do not depend on them); its 245 SimmSplines map exactly.
     let Some(dir) = common::shared_dir() else { return };
-    let (osim, _) = armstiff::osim::read_osim(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
-    let (mut file, _) = import_osim_with(dir.join("models/das4_v4.osim"), ImportOptions { allow_unsupported: true }).unwrap();
+    let (osim, _) = armstiff::osim::read_osim(dir.join("models/das4_v4.osim"), &ImportOptions { allow_unsupported: true, ..Default::default() }).unwrap();
+    let (mut file, _) = import_osim_with(dir.join("models/das4_v4.osim"), &ImportOptions { allow_unsupported: true, ..Default::default() }).unwrap();
     for b in &mut file.bodies {
         b.inertia_kg_m2 = [1e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0];
     }
@@ -270,17 +295,30 @@ const CUSTOM: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
 
 #[test]
 fn custom_joint_functions_and_offset_frames_map_exactly_onto_the_engine() {
-    let (m, mut report) = parse_osim_str(CUSTOM, ImportOptions::default()).unwrap();
-    let file = armstiff::osim::to_model::to_model_file(&m, ImportOptions::default(), &mut report).unwrap();
+    let (m, mut report) = parse_osim_str(CUSTOM, &ImportOptions::default()).unwrap();
+    let file = armstiff::osim::to_model::to_model_file(&m, &ImportOptions::default(), &mut report).unwrap();
     let model = Model::from_spec(file).unwrap_or_else(|e| panic!("{e}"));
     let mut ws = model.workspace();
-    let mut pws = armstiff::osim::PathWorkspace::new();
-    let mut ma = [0.0; 2];
+    // Oracle: the straight path from the importer's IR with OpenSim's pose composition.
+    let mut poses = Vec::new();
+    let mut oracle = |q: &[f64]| {
+        osim_poses::body_poses(&m, q, &mut poses);
+        let p = &m.muscles[0].points;
+        (osim_poses::point_in_ground(&p[1].frame, p[1].location_m, &poses) - osim_poses::point_in_ground(&p[0].frame, p[0].location_m, &poses)).norm()
+    };
     for q in [[-0.9, -0.08], [-0.3, 0.01], [0.1, 0.03], [0.8, 0.09]] {
         model.evaluate(&q, &mut ws).unwrap();
-        let l = armstiff::osim::muscle_length(&m, 0, &q, &mut pws).length_m;
+        let l = oracle(&q);
         assert!((ws.lengths[0] - l).abs() < 1e-12, "q = {q:?}: {} vs {l}", ws.lengths[0]);
-        armstiff::osim::moment_arms_fd(&m, 0, &q, 1e-6, &mut pws, &mut ma);
+        let h = 1e-6;
+        let ma: Vec<f64> = (0..2)
+            .map(|j| {
+                let (mut qp, mut qm) = (q, q);
+                qp[j] += h;
+                qm[j] -= h;
+                -(oracle(&qp) - oracle(&qm)) / (2.0 * h)
+            })
+            .collect();
         for (j, fd) in ma.iter().enumerate() {
             assert!((ws.moment_arm(0, j) - fd).abs() < 1e-8, "q = {q:?}, r[{j}]: {} vs {fd}", ws.moment_arm(0, j));
         }
@@ -296,7 +334,7 @@ fn opensim_3_documents_are_refused_by_name() {
 
 #[test]
 fn coordinate_defaults_are_opensims() {
-    let (m, _) = parse_osim_str(&GOOD.replace("<range>-1 2</range>", ""), ImportOptions::default()).unwrap();
+    let (m, _) = parse_osim_str(&GOOD.replace("<range>-1 2</range>", ""), &ImportOptions::default()).unwrap();
     let c = &m.coordinates[0];
     assert_eq!((c.range, c.clamped, c.locked), ([-10.0, 10.0], false, false));
     let e = err_of(&GOOD.replace("<range>-1 2</range>", "<range>2 -1</range>"));
