@@ -4,6 +4,10 @@ use super::error::{check_input, EvalError};
 use super::workspace::ModelWorkspace;
 use crate::kinematics::{markers, path};
 
+/// A point of a current (wrapped) path: ground position (m) and the name of
+/// the wrap object it is a tangent point of (None for a path point).
+pub type PathPointInGround = ([f64; 3], Option<String>);
+
 impl Model {
     /// Preallocated buffers sized for this model.
     pub fn workspace(&self) -> ModelWorkspace {
@@ -58,7 +62,7 @@ impl Model {
     /// The current path of muscle `muscle` at q after wrapping: ground
     /// points (m), each with the name of the wrap object it is a tangent
     /// point of (None for a path point). Diagnostics and drawing; allocates.
-    pub fn current_path(&self, muscle: usize, q: &[f64], ws: &mut ModelWorkspace) -> Result<Vec<([f64; 3], Option<String>)>, EvalError> {
+    pub fn current_path(&self, muscle: usize, q: &[f64], ws: &mut ModelWorkspace) -> Result<Vec<PathPointInGround>, EvalError> {
         if muscle >= self.nm() {
             return Err(EvalError::UnknownMuscle { index: muscle, count: self.nm() });
         }
