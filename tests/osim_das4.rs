@@ -118,43 +118,31 @@ fn das4_markers_match_opensim_at_the_default_pose() {
 }
 
 #[test]
-fn das4_supported_element_lengths_match_opensim_within_0p1_mm() {
+fn das4_supported_element_lengths_and_moment_arms_match_opensim_within_0p1_mm() {
+    // One test for both: evaluating DAS4 (B of its wrapped elements by
+    // differences) is the slow part in debug builds.
     let (Some(osim), Some(m)) = (load(), engine()) else { return };
     let qs = poses(m);
-    let (h, rows) = common::read_reference_csv("das4_lengths.csv").unwrap();
+    let (lh, lrows) = common::read_reference_csv("das4_lengths.csv").unwrap();
+    let (h, rows) = common::read_reference_csv("das4_reference.csv").unwrap();
     let mut ws = m.workspace();
-    let (mut n, mut worst, mut failures) = (0, 0.0f64, Vec::new());
+    let (mut nl, mut worst_l, mut n, mut worst, mut failures) = (0, 0.0f64, 0, 0.0f64, Vec::new());
     for (pose, q) in &qs {
+        // B: exact for straight paths, OpenSim's central differences for wrapped ones.
         m.evaluate_lengths(q, &mut ws).unwrap();
-        for r in rows.iter().filter(|r| &r[0] == pose) {
-            let e = &r[col(&h, "element")];
+        for r in lrows.iter().filter(|r| &r[0] == pose) {
+            let e = &r[col(&lh, "element")];
             if skipped(&osim, e) {
                 continue;
             }
             let l = ws.lengths[m.muscle_index(e).unwrap()];
-            let d = (l - r[col(&h, "length_m")].parse::<f64>().unwrap()).abs();
-            n += 1;
-            worst = worst.max(d);
+            let d = (l - r[col(&lh, "length_m")].parse::<f64>().unwrap()).abs();
+            nl += 1;
+            worst_l = worst_l.max(d);
             if d > TOL_M {
-                failures.push(format!("{} {e}: {l:.6} vs {}", r[0], r[col(&h, "length_m")]));
+                failures.push(format!("{pose} {e} length: {l:.6} vs {}", r[col(&lh, "length_m")]));
             }
         }
-    }
-    eprintln!("das4 (engine): {n} element-pose lengths, worst error {worst:.3e} m");
-    assert!(n > 650, "only {n} lengths validated");
-    assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
-}
-
-#[test]
-fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
-    let (Some(osim), Some(m)) = (load(), engine()) else { return };
-    let qs = poses(m);
-    let (h, rows) = common::read_reference_csv("das4_reference.csv").unwrap();
-    let mut ws = m.workspace();
-    let (mut n, mut worst, mut failures) = (0, 0.0f64, Vec::new());
-    for (pose, q) in &qs {
-        // B: exact for straight paths, OpenSim's central differences for wrapped ones.
-        m.evaluate_lengths(q, &mut ws).unwrap();
         for r in rows.iter().filter(|r| &r[0] == pose) {
             let (e, c) = (&r[col(&h, "element")], &r[col(&h, "coordinate")]);
             if r[col(&h, "fd_quality")] != "ok" || skipped(&osim, e) || coupled(c) {
@@ -171,7 +159,8 @@ fn das4_supported_moment_arms_match_opensim_fd_within_0p1_mm() {
             }
         }
     }
-    eprintln!("das4 (engine): {n} moment arms, worst error {worst:.3e} m");
+    eprintln!("das4 (engine): {nl} element-pose lengths, worst error {worst_l:.3e} m; {n} moment arms, worst error {worst:.3e} m");
+    assert!(nl > 650, "only {nl} lengths validated");
     assert!(n > 2500, "only {n} moment arms validated");
-    assert!(failures.is_empty(), "{} of {n} off:\n{}", failures.len(), failures.join("\n"));
+    assert!(failures.is_empty(), "{} off:\n{}", failures.len(), failures.join("\n"));
 }

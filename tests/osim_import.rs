@@ -226,7 +226,7 @@ fn das4_through_the_engine_reproduces_opensim_for_its_straight_elements() {
             let k = k.or_else(|| ph.iter().position(|x| *x == format!("{}_m", co.name)).map(|k| pr[k].parse::<f64>().unwrap()));
             q[i] = k.unwrap();
         }
-        model.evaluate(&q, &mut ws).unwrap();
+        model.evaluate_lengths(&q, &mut ws).unwrap();
         for r in lrows.iter().filter(|r| r[0] == pr[0] && straight(&r[c(&lh, "element")])) {
             let mi = model.muscle_index(&r[c(&lh, "element")]).unwrap();
             let want: f64 = r[c(&lh, "length_m")].parse().unwrap();
