@@ -237,3 +237,29 @@ fn remove_wrap_points(path: &mut Vec<CurPoint>, pw_index: usize) {
 pub(crate) fn current_points(ws: &WrapScratch) -> impl Iterator<Item = (V3, Option<usize>)> + '_ {
     ws.cur.iter().map(|p| (p.ground, p.wrap.map(|(_, o)| o)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pt(x: f64, y: f64) -> CurPoint {
+        CurPoint { ground: V3::new(x, y, 0.0), point: Some((0, 0)), wrap: None, tangent: 0, surface_length_m: 0.0 }
+    }
+    fn tangent(x: f64, y: f64, second: bool, surface: f64) -> CurPoint {
+        CurPoint { ground: V3::new(x, y, 0.0), point: None, wrap: Some((0, 0)), tangent: usize::from(second), surface_length_m: surface }
+    }
+
+    #[test]
+    fn length_uses_surface_arcs_and_the_first_cached_tangent_locations() {
+        let mut path = vec![pt(0.0, 0.0), tangent(3.0, 4.0, false, 0.0), tangent(3.0, 5.0, true, 0.25), pt(3.0, 7.0)];
+        let mut cache = vec![None; 2];
+        let l = path_length(&path, &mut cache);
+        assert!((l - (5.0 + 0.25 + 2.0)).abs() < 1e-12, "{l}");
+        // A later pass moves the tangent point: the straight segments keep the cached location.
+        path[1].ground = V3::new(0.0, 4.0, 0.0);
+        assert!((path_length(&path, &mut cache) - l).abs() < 1e-12);
+        remove_wrap_points(&mut path, 0);
+        assert_eq!(path.len(), 2);
+        assert!(path.iter().all(|p| p.wrap.is_none()));
+    }
+}
