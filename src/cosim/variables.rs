@@ -105,6 +105,13 @@ pub struct Variable {
     /// Indices (in the table) of the inputs an output depends on directly;
     /// `None` declares nothing (FMI: depends on all knowns).
     pub dependencies: Option<Vec<usize>>,
+    /// What each element is (e.g. the coordinate or muscle it belongs to), one per
+    /// element in row-major order; `None`: the description covers all elements.
+    pub element_labels: Option<Vec<String>>,
+    /// Per-element units where an array mixes kinds (e.g. marker coordinates
+    /// in m and rad). FMI 2.0 writes them per ScalarVariable; FMI 3.0 has one
+    /// unit per array and uses `unit`, so say the exceptions in the description.
+    pub element_units: Option<Vec<String>>,
 }
 
 impl Variable {
@@ -135,6 +142,8 @@ impl Variable {
             description: description.to_string(),
             dims: Vec::new(),
             dependencies: None,
+            element_labels: None,
+            element_units: None,
         }
     }
 
@@ -224,6 +233,53 @@ impl Variable {
     pub fn depends_on(mut self, inputs: &[usize]) -> Self {
         self.dependencies = Some(inputs.to_vec());
         self
+    }
+
+    /// Labels each element (one label per element, row-major).
+    pub fn labels(mut self, labels: Vec<String>) -> Self {
+        self.element_labels = Some(labels);
+        self
+    }
+
+    /// Sets per-element units (one per element, row-major).
+    pub fn element_units(mut self, units: Vec<String>) -> Self {
+        self.element_units = Some(units);
+        self
+    }
+
+    /// Unit of one element: its own when the array mixes units, else `unit`.
+    pub fn element_unit(&self, element: usize) -> Option<&str> {
+        match self.element_units.as_ref().and_then(|u| u.get(element)) {
+            Some(u) => Some(u.as_str()),
+            None => self.unit.as_deref(),
+        }
+    }
+
+    /// Description of one element: the variable's description with the
+    /// element's label, when there is one (FMI 2.0 ScalarVariables).
+    pub fn element_description(&self, element: usize) -> String {
+        match self.element_labels.as_ref().and_then(|l| l.get(element)) {
+            Some(label) => format!("{} [{}]", self.description, label),
+            None => self.description.clone(),
+        }
+    }
+
+    /// Description of the whole variable with an index legend of the labelled
+    /// elements (FMI 3.0 arrays): `desc; [1] a, [2] b`.
+    pub fn array_description(&self) -> String {
+        match &self.element_labels {
+            Some(labels) if !labels.is_empty() => {
+                let legend: Vec<String> = (0..labels.len())
+                    .map(|e| {
+                        let name = self.element_name(e);
+                        let index = name.strip_prefix(self.name.as_str()).unwrap_or(&name);
+                        format!("{index} {}", labels[e])
+                    })
+                    .collect();
+                format!("{}; {}", self.description, legend.join(", "))
+            }
+            _ => self.description.clone(),
+        }
     }
 
     /// Number of scalar elements (1 for a scalar).
@@ -509,6 +565,13 @@ impl VariableTable {
                 v.dims,
                 v.dependencies
             ));
+            // Appended only when present, so tables without labels hash as before.
+            if let Some(labels) = &v.element_labels {
+                s.push_str(&format!("labels|{labels:?}\n"));
+            }
+            if let Some(units) = &v.element_units {
+                s.push_str(&format!("units|{units:?}\n"));
+            }
         }
         s
     }
@@ -588,6 +651,32 @@ fn validate(v: &Variable, units: &UnitDefinitions) -> Result<(), TableError> {
                 name: name.clone(),
                 expected: v.element_count(),
                 found: start.len(),
+            });
+        }
+    }
+    if let Some(labels) = &v.element_labels {
+        if labels.len() != v.element_count() {
+            return Err(TableError::InvalidCombination {
+                name: name.clone(),
+                detail: format!(
+                    "{} element labels for {} elements",
+                    labels.len(),
+                    v.element_count()
+                ),
+            });
+        }
+    }
+    if let Some(eu) = &v.element_units {
+        if eu.len() != v.element_count() {
+            return Err(TableError::InvalidCombination {
+                name: name.clone(),
+                detail: format!("{} element units for {} elements", eu.len(), v.element_count()),
+            });
+        }
+        if let Some(unit) = eu.iter().find(|u| units.get(u).is_none()) {
+            return Err(TableError::UnknownUnit {
+                name: name.clone(),
+                unit: unit.clone(),
             });
         }
     }
@@ -729,6 +818,33 @@ mod tests {
         assert!(matches!(
             VariableTable::new(out_of_bounds, units),
             Err(TableError::StartOutOfBounds { .. })
+        ));
+    }
+
+    #[test]
+    fn element_labels_and_units_describe_each_element() {
+        let units = UnitDefinitions::standard();
+        let y = Variable::float64("y", Causality::Input, Variability::Continuous, "markers")
+            .unit("m")
+            .dims(&[2])
+            .start(Start::Float64(vec![0.0; 2]))
+            .labels(vec!["hand_x".into(), "hand_rx".into()])
+            .element_units(vec!["m".into(), "rad".into()]);
+        assert_eq!(y.element_description(1), "markers [hand_rx]");
+        assert_eq!(y.array_description(), "markers; [1] hand_x, [2] hand_rx");
+        assert_eq!(y.element_unit(0), Some("m"));
+        assert_eq!(y.element_unit(1), Some("rad"));
+        let t = VariableTable::new(vec![Variable::time(), y.clone()], units.clone()).unwrap();
+        assert!(t.canonical_text().contains("hand_rx"));
+        let short = y.clone().labels(vec!["only_one".into()]);
+        assert!(matches!(
+            VariableTable::new(vec![Variable::time(), short], units.clone()),
+            Err(TableError::InvalidCombination { .. })
+        ));
+        let bad_unit = y.element_units(vec!["m".into(), "furlong".into()]);
+        assert!(matches!(
+            VariableTable::new(vec![Variable::time(), bad_unit], units),
+            Err(TableError::UnknownUnit { .. })
         ));
     }
 }

@@ -100,7 +100,8 @@ fn start_text(s: &Start, element: Option<usize>) -> String {
 fn used_units(table: &VariableTable) -> Vec<&str> {
     let mut used: Vec<&str> = Vec::new();
     for v in table.iter() {
-        if let Some(u) = v.unit.as_deref() {
+        let element_units = v.element_units.iter().flatten().map(String::as_str);
+        for u in v.unit.as_deref().into_iter().chain(element_units) {
             if !used.contains(&u) {
                 used.push(u);
             }
@@ -251,7 +252,7 @@ pub fn fmi2_xml(info: &FmuInfo, table: &VariableTable, guid: &str) -> String {
                 "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\"{}>",
                 esc(&v.element_name(e)),
                 table.fmi2_vr(vi, e),
-                esc(&v.description),
+                esc(&v.element_description(e)),
                 common_attrs(v)
             );
             let tag = match v.kind {
@@ -264,7 +265,7 @@ pub fn fmi2_xml(info: &FmuInfo, table: &VariableTable, guid: &str) -> String {
             if let Some(s) = &v.start {
                 let _ = write!(attrs, " start=\"{}\"", start_text(s, Some(e)));
             }
-            if let Some(u) = &v.unit {
+            if let Some(u) = v.element_unit(e) {
                 let _ = write!(attrs, " unit=\"{}\"", esc(u));
             }
             attrs.push_str(&bounds(v));
@@ -349,7 +350,7 @@ pub fn fmi3_xml(info: &FmuInfo, table: &VariableTable, token: &str) -> String {
             " name=\"{}\" valueReference=\"{}\" description=\"{}\"{}",
             esc(&v.name),
             table.fmi3_vr(vi),
-            esc(&v.description),
+            esc(&v.array_description()),
             common_attrs(v)
         );
         if let (Some(u), Kind::Float64) = (&v.unit, v.kind) {
