@@ -2,6 +2,8 @@
 //! from the model's variable table, the binary as
 //! `binaries/<platform>/<modelIdentifier>.so`, `resources/fmu.json` (which
 //! model the one shared library serves) and `documentation/index.html`.
+pub mod report;
+
 use std::fmt;
 use std::fs::File;
 use std::io::Write;

@@ -1,0 +1,323 @@
+//! Reports of a reaching trial run through the ArmStiffness FMU: the CSV of
+//! every frame, the stiffness time profiles (seed 001 Fig. 6) and the RMS
+//! muscle forces with their bounds (seed 001 Fig. 5), and a text summary.
+//!
+//! Knows nothing of FMI: [`crate::trial_run`] fills a [`TrialRecord`] from
+//! the FMU's outputs, and this module only formats it.
+use std::fmt;
+use std::io::{self, Write};
+
+use armstiff::model::format::CoordinateKind;
+use armstiff::plot::{BarChart, Figure, LinePanel, LineStyle, PlotError, RangeBar, Series};
+
+/// One communication point of the trial: the FMU's outputs at its time.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FrameRecord {
+    /// Generalized coordinates (rad | m), model order.
+    pub q: Vec<f64>,
+    /// Inverse-dynamics generalized forces T (N·m | N).
+    pub tau: Vec<f64>,
+    /// Estimated muscle forces Φ, and the forces at u = 0 and u = 1 (N).
+    pub phi: Vec<f64>,
+    pub phi_min: Vec<f64>,
+    pub phi_max: Vec<f64>,
+    /// Diagonals of R, R_min and R_max (N·m/rad on revolute, N/m on
+    /// prismatic coordinates; seed 001 Eq. 12).
+    pub r_diag: Vec<f64>,
+    pub r_min_diag: Vec<f64>,
+    pub r_max_diag: Vec<f64>,
+    /// 0 solved, 1 penalised (torque out of reach), 2 failed.
+    pub qp_status: i32,
+    /// ‖rᵀΦ − T‖₂ (N·m; prismatic rows contribute N).
+    pub torque_residual: f64,
+    /// Marker residual of the inverse kinematics (m and rad mixed, as the FMU reports it).
+    pub ik_residual: f64,
+}
+
+impl FrameRecord {
+    /// ‖T‖₂ of this frame, same units as `torque_residual`.
+    pub fn torque_norm(&self) -> f64 {
+        self.tau.iter().map(|t| t * t).sum::<f64>().sqrt()
+    }
+}
+
+/// A coordinate as the reports label it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CoordinateInfo {
+    pub name: String,
+    pub kind: CoordinateKind,
+}
+
+impl CoordinateInfo {
+    /// Unit of the coordinate itself.
+    pub fn unit(&self) -> &'static str {
+        match self.kind {
+            CoordinateKind::Revolute => "rad",
+            CoordinateKind::Prismatic => "m",
+        }
+    }
+    /// Unit of a diagonal stiffness entry.
+    pub fn stiffness_unit(&self) -> &'static str {
+        match self.kind {
+            CoordinateKind::Revolute => "N.m/rad",
+            CoordinateKind::Prismatic => "N/m",
+        }
+    }
+    /// Unit of the generalized force.
+    pub fn force_unit(&self) -> &'static str {
+        match self.kind {
+            CoordinateKind::Revolute => "N.m",
+            CoordinateKind::Prismatic => "N",
+        }
+    }
+}
+
+/// A whole run: names, and one record per communication point.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TrialRecord {
+    pub coordinates: Vec<CoordinateInfo>,
+    pub muscles: Vec<String>,
+    /// Communication-point times, s (the end of each step).
+    pub time: Vec<f64>,
+    pub frames: Vec<FrameRecord>,
+}
+
+/// Why a report could not be written.
+#[derive(Debug)]
+pub enum ReportError {
+    /// A frame's vector has the wrong length (frame, field, found, expected).
+    Shape { frame: usize, field: &'static str, found: usize, expected: usize },
+    /// `time` and `frames` differ in length.
+    FrameCount { times: usize, frames: usize },
+    /// A coordinate the stiffness figure needs is not in the model.
+    UnknownCoordinate(String),
+    Plot(PlotError),
+    Io(io::Error),
+}
+
+impl fmt::Display for ReportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReportError::Shape { frame, field, found, expected } => {
+                write!(f, "trial frame {frame}: {field} has {found} values, expected {expected}")
+            }
+            ReportError::FrameCount { times, frames } => {
+                write!(f, "trial record has {times} times but {frames} frames")
+            }
+            ReportError::UnknownCoordinate(c) => write!(f, "the model has no coordinate named {c:?}"),
+            ReportError::Plot(e) => write!(f, "{e}"),
+            ReportError::Io(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ReportError {}
+
+impl From<PlotError> for ReportError {
+    fn from(e: PlotError) -> Self {
+        ReportError::Plot(e)
+    }
+}
+
+impl From<io::Error> for ReportError {
+    fn from(e: io::Error) -> Self {
+        ReportError::Io(e)
+    }
+}
+
+/// Coordinates of seed 001 Fig. 6 that the stiffness figure shows, with
+/// their labels: elbow flexion, the shoulder's R_Z_GH (the seed's Sec. 3
+/// reports it) and the two wrist rotations.
+pub const FIGURE_COORDINATES: [(&str, &str); 4] = [
+    ("elbow_rz", "elbow flexion (elbow_rz)"),
+    ("gh_rz", "shoulder (gh_rz)"),
+    ("wrist_ry", "wrist flexion (wrist_ry)"),
+    ("wrist_rz", "wrist ad/abduction (wrist_rz)"),
+];
+
+impl TrialRecord {
+    fn nq(&self) -> usize {
+        self.coordinates.len()
+    }
+    fn nm(&self) -> usize {
+        self.muscles.len()
+    }
+
+    /// Checks that every frame has nq / nm values where it must.
+    pub fn validate(&self) -> Result<(), ReportError> {
+        if self.time.len() != self.frames.len() {
+            return Err(ReportError::FrameCount { times: self.time.len(), frames: self.frames.len() });
+        }
+        let (nq, nm) = (self.nq(), self.nm());
+        for (k, fr) in self.frames.iter().enumerate() {
+            let fields: [(&'static str, usize, usize); 8] = [
+                ("q", fr.q.len(), nq),
+                ("tau", fr.tau.len(), nq),
+                ("phi", fr.phi.len(), nm),
+                ("phi_min", fr.phi_min.len(), nm),
+                ("phi_max", fr.phi_max.len(), nm),
+                ("R diagonal", fr.r_diag.len(), nq),
+                ("R_min diagonal", fr.r_min_diag.len(), nq),
+                ("R_max diagonal", fr.r_max_diag.len(), nq),
+            ];
+            for (field, found, expected) in fields {
+                if found != expected {
+                    return Err(ReportError::Shape { frame: k, field, found, expected });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn coordinate_index(&self, name: &str) -> Result<usize, ReportError> {
+        self.coordinates
+            .iter()
+            .position(|c| c.name == name)
+            .ok_or_else(|| ReportError::UnknownCoordinate(name.to_string()))
+    }
+
+    /// The CSV: a header of FMI-style names with the coordinate or muscle and
+    /// the unit (`q[3] gh_rz (rad)`, `R_diag[5] elbow_rz (N.m/rad)`), then
+    /// one line per frame.
+    pub fn write_csv(&self, out: &mut impl Write) -> Result<(), ReportError> {
+        self.validate()?;
+        write!(out, "time (s)")?;
+        for (i, c) in self.coordinates.iter().enumerate() {
+            write!(out, ",q[{}] {} ({})", i + 1, c.name, c.unit())?;
+        }
+        for (i, c) in self.coordinates.iter().enumerate() {
+            write!(out, ",tau[{}] {} ({})", i + 1, c.name, c.force_unit())?;
+        }
+        for prefix in ["phi", "phi_min", "phi_max"] {
+            for (i, m) in self.muscles.iter().enumerate() {
+                write!(out, ",{prefix}[{}] {m} (N)", i + 1)?;
+            }
+        }
+        // `R_diag[j]` = the FMU's `R[j,j]` (no comma inside a CSV name).
+        for prefix in ["R", "R_min", "R_max"] {
+            for (i, c) in self.coordinates.iter().enumerate() {
+                write!(out, ",{prefix}_diag[{}] {} ({})", i + 1, c.name, c.stiffness_unit())?;
+            }
+        }
+        writeln!(out, ",qp_status (0 solved 1 penalised 2 failed),torque_residual (N.m),torque_norm (N.m),ik_residual")?;
+        for (t, fr) in self.time.iter().zip(&self.frames) {
+            write!(out, "{t}")?;
+            for v in fr.q.iter().chain(&fr.tau).chain(&fr.phi).chain(&fr.phi_min).chain(&fr.phi_max) {
+                write!(out, ",{v:e}")?;
+            }
+            for v in fr.r_diag.iter().chain(&fr.r_min_diag).chain(&fr.r_max_diag) {
+                write!(out, ",{v:e}")?;
+            }
+            writeln!(out, ",{},{:e},{:e},{:e}", fr.qp_status, fr.torque_residual, fr.torque_norm(), fr.ik_residual)?;
+        }
+        Ok(())
+    }
+
+    /// Seed 001 Fig. 6: per coordinate of [`FIGURE_COORDINATES`], R (solid),
+    /// R_min (dashed) and R_max (dotted) over time.
+    pub fn stiffness_svg(&self) -> Result<String, ReportError> {
+        self.validate()?;
+        let mut panels = Vec::new();
+        for (name, label) in FIGURE_COORDINATES {
+            let j = self.coordinate_index(name)?;
+            let unit = self.coordinates[j].stiffness_unit().replace('.', "·");
+            let col = |f: fn(&FrameRecord) -> &Vec<f64>| self.frames.iter().map(|fr| f(fr)[j]).collect::<Vec<f64>>();
+            panels.push(LinePanel {
+                title: label.to_string(),
+                x_label: "time (s)".into(),
+                y_label: format!("stiffness ({unit})"),
+                series: vec![
+                    Series::new("R (estimate)", self.time.clone(), col(|f| &f.r_diag), LineStyle::Solid, 0),
+                    Series::new("R_min (u = 0)", self.time.clone(), col(|f| &f.r_min_diag), LineStyle::Dashed, 1),
+                    Series::new("R_max (u = 1)", self.time.clone(), col(|f| &f.r_max_diag), LineStyle::Dotted, 2),
+                ],
+            });
+        }
+        let fig = Figure::new(
+            "Joint stiffness over the reaching trial (ArmStiffness FMU; cf. seed 001 Fig. 6)",
+            panels,
+            2,
+        );
+        Ok(fig.to_svg()?)
+    }
+
+    /// Seed 001 Fig. 5: per muscle the RMS over the trial of Φ, with the RMS
+    /// of Φ_min (u = 0) and Φ_max (u = 1) as its range.
+    pub fn forces_svg(&self) -> Result<String, ReportError> {
+        self.validate()?;
+        let n = self.frames.len().max(1) as f64;
+        let rms = |m: usize, f: fn(&FrameRecord) -> &Vec<f64>| {
+            (self.frames.iter().map(|fr| f(fr)[m] * f(fr)[m]).sum::<f64>() / n).sqrt()
+        };
+        let bars = (0..self.nm())
+            .map(|m| RangeBar {
+                label: self.muscles[m].clone(),
+                value: rms(m, |f| &f.phi),
+                low: rms(m, |f| &f.phi_min),
+                high: rms(m, |f| &f.phi_max),
+            })
+            .collect();
+        let chart = BarChart {
+            title: "RMS muscle forces over the reaching trial (ArmStiffness FMU; cf. seed 001 Fig. 5)".into(),
+            y_label: "RMS force (N)".into(),
+            value_name: "RMS Φ (estimate)".into(),
+            range_name: "RMS Φ at u = 0 … u = 1".into(),
+            bars,
+        };
+        Ok(chart.to_svg()?)
+    }
+
+    /// Short text summary: stiffness ranges of the figure's coordinates, QP
+    /// status counts, worst residuals.
+    pub fn summary(&self) -> Result<String, ReportError> {
+        self.validate()?;
+        let mut s = String::new();
+        let range = |v: &mut dyn Iterator<Item = f64>| {
+            v.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)))
+        };
+        for (name, label) in FIGURE_COORDINATES {
+            let j = self.coordinate_index(name)?;
+            let unit = self.coordinates[j].stiffness_unit();
+            let (a, b) = range(&mut self.frames.iter().map(|f| f.r_diag[j]));
+            let (c, d) = range(&mut self.frames.iter().map(|f| f.r_min_diag[j]));
+            let (e, g) = range(&mut self.frames.iter().map(|f| f.r_max_diag[j]));
+            s.push_str(&format!(
+                "  {label:<30} R {a:8.3} … {b:8.3}   R_min {c:8.3} … {d:8.3}   R_max {e:8.3} … {g:8.3} {unit}\n"
+            ));
+        }
+        let mut counts = [0usize; 3];
+        let mut other = 0usize;
+        for f in &self.frames {
+            match f.qp_status {
+                0..=2 => counts[f.qp_status as usize] += 1,
+                _ => other += 1,
+            }
+        }
+        s.push_str(&format!(
+            "  QP status: {} solved, {} penalised, {} failed{}\n",
+            counts[0],
+            counts[1],
+            counts[2],
+            if other > 0 { format!(", {other} unknown") } else { String::new() }
+        ));
+        let worst = self
+            .frames
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.qp_status == 0)
+            .map(|(k, f)| (k, f.torque_residual / f.torque_norm().max(f64::MIN_POSITIVE)))
+            .fold(None, |acc: Option<(usize, f64)>, x| match acc {
+                Some(a) if a.1 >= x.1 => Some(a),
+                _ => Some(x),
+            });
+        if let Some((k, rel)) = worst {
+            s.push_str(&format!(
+                "  worst torque residual where solved: {:.3e} N·m = {:.3e} of ‖T‖ (t = {:.4} s)\n",
+                self.frames[k].torque_residual, rel, self.time[k]
+            ));
+        }
+        let (_, ik) = range(&mut self.frames.iter().map(|f| f.ik_residual));
+        s.push_str(&format!("  worst IK residual: {ik:.3e}\n"));
+        Ok(s)
+    }
+}

@@ -1,0 +1,122 @@
+//! The trial report writer on a short synthetic run: the CSV has one value
+//! per header column, both SVGs parse as XML with an `<svg>` root and hold
+//! the curves and bars they should.
+use armstiff::model::format::CoordinateKind;
+use fmu_build::report::{CoordinateInfo, FrameRecord, ReportError, TrialRecord, FIGURE_COORDINATES};
+
+const NAMES: [&str; 5] = ["gh_rz", "elbow_rz", "wrist_ry", "wrist_rz", "wrist_tx"];
+
+fn synthetic(frames: usize) -> TrialRecord {
+    let nq = NAMES.len();
+    let muscles: Vec<String> = ["DELT1", "BIClong", "TRIlong"].iter().map(|s| s.to_string()).collect();
+    let nm = muscles.len();
+    let coordinates = NAMES
+        .iter()
+        .map(|n| CoordinateInfo {
+            name: n.to_string(),
+            kind: if n.ends_with("_tx") { CoordinateKind::Prismatic } else { CoordinateKind::Revolute },
+        })
+        .collect();
+    let time: Vec<f64> = (0..frames).map(|k| k as f64 * 4e-4).collect();
+    let frames = time
+        .iter()
+        .map(|&t| {
+            let r: Vec<f64> = (0..nq).map(|j| 10.0 + j as f64 + 5.0 * (8.0 * t).sin()).collect();
+            FrameRecord {
+                q: vec![0.1 * t; nq],
+                tau: vec![3.0, 4.0, 0.0, 0.0, 0.0],
+                phi: (0..nm).map(|m| 20.0 + m as f64).collect(),
+                phi_min: vec![1.0; nm],
+                phi_max: vec![300.0; nm],
+                r_min_diag: r.iter().map(|v| 0.5 * v).collect(),
+                r_max_diag: r.iter().map(|v| 3.0 * v).collect(),
+                r_diag: r,
+                qp_status: if t > 0.01 { 1 } else { 0 },
+                torque_residual: 1e-6,
+                ik_residual: 1e-12,
+            }
+        })
+        .collect();
+    TrialRecord { coordinates, muscles, time, frames }
+}
+
+fn parse_svg(svg: &str) -> roxmltree::Document<'_> {
+    let doc = roxmltree::Document::parse(svg).expect("the SVG is well-formed XML");
+    assert_eq!(doc.root_element().tag_name().name(), "svg");
+    assert_eq!(doc.root_element().tag_name().namespace(), Some("http://www.w3.org/2000/svg"));
+    doc
+}
+
+#[test]
+fn stiffness_svg_is_valid_and_has_three_curves_per_figure_panel() {
+    let rec = synthetic(40);
+    let svg = rec.stiffness_svg().unwrap();
+    let doc = parse_svg(&svg);
+    let polylines = doc.descendants().filter(|n| n.has_tag_name("polyline")).count();
+    assert_eq!(polylines, 3 * FIGURE_COORDINATES.len());
+    for (_, label) in FIGURE_COORDINATES {
+        assert!(svg.contains(label), "panel title {label}");
+    }
+    assert!(svg.contains("N·m/rad"));
+    for style in ["R (estimate)", "R_min (u = 0)", "R_max (u = 1)"] {
+        assert!(svg.contains(style), "legend {style}");
+    }
+}
+
+#[test]
+fn forces_svg_is_valid_and_labels_every_muscle() {
+    let rec = synthetic(10);
+    let svg = rec.forces_svg().unwrap();
+    let doc = parse_svg(&svg);
+    let texts: Vec<String> =
+        doc.descendants().filter(|n| n.has_tag_name("text")).filter_map(|n| n.text().map(str::to_string)).collect();
+    for m in &rec.muscles {
+        assert!(texts.iter().any(|t| t == m), "bar label {m}");
+    }
+}
+
+#[test]
+fn csv_has_one_value_per_header_column_and_the_units() {
+    let rec = synthetic(7);
+    let mut out = Vec::new();
+    rec.write_csv(&mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    let ncol = header.split(',').count();
+    assert_eq!(ncol, 1 + 2 * 5 + 3 * 3 + 3 * 5 + 4);
+    assert!(header.contains("q[2] elbow_rz (rad)"));
+    assert!(header.contains("R_diag[5] wrist_tx (N/m)"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 7);
+    for row in rows {
+        let vals: Vec<f64> = row.split(',').map(|v| v.parse().unwrap()).collect();
+        assert_eq!(vals.len(), ncol);
+        assert_eq!(vals[ncol - 2], 5.0, "torque_norm = ‖(3, 4, 0, 0, 0)‖");
+    }
+}
+
+#[test]
+fn summary_counts_statuses_and_reports_the_ranges() {
+    let rec = synthetic(50);
+    let s = rec.summary().unwrap();
+    let solved = rec.frames.iter().filter(|f| f.qp_status == 0).count();
+    assert!(s.contains(&format!("{solved} solved, {} penalised, 0 failed", 50 - solved)), "{s}");
+    assert!(s.contains("elbow flexion"));
+    assert!(s.contains("worst torque residual where solved: 1.000e-6 N·m = 2.000e-7 of ‖T‖"), "{s}");
+}
+
+#[test]
+fn a_frame_of_the_wrong_length_or_a_missing_coordinate_is_a_named_error() {
+    let mut rec = synthetic(5);
+    rec.frames[3].phi.pop();
+    let e = rec.stiffness_svg().unwrap_err();
+    assert!(matches!(e, ReportError::Shape { frame: 3, field: "phi", found: 2, expected: 3 }), "{e}");
+    let mut rec = synthetic(5);
+    rec.coordinates[0].name = "shoulder".into();
+    let e = rec.stiffness_svg().unwrap_err();
+    assert_eq!(e.to_string(), "the model has no coordinate named \"gh_rz\"");
+    let mut rec = synthetic(5);
+    rec.time.pop();
+    assert!(matches!(rec.write_csv(&mut Vec::new()), Err(ReportError::FrameCount { times: 4, frames: 5 })));
+}
