@@ -31,6 +31,8 @@
 //! and exact on parabolic inputs.
 use std::fmt;
 
+mod state;
+
 /// Default cut-off frequency f_c (Hz), see the module docs.
 pub const DEFAULT_CUTOFF_HZ: f64 = 10.0;
 

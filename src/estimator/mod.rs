@@ -6,6 +6,7 @@ pub mod stiffness;
 pub mod cartesian;
 pub mod differentiator;
 pub mod joint_pt;
+pub mod pipeline;
 
 #[cfg(test)]
 pub(crate) mod test_rng;

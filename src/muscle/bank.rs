@@ -12,6 +12,8 @@ use super::linearise::Linearisation;
 use super::params::MuscleParams;
 use super::unit::{CaseState, UnitConstants};
 
+mod state;
+
 /// The three activation cases of every muscle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Case {

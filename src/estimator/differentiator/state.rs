@@ -1,0 +1,36 @@
+//! The filter state as a flat list of f64, for snapshots and FMU state
+//! serialisation (no allocation into a `Vec` with enough capacity).
+use super::Differentiator;
+
+impl Differentiator {
+    /// Number of f64 values [`write_state`](Self::write_state) appends.
+    pub fn state_len(&self) -> usize {
+        2 + 7 * self.len()
+    }
+
+    /// Appends the complete state (samples seen, last step, filter states, last outputs).
+    pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.push(self.samples as f64);
+        out.push(self.h_prev);
+        for v in [&self.u_prev, &self.u_curr, &self.pos, &self.vel, &self.acc, &self.qd_out, &self.qdd_out] {
+            out.extend_from_slice(v);
+        }
+    }
+
+    /// Sets the state written by [`write_state`](Self::write_state) for the same size;
+    /// false (state unchanged) when `src` has the wrong length or a bad sample count.
+    pub fn read_state(&mut self, src: &[f64]) -> bool {
+        let n = self.len();
+        if src.len() != self.state_len() || !matches!(src[0], 0.0 | 1.0 | 2.0) {
+            return false;
+        }
+        self.samples = src[0] as usize;
+        self.h_prev = src[1];
+        let mut off = 2;
+        for v in [&mut self.u_prev, &mut self.u_curr, &mut self.pos, &mut self.vel, &mut self.acc, &mut self.qd_out, &mut self.qdd_out] {
+            v.copy_from_slice(&src[off..off + n]);
+            off += n;
+        }
+        true
+    }
+}

@@ -1,0 +1,528 @@
+//! The whole arm-stiffness estimator of seed 001 on a model, one frame at a time
+//! (DESIGN.md data flow):
+//!
+//! y → inverse kinematics q (from the previous solution) → q̇, q̈ (causal
+//! differentiator, or the importer's ẏ, ÿ mapped through W) → x, B, H_m
+//! (r = −B) → ẋ = B·q̇ → muscle bank (three activation cases: Φ_emg, Φ_min,
+//! Φ_max) → T = inverse dynamics with gravity − Wᵀ·F_ext → bounded force QP
+//! rᵀΦ = T → K_M = γΦ/x₀ and R = rᵀK_M r − Σ Φ_m H_m (seed 001 Eq. 12, with
+//! the bounds from Φ_min and Φ_max) → Cartesian stiffness at the markers →
+//! per-joint Poynting–Thomson analysis.
+//!
+//! A step either succeeds or leaves the estimator exactly as before the call:
+//! inputs are checked first, the mutable state (muscle bank, differentiator,
+//! q) is copied into a preallocated snapshot and restored on any later error.
+//! Nothing allocates per step after [`Estimator::new`] except Clarabel's one
+//! internal timer per solve (see the estimator README section).
+mod error;
+mod excitations;
+mod linsolve;
+mod state;
+
+pub use error::EstimatorError;
+pub use excitations::default_trial_excitations;
+
+use crate::dynamics::DynamicsWorkspace;
+use crate::estimator::cartesian::{CartesianInput, CartesianStiffness};
+use crate::estimator::differentiator::{DerivativeSource, Differentiator};
+use crate::estimator::joint_pt::{CoordinateKind, JointPt, JointPtAnalyser, JointPtInput};
+use crate::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
+use crate::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use crate::kinematics::{IkOptions, IkWorkspace};
+use crate::model::format::CoordinateKind as ModelCoordinateKind;
+use crate::model::{Model, ModelWorkspace};
+use crate::muscle::{MuscleBank, MuscleOptions};
+use linsolve::NormalSolver;
+use nalgebra::DMatrix;
+
+/// Settings of an [`Estimator`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct EstimatorOptions {
+    /// Short-range stiffness factor γ of K_M = γΦ/x₀ (seed 001 Eq. 7; 24.5 as in both seeds).
+    /// It also replaces `muscle.gamma`, so the muscle bank and the stiffness agree.
+    pub gamma: f64,
+    /// Force-sharing criterion: `MinNorm` (seed 001's bounded pseudo-inverse) or `Hybrid`.
+    pub mode: QpMode,
+    /// Cut-off of the causal differentiator, Hz (10 Hz: above the < 5 Hz content of
+    /// voluntary reaching, below the marker noise).
+    pub cutoff_hz: f64,
+    /// Subject height, m (None: the model's `subject`).
+    pub height_m: Option<f64>,
+    /// Subject mass, kg (None: the model's `subject`).
+    pub mass_kg: Option<f64>,
+    /// Inverse-kinematics settings.
+    pub ik: IkOptions,
+    /// Muscle-model settings (`gamma` is overridden by [`EstimatorOptions::gamma`]).
+    pub muscle: MuscleOptions,
+}
+
+impl Default for EstimatorOptions {
+    fn default() -> Self {
+        EstimatorOptions {
+            gamma: 24.5,
+            mode: QpMode::MinNorm,
+            cutoff_hz: 10.0,
+            height_m: None,
+            mass_kg: None,
+            ik: IkOptions::default(),
+            muscle: MuscleOptions::default(),
+        }
+    }
+}
+
+/// Inputs of one step (all slices in model order).
+#[derive(Clone, Copy, Debug)]
+pub struct StepInput<'a> {
+    /// Marker coordinates at the END of the step (ny; m for positions, rad for angles).
+    pub y: &'a [f64],
+    /// Muscle excitations (nm; 0…1; values outside are clamped and counted in
+    /// [`StepOutput::clamped_excitations`]).
+    pub u: &'a [f64],
+    /// External force of the environment on the arm at the marker coordinates
+    /// (ny; N along positions, N·m about angles); None: no contact.
+    pub f_ext: Option<&'a [f64]>,
+    /// ẏ (ny; m/s, rad/s) from the importer. Used only together with `y_ddot`.
+    pub y_dot: Option<&'a [f64]>,
+    /// ÿ (ny; m/s², rad/s²) from the importer. Used only together with `y_dot`.
+    pub y_ddot: Option<&'a [f64]>,
+}
+
+/// Everything one step estimates; preallocated by [`Estimator::new`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepOutput {
+    /// Generalized coordinates (nq; rad revolute, m prismatic).
+    pub q: Vec<f64>,
+    /// q̇ (nq; rad/s or m/s).
+    pub qd: Vec<f64>,
+    /// q̈ (nq; rad/s² or m/s²).
+    pub qdd: Vec<f64>,
+    /// Generalized forces the muscles must produce, T (nq; N·m revolute, N prismatic).
+    pub tau: Vec<f64>,
+    /// Muscle tensions from the force QP, Φ (nm; N).
+    pub phi: Vec<f64>,
+    /// Lower bound Φ_min: the muscle model at u = 0 (nm; N).
+    pub phi_min: Vec<f64>,
+    /// Upper bound Φ_max: the muscle model at u = 1 (nm; N).
+    pub phi_max: Vec<f64>,
+    /// The muscle model at the input excitations, Φ_emg (nm; N).
+    pub phi_emg: Vec<f64>,
+    /// Joint stiffness R (nq×nq; N·m/rad, N/m, N/rad mixed; seed 001 Eq. 12) from Φ.
+    pub r: DMatrix<f64>,
+    /// R from Φ_min.
+    pub r_min: DMatrix<f64>,
+    /// R from Φ_max.
+    pub r_max: DMatrix<f64>,
+    /// Stiffness at the marker coordinates (ny×ny; N/m, N·m/rad, mixed), by the
+    /// congruence of Chen & Kao (2000).
+    pub k_cartesian: DMatrix<f64>,
+    /// Per-coordinate Poynting–Thomson analysis of the lumped crossing units.
+    pub joint_pt: Vec<JointPt>,
+    /// 0: rᵀΦ = T solved; 1: penalised (T out of reach of the bounds; the residual is
+    /// reported). A failed QP is an [`EstimatorError::ForceSolver`], not an output.
+    pub qp_status: i32,
+    /// ‖rᵀΦ − T‖₂ in the mixed units of T (N·m rows, N for prismatic rows; each
+    /// prismatic newton weighs like one N·m).
+    pub torque_residual: f64,
+    /// ‖T‖₂, same units.
+    pub torque_norm: f64,
+    /// ‖y − y(q)‖₂ after inverse kinematics (mixed m and rad).
+    pub ik_residual: f64,
+    /// Inverse-kinematics iterations this step.
+    pub ik_iterations: u32,
+    /// cond(W) at q (NaN when `ik.compute_condition` is off).
+    pub cond_w: f64,
+    /// Excitations outside [0, 1] this step (clamped).
+    pub clamped_excitations: u32,
+    /// Muscles whose u = 0 / u = 1 case crossed Φ_emg, so the bound was taken as Φ_emg.
+    pub bound_adjustments: u32,
+}
+
+impl StepOutput {
+    fn new(nq: usize, ny: usize, nm: usize, joint_pt: Vec<JointPt>) -> Self {
+        StepOutput {
+            q: vec![0.0; nq],
+            qd: vec![0.0; nq],
+            qdd: vec![0.0; nq],
+            tau: vec![0.0; nq],
+            phi: vec![0.0; nm],
+            phi_min: vec![0.0; nm],
+            phi_max: vec![0.0; nm],
+            phi_emg: vec![0.0; nm],
+            r: DMatrix::zeros(nq, nq),
+            r_min: DMatrix::zeros(nq, nq),
+            r_max: DMatrix::zeros(nq, nq),
+            k_cartesian: DMatrix::zeros(ny, ny),
+            joint_pt,
+            qp_status: 0,
+            torque_residual: 0.0,
+            torque_norm: 0.0,
+            ik_residual: 0.0,
+            ik_iterations: 0,
+            cond_w: f64::NAN,
+            clamped_excitations: 0,
+            bound_adjustments: 0,
+        }
+    }
+}
+
+/// Step scalars kept in the state so that a restored estimator reports them again.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct StepScalars {
+    ik_residual: f64,
+    ik_iterations: u32,
+    cond_w: f64,
+    clamped_excitations: u32,
+    bound_adjustments: u32,
+}
+
+/// The estimator: see the module documentation.
+pub struct Estimator {
+    model: Model,
+    options: EstimatorOptions,
+    ik_ws: IkWorkspace,
+    ws: ModelWorkspace,
+    dyn_ws: DynamicsWorkspace,
+    bank: MuscleBank,
+    diff: Differentiator,
+    qp: ForceSolver,
+    stiffness: StiffnessAssembler,
+    cartesian: CartesianStiffness,
+    joint_pt: JointPtAnalyser,
+    normal: NormalSolver,
+    /// Current IK solution (rad, m) and whether a first step has been taken.
+    q: Vec<f64>,
+    started: bool,
+    /// External force of the last step (ny; N, N·m), zeros without contact.
+    f_ext: Vec<f64>,
+    scalars: StepScalars,
+    // Per-step scratch.
+    q_trial: Vec<f64>,
+    qd_in: Vec<f64>,
+    qdd_in: Vec<f64>,
+    y_acc: Vec<f64>,
+    x_dot: Vec<f64>,
+    r: DMatrix<f64>,
+    tau: Vec<f64>,
+    tau_ext: Vec<f64>,
+    mass: DMatrix<f64>,
+    inertia: Vec<f64>,
+    x0: Vec<f64>,
+    snapshot: Vec<f64>,
+    out: StepOutput,
+}
+
+fn check(input: &'static str, v: &[f64], n: usize) -> Result<(), EstimatorError> {
+    if v.len() != n {
+        return Err(EstimatorError::Dimension { input, expected: n, got: v.len() });
+    }
+    match v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        Some((index, &value)) => Err(EstimatorError::NonFinite { input, index, value }),
+        None => Ok(()),
+    }
+}
+
+impl Estimator {
+    /// Builds every stage for `model` (scaled first when `options` give a height or mass).
+    pub fn new(model: Model, options: EstimatorOptions) -> Result<Self, EstimatorError> {
+        let opt = |option: &'static str, value: f64, ok: bool, expected: &'static str| {
+            if value.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(EstimatorError::Option { option, value, expected })
+            }
+        };
+        opt("gamma", options.gamma, options.gamma > 0.0, "> 0")?;
+        opt("cutoff_hz", options.cutoff_hz, options.cutoff_hz > 0.0, "> 0 Hz")?;
+        if let Some(h) = options.height_m {
+            opt("height_m", h, h > 0.0, "> 0 m")?;
+        }
+        if let Some(m) = options.mass_kg {
+            opt("mass_kg", m, m > 0.0, "> 0 kg")?;
+        }
+        let model = if options.height_m.is_some() || options.mass_kg.is_some() {
+            let h = options.height_m.unwrap_or(model.subject.height_m);
+            let m = options.mass_kg.unwrap_or(model.subject.mass_kg);
+            model.scaled(h, m).map_err(EstimatorError::Scaling)?
+        } else {
+            model
+        };
+        let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
+        let mut muscle_options = options.muscle.clone();
+        muscle_options.gamma = options.gamma;
+        let named: Vec<(&str, &crate::muscle::MuscleParams)> = model.muscles.iter().map(|m| (m.name.as_str(), &m.params)).collect();
+        let bank = MuscleBank::new_named(&named, muscle_options)?;
+        let diff = Differentiator::new(nq, options.cutoff_hz)?;
+        let phi0: Vec<f64> = bank.units().iter().map(|u| u.phi0_n).collect();
+        let x0: Vec<f64> = bank.units().iter().map(|u| u.x0_m).collect();
+        let mut config = ForceSolverConfig::new(options.mode, phi0);
+        config.crossings = Some(model.muscles.iter().map(|m| m.coordinates.clone()).collect());
+        let qp = ForceSolver::new(nm, nq, &config)?;
+        let kinds: Vec<CoordinateKind> = model
+            .coordinates
+            .iter()
+            .map(|c| match c.kind {
+                ModelCoordinateKind::Revolute => CoordinateKind::Revolute,
+                ModelCoordinateKind::Prismatic => CoordinateKind::Prismatic,
+            })
+            .collect();
+        let joint_pt = JointPtAnalyser::new(nm, &kinds);
+        let out = StepOutput::new(nq, ny, nm, joint_pt.results().to_vec());
+        let mut est = Estimator {
+            ik_ws: model.ik_workspace(),
+            ws: model.workspace(),
+            dyn_ws: model.dynamics_workspace(),
+            bank,
+            diff,
+            qp,
+            stiffness: StiffnessAssembler::new(nm, nq),
+            cartesian: CartesianStiffness::new(ny),
+            joint_pt,
+            normal: NormalSolver::new(nq),
+            q: model.default_q(),
+            started: false,
+            f_ext: vec![0.0; ny],
+            scalars: StepScalars { cond_w: f64::NAN, ..StepScalars::default() },
+            q_trial: vec![0.0; nq],
+            qd_in: vec![0.0; nq],
+            qdd_in: vec![0.0; nq],
+            y_acc: vec![0.0; ny],
+            x_dot: vec![0.0; nm],
+            r: DMatrix::zeros(nm, nq),
+            tau: vec![0.0; nq],
+            tau_ext: vec![0.0; nq],
+            mass: DMatrix::zeros(nq, nq),
+            inertia: vec![0.0; nq],
+            x0,
+            snapshot: Vec::new(),
+            out,
+            model,
+            options,
+        };
+        est.snapshot = Vec::with_capacity(est.state_len());
+        Ok(est)
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    pub fn options(&self) -> &EstimatorOptions {
+        &self.options
+    }
+    pub fn nq(&self) -> usize {
+        self.model.nq()
+    }
+    pub fn ny(&self) -> usize {
+        self.model.ny()
+    }
+    pub fn nm(&self) -> usize {
+        self.model.nm()
+    }
+    /// The muscle bank (its per-muscle linearisation, fascicle lengths, …) after the last step.
+    pub fn muscles(&self) -> &MuscleBank {
+        &self.bank
+    }
+    /// Whether a first step has been taken since `new` or `reset`.
+    pub fn started(&self) -> bool {
+        self.started
+    }
+
+    /// First call (or after reset): solves IK from the model default, initialises the muscle
+    /// equilibrium and the filters; `h` may be 0. Later calls advance by h (s) to the inputs.
+    /// On Err the estimator state is exactly as before the call (the next good step works).
+    pub fn step(&mut self, h: f64, input: &StepInput<'_>) -> Result<&StepOutput, EstimatorError> {
+        self.check_input(h, input)?;
+        self.take_snapshot();
+        match self.advance(h, input) {
+            Ok(()) => {
+                self.publish();
+                Ok(&self.out)
+            }
+            Err(e) => {
+                self.restore_snapshot();
+                Err(e)
+            }
+        }
+    }
+
+    /// The outputs of the last successful step (zeros before the first).
+    pub fn output(&self) -> &StepOutput {
+        &self.out
+    }
+
+    /// Forgets the state: the next step starts again from the model default.
+    pub fn reset(&mut self) {
+        self.bank.reset();
+        self.diff.reset();
+        self.q.copy_from_slice(&self.model.default_q());
+        self.started = false;
+        self.f_ext.fill(0.0);
+        self.scalars = StepScalars { cond_w: f64::NAN, ..StepScalars::default() };
+    }
+
+    fn check_input(&self, h: f64, input: &StepInput<'_>) -> Result<(), EstimatorError> {
+        let (ny, nm) = (self.ny(), self.nm());
+        if !(h.is_finite() && (h > 0.0 || (!self.started && h == 0.0))) {
+            return Err(EstimatorError::BadStep { h });
+        }
+        check("y", input.y, ny)?;
+        check("u", input.u, nm)?;
+        if let Some(f) = input.f_ext {
+            check("f_ext", f, ny)?;
+        }
+        if let Some(v) = input.y_dot {
+            check("y_dot", v, ny)?;
+        }
+        if let Some(a) = input.y_ddot {
+            check("y_ddot", a, ny)?;
+        }
+        Ok(())
+    }
+
+    /// Kinematics, derivatives and the muscle bank: everything that changes the state.
+    fn advance(&mut self, h: f64, input: &StepInput<'_>) -> Result<(), EstimatorError> {
+        self.q_trial.copy_from_slice(&self.q);
+        let report = self.model.inverse_kinematics(input.y, &mut self.q_trial, &self.options.ik, &mut self.ik_ws)?;
+        self.q.copy_from_slice(&self.q_trial);
+        self.evaluate_at_q()?;
+        let source = match (input.y_dot, input.y_ddot) {
+            (Some(yd), Some(ydd)) => {
+                self.map_marker_derivatives(yd, ydd)?;
+                DerivativeSource::Supplied { qd: &self.qd_in, qdd: &self.qdd_in }
+            }
+            _ => DerivativeSource::Filter,
+        };
+        self.diff.step(h, &self.q, source)?;
+        let qd = self.diff.velocity();
+        for (m, xd) in self.x_dot.iter_mut().enumerate() {
+            *xd = (0..qd.len()).map(|j| self.ws.b[(m, j)] * qd[j]).sum();
+        }
+        let lengths = self.ws.lengths.as_slice();
+        let muscle_report = if self.started {
+            self.bank.step(lengths, &self.x_dot, input.u, h)?
+        } else {
+            self.bank.initialise(lengths, &self.x_dot, input.u)?
+        };
+        match input.f_ext {
+            Some(f) => self.f_ext.copy_from_slice(f),
+            None => self.f_ext.fill(0.0),
+        }
+        self.scalars = StepScalars {
+            ik_residual: report.residual_norm,
+            ik_iterations: report.iterations as u32,
+            cond_w: report.cond_w,
+            clamped_excitations: muscle_report.clamped_excitations as u32,
+            bound_adjustments: muscle_report.bound_adjustments as u32,
+        };
+        self.started = true;
+        self.analyse()
+    }
+
+    /// y, W, the marker Hessians, x, B and H_m at the current q.
+    fn evaluate_at_q(&mut self) -> Result<(), EstimatorError> {
+        self.model.evaluate_marker_hessians(&self.q, &mut self.ws)?;
+        self.model.evaluate_muscles(&self.q, &mut self.ws)?;
+        Ok(())
+    }
+
+    /// q̇ = W⁺ẏ and q̈ = W⁺(ÿ − Ẇq̇), with (Ẇq̇)_i = q̇ᵀ(∂²y_i/∂q∂q)q̇.
+    fn map_marker_derivatives(&mut self, yd: &[f64], ydd: &[f64]) -> Result<(), EstimatorError> {
+        self.normal.solve(&self.ws.w, yd, &mut self.qd_in).map_err(|pivot| EstimatorError::SingularMarkerJacobian { pivot })?;
+        let nq = self.nq();
+        for (i, a) in self.y_acc.iter_mut().enumerate() {
+            let hess = &self.ws.y_hessians[i];
+            let mut quad = 0.0;
+            for j in 0..nq {
+                for k in 0..nq {
+                    quad += self.qd_in[j] * hess[(j, k)] * self.qd_in[k];
+                }
+            }
+            *a = ydd[i] - quad;
+        }
+        self.normal.solve(&self.ws.w, &self.y_acc, &mut self.qdd_in).map_err(|pivot| EstimatorError::SingularMarkerJacobian { pivot })
+    }
+
+    /// Torques, force sharing, stiffness and PT analysis from the current state (q, the
+    /// differentiator's q̇, q̈, the bank's forces, `f_ext`); `evaluate_at_q` must have run.
+    /// Changes no state that a later step depends on.
+    fn analyse(&mut self) -> Result<(), EstimatorError> {
+        let nq = self.nq();
+        self.r.copy_from(&self.ws.b);
+        self.r.neg_mut();
+        self.model.marker_forces_to_generalized(&self.ws.w, &self.f_ext, &mut self.tau_ext)?;
+        self.model.inverse_dynamics(
+            &self.q,
+            self.diff.velocity(),
+            self.diff.acceleration(),
+            Some(&self.tau_ext),
+            &mut self.dyn_ws,
+            &mut self.tau,
+        )?;
+        self.model.mass_matrix(&self.q, &mut self.dyn_ws, &mut self.mass)?;
+        for (j, i) in self.inertia.iter_mut().enumerate() {
+            *i = self.mass[(j, j)];
+        }
+        self.qp.solve(&QpProblem {
+            moment_arms: &self.r,
+            torque: &self.tau,
+            phi_min: self.bank.force_min(),
+            phi_max: self.bank.force_max(),
+            phi_emg: Some(self.bank.force()),
+        })?;
+        self.stiffness.assemble(&StiffnessInput {
+            moment_arms: &self.r,
+            hessians: &self.ws.length_hessians,
+            phi: self.qp.forces(),
+            phi_min: self.bank.force_min(),
+            phi_max: self.bank.force_max(),
+            x0: &self.x0,
+            gamma: self.options.gamma,
+        })?;
+        self.cartesian.compute(&CartesianInput {
+            joint_stiffness: self.stiffness.joint(),
+            jacobian: &self.ws.w,
+            marker_hessians: &self.ws.y_hessians,
+            external_force: &self.f_ext,
+        })?;
+        self.joint_pt.analyse(&JointPtInput {
+            moment_arms: &self.r,
+            k_s: self.bank.k_s(),
+            k_p: self.bank.k_p(),
+            c_p: self.bank.c_p(),
+            inertia: &self.inertia,
+        })?;
+        debug_assert_eq!(self.tau.len(), nq);
+        Ok(())
+    }
+
+    /// Copies the stages' results into the output (after a successful `analyse`).
+    fn publish(&mut self) {
+        let o = &mut self.out;
+        o.q.copy_from_slice(&self.q);
+        o.qd.copy_from_slice(self.diff.velocity());
+        o.qdd.copy_from_slice(self.diff.acceleration());
+        o.tau.copy_from_slice(&self.tau);
+        o.phi.copy_from_slice(self.qp.forces());
+        o.phi_min.copy_from_slice(self.bank.force_min());
+        o.phi_max.copy_from_slice(self.bank.force_max());
+        o.phi_emg.copy_from_slice(self.bank.force());
+        o.r.copy_from(self.stiffness.joint());
+        o.r_min.copy_from(self.stiffness.joint_min());
+        o.r_max.copy_from(self.stiffness.joint_max());
+        o.k_cartesian.copy_from(self.cartesian.stiffness());
+        o.joint_pt.copy_from_slice(self.joint_pt.results());
+        o.qp_status = self.qp.last_status().code();
+        let phi = self.qp.forces();
+        let mut res2 = 0.0;
+        for j in 0..self.tau.len() {
+            let produced: f64 = (0..phi.len()).map(|m| self.r[(m, j)] * phi[m]).sum();
+            res2 += (produced - self.tau[j]).powi(2);
+        }
+        o.torque_residual = res2.sqrt();
+        o.torque_norm = self.tau.iter().map(|t| t * t).sum::<f64>().sqrt();
+        o.ik_residual = self.scalars.ik_residual;
+        o.ik_iterations = self.scalars.ik_iterations;
+        o.cond_w = self.scalars.cond_w;
+        o.clamped_excitations = self.scalars.clamped_excitations;
+        o.bound_adjustments = self.scalars.bound_adjustments;
+    }
+}

@@ -1,0 +1,114 @@
+//! Why an estimator could not be built or a step could not be taken.
+use crate::estimator::differentiator::DifferentiatorError;
+use crate::estimator::joint_pt::JointPtError;
+use crate::estimator::qp::QpError;
+use crate::estimator::stiffness::StiffnessError;
+use crate::kinematics::IkError;
+use crate::model::{EvalError, ModelError};
+use crate::muscle::MuscleError;
+use std::fmt;
+
+/// Errors of [`super::Estimator`]. After any step error the estimator is as before the call.
+#[derive(Clone, Debug, PartialEq)]
+pub enum EstimatorError {
+    /// An option is NaN, infinite or outside its range.
+    Option { option: &'static str, value: f64, expected: &'static str },
+    /// Subject scaling of the model failed.
+    Scaling(ModelError),
+    /// An input has the wrong number of entries.
+    Dimension { input: &'static str, expected: usize, got: usize },
+    /// An input entry is NaN or infinite (e.g. `y[7] = NaN`).
+    NonFinite { input: &'static str, index: usize, value: f64 },
+    /// The step size h (s) is NaN, infinite, negative, or zero after the first step.
+    BadStep { h: f64 },
+    /// Inverse kinematics left the worst marker coordinate `y[index]` (named) off by
+    /// `residual` (m or rad); the whole residual norm is `residual_norm` (mixed m/rad).
+    Unreachable { index: usize, name: String, residual: f64, residual_norm: f64 },
+    /// Inverse kinematics rejected its input.
+    Kinematics(IkError),
+    /// Model evaluation (kinematics, paths, dynamics) failed.
+    Eval(EvalError),
+    /// WᵀW is singular, so importer-supplied ẏ, ÿ cannot be mapped to q̇, q̈.
+    SingularMarkerJacobian { pivot: f64 },
+    Muscle(MuscleError),
+    Differentiator(DifferentiatorError),
+    ForceSolver(QpError),
+    Stiffness(StiffnessError),
+    JointPt(JointPtError),
+    /// `restore_state` got bytes that are not a state of this estimator.
+    State(String),
+}
+
+impl fmt::Display for EstimatorError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use EstimatorError::*;
+        match self {
+            Option { option, value, expected } => write!(f, "estimator option {option} = {value}, expected {expected}"),
+            Scaling(e) => write!(f, "subject scaling: {e}"),
+            Dimension { input, expected, got } => write!(f, "{input} has {got} entries, the model needs {expected}"),
+            NonFinite { input, index, value } => write!(f, "{input}[{index}] = {value}, must be finite"),
+            BadStep { h } => write!(f, "step size h = {h} s, expected finite and > 0 (0 only on the first step)"),
+            Unreachable { index, name, residual, residual_norm } => write!(
+                f,
+                "markers unreachable: worst y[{index}] ({name}) off by {residual:.3e} (m or rad), residual norm {residual_norm:.3e}"
+            ),
+            Kinematics(e) => write!(f, "{e}"),
+            Eval(e) => write!(f, "model evaluation: {e}"),
+            SingularMarkerJacobian { pivot } => {
+                write!(f, "W^T W is singular (pivot {pivot:.3e}): supplied marker derivatives cannot be mapped to the coordinates")
+            }
+            Muscle(e) => write!(f, "muscle model: {e}"),
+            Differentiator(e) => write!(f, "differentiator: {e}"),
+            ForceSolver(e) => write!(f, "force solver: {e}"),
+            Stiffness(e) => write!(f, "stiffness: {e}"),
+            JointPt(e) => write!(f, "joint PT analysis: {e}"),
+            State(m) => write!(f, "estimator state: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for EstimatorError {}
+
+impl From<EvalError> for EstimatorError {
+    fn from(e: EvalError) -> Self {
+        EstimatorError::Eval(e)
+    }
+}
+impl From<MuscleError> for EstimatorError {
+    fn from(e: MuscleError) -> Self {
+        EstimatorError::Muscle(e)
+    }
+}
+impl From<DifferentiatorError> for EstimatorError {
+    fn from(e: DifferentiatorError) -> Self {
+        EstimatorError::Differentiator(e)
+    }
+}
+impl From<QpError> for EstimatorError {
+    fn from(e: QpError) -> Self {
+        EstimatorError::ForceSolver(e)
+    }
+}
+impl From<StiffnessError> for EstimatorError {
+    fn from(e: StiffnessError) -> Self {
+        EstimatorError::Stiffness(e)
+    }
+}
+impl From<JointPtError> for EstimatorError {
+    fn from(e: JointPtError) -> Self {
+        EstimatorError::JointPt(e)
+    }
+}
+impl From<IkError> for EstimatorError {
+    fn from(e: IkError) -> Self {
+        match e {
+            IkError::Unreachable { worst, worst_residual, report } => EstimatorError::Unreachable {
+                index: report.worst_index,
+                name: worst,
+                residual: worst_residual,
+                residual_norm: report.residual_norm,
+            },
+            other => EstimatorError::Kinematics(other),
+        }
+    }
+}

@@ -1,0 +1,110 @@
+//! The bank's state as a flat list of f64 (bools as 0/1), for snapshots and
+//! FMU state serialisation. Writing into a `Vec` with enough capacity does not
+//! allocate; reading never does.
+use super::{CaseOutputs, MuscleBank};
+use crate::muscle::linearise::Linearisation;
+use crate::muscle::unit::CaseState;
+
+/// f64 values per muscle: 3 cases × 18, shared 3, previous length and velocity 2,
+/// outputs 3 × 4, linearisation 5, k_s, k_p, c_p, κ, oscillatory 5.
+const PER_MUSCLE: usize = 3 * 18 + 3 + 2 + 12 + 5 + 5;
+
+fn b(x: bool) -> f64 {
+    if x {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+fn push_case(out: &mut Vec<f64>, c: &CaseState) {
+    out.extend_from_slice(&[c.l, c.v]);
+    for f in &c.fibres {
+        out.extend_from_slice(&[f.f_int, f.f_eff, f.recruited]);
+    }
+    out.extend_from_slice(&c.a_f);
+    out.extend_from_slice(&c.drive);
+    out.extend_from_slice(&[c.fibre_force.value, c.fibre_force.d_length, c.fibre_force.d_velocity]);
+    out.extend_from_slice(&[c.path_m, c.tendon_force, c.tendon_slope]);
+}
+
+fn read_case(s: &mut std::slice::Iter<'_, f64>, c: &mut CaseState) {
+    let mut n = || s.next().copied().unwrap_or(0.0);
+    c.l = n();
+    c.v = n();
+    for f in &mut c.fibres {
+        f.f_int = n();
+        f.f_eff = n();
+        f.recruited = n();
+    }
+    c.a_f = [n(), n()];
+    c.drive = [n(), n()];
+    c.fibre_force.value = n();
+    c.fibre_force.d_length = n();
+    c.fibre_force.d_velocity = n();
+    c.path_m = n();
+    c.tendon_force = n();
+    c.tendon_slope = n();
+}
+
+impl MuscleBank {
+    /// Number of f64 values [`write_state`](Self::write_state) appends.
+    pub fn state_len(&self) -> usize {
+        1 + PER_MUSCLE * self.len()
+    }
+
+    /// Appends the complete state (time-stepping state and last outputs) to `out`.
+    pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.push(b(self.initialised));
+        for i in 0..self.len() {
+            for c in &self.cases[i] {
+                push_case(out, c);
+            }
+            let s = &self.shared[i];
+            out.extend_from_slice(&[s.yield_, s.sag, s.l_eff]);
+            out.extend_from_slice(&[self.prev_length_m[i], self.prev_velocity_m_s[i]]);
+            for o in &self.out {
+                out.extend_from_slice(&[o.raw_force_n[i], o.force_n[i], o.fascicle_length_m[i], o.k_m_n_per_m[i]]);
+            }
+            let l = &self.lin[i];
+            out.extend_from_slice(&[l.k_s, l.k_p, l.c_p, l.kappa, b(l.oscillatory)]);
+            out.extend_from_slice(&[self.k_s[i], self.k_p[i], self.c_p[i], self.kappa[i], b(self.oscillatory[i])]);
+        }
+    }
+
+    /// Sets the state from `src` as written by [`write_state`](Self::write_state) for a bank
+    /// of the same size. Returns false (state unchanged) when `src` has the wrong length.
+    pub fn read_state(&mut self, src: &[f64]) -> bool {
+        if src.len() != self.state_len() {
+            return false;
+        }
+        let mut s = src.iter();
+        let n = |s: &mut std::slice::Iter<'_, f64>| s.next().copied().unwrap_or(0.0);
+        self.initialised = n(&mut s) != 0.0;
+        for i in 0..self.len() {
+            for c in &mut self.cases[i] {
+                read_case(&mut s, c);
+            }
+            let sh = &mut self.shared[i];
+            sh.yield_ = n(&mut s);
+            sh.sag = n(&mut s);
+            sh.l_eff = n(&mut s);
+            self.prev_length_m[i] = n(&mut s);
+            self.prev_velocity_m_s[i] = n(&mut s);
+            for o in self.out.iter_mut() {
+                let o: &mut CaseOutputs = o;
+                o.raw_force_n[i] = n(&mut s);
+                o.force_n[i] = n(&mut s);
+                o.fascicle_length_m[i] = n(&mut s);
+                o.k_m_n_per_m[i] = n(&mut s);
+            }
+            self.lin[i] = Linearisation { k_s: n(&mut s), k_p: n(&mut s), c_p: n(&mut s), kappa: n(&mut s), oscillatory: n(&mut s) != 0.0 };
+            self.k_s[i] = n(&mut s);
+            self.k_p[i] = n(&mut s);
+            self.c_p[i] = n(&mut s);
+            self.kappa[i] = n(&mut s);
+            self.oscillatory[i] = n(&mut s) != 0.0;
+        }
+        true
+    }
+}
