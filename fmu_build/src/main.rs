@@ -22,6 +22,9 @@ struct Args {
     /// Directory the built-in FMUs are written to (default: target/fmu).
     #[arg(long, value_name = "DIR")]
     out_dir: Option<PathBuf>,
+    /// Only build the FMUs: skip the reaching trial through ArmStiffness.fmu.
+    #[arg(long)]
+    no_trial: bool,
 }
 
 fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
@@ -43,6 +46,9 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         let spec = PackageSpec::builtin(kind, fmi, out_dir.join(name));
         package(&cdylib, &spec)?;
         println!("wrote {}", spec.out.display());
+    }
+    if !args.no_trial {
+        fmu_build::trial_run::main_job(&out_dir)?;
     }
     Ok(())
 }

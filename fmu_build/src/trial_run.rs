@@ -1,0 +1,310 @@
+//! The main job's trial: the embedded default reaching trial
+//! (`armstiff::trial::default_trial()`, seed 001 Fig. 3: 3000 frames over
+//! 1.2 s) with the documented synthetic excitations
+//! (`estimator::pipeline::default_trial_excitations`), run frame by frame
+//! through the ArmStiffness FMI 2.0 FMU with the `fmi` import crate, exactly
+//! as an importer would: value references come from the FMU's own
+//! modelDescription.xml, by variable name.
+//!
+//! Timing: the FMU samples its inputs at the END of the communication step
+//! (the FMU's documentation), so frame k's markers and excitations are set
+//! before `doStep(t_{k-1}, h)`; frame 0's are set before initialisation and
+//! its outputs read after it.
+use std::fmt;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use armstiff::estimator::pipeline::default_trial_excitations;
+use armstiff::model::default::default_model;
+use armstiff::model::Model;
+use armstiff::trial::{default_trial, Trial};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation as _, Common as _};
+use fmi::traits::FmiImport as _;
+
+use crate::report::{CoordinateInfo, FrameRecord, ReportError, TrialRecord};
+
+/// What can stop the trial run; each names the file, variable or frame.
+#[derive(Debug)]
+pub enum TrialRunError {
+    /// Loading or instantiating the FMU failed.
+    Import { fmu: PathBuf, message: String },
+    /// The FMU lacks a variable the trial needs (wrong FMU or model).
+    MissingVariable(String),
+    /// The trial's inputs do not fit the FMU's model (what, found, expected).
+    Shape { what: &'static str, found: usize, expected: usize },
+    /// An FMI call returned an error status.
+    Fmi { call: &'static str, frame: usize, time_s: f64, message: String },
+    Report(ReportError),
+    Io { path: PathBuf, error: std::io::Error },
+}
+
+impl fmt::Display for TrialRunError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TrialRunError::Import { fmu, message } => write!(f, "loading {}: {message}", fmu.display()),
+            TrialRunError::MissingVariable(v) => write!(f, "the FMU has no variable named {v:?}"),
+            TrialRunError::Shape { what, found, expected } => {
+                write!(f, "trial {what}: {found} values but the FMU's model needs {expected}")
+            }
+            TrialRunError::Fmi { call, frame, time_s, message } => {
+                write!(f, "{call} at frame {frame} (t = {time_s} s): {message}")
+            }
+            TrialRunError::Report(e) => write!(f, "report: {e}"),
+            TrialRunError::Io { path, error } => write!(f, "writing {}: {error}", path.display()),
+        }
+    }
+}
+
+impl std::error::Error for TrialRunError {}
+
+impl From<ReportError> for TrialRunError {
+    fn from(e: ReportError) -> Self {
+        TrialRunError::Report(e)
+    }
+}
+
+/// What the run wrote, with the record and its timing.
+#[derive(Debug)]
+pub struct TrialRunOutput {
+    pub record: TrialRecord,
+    pub csv: PathBuf,
+    pub stiffness_svg: PathBuf,
+    pub forces_svg: PathBuf,
+    /// Wall-clock time of the stepping loop, s.
+    pub elapsed_s: f64,
+}
+
+/// Value references of one indexed FMI 2.0 variable family (`phi[1]`…).
+fn vrs(import: &Fmi2Import, name: &str, n: usize) -> Result<Vec<u32>, TrialRunError> {
+    (1..=n).map(|i| vr(import, &format!("{name}[{i}]"))).collect()
+}
+
+fn vr(import: &Fmi2Import, name: &str) -> Result<u32, TrialRunError> {
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .map(|v| v.value_reference)
+        .map_err(|_| TrialRunError::MissingVariable(name.to_string()))
+}
+
+/// Diagonal `R[j,j]` value references of an nq×nq matrix family.
+fn diag_vrs(import: &Fmi2Import, name: &str, n: usize) -> Result<Vec<u32>, TrialRunError> {
+    (1..=n).map(|j| vr(import, &format!("{name}[{j},{j}]"))).collect()
+}
+
+/// The output value references read every frame, in one `fmi2GetReal` call.
+struct Outputs {
+    vrs: Vec<u32>,
+    values: Vec<f64>,
+    qp_status: u32,
+    nq: usize,
+    nm: usize,
+}
+
+impl Outputs {
+    fn new(import: &Fmi2Import, nq: usize, nm: usize) -> Result<Self, TrialRunError> {
+        let mut v = Vec::new();
+        for fam in ["q", "tau"] {
+            v.extend(vrs(import, fam, nq)?);
+        }
+        for fam in ["phi", "phi_min", "phi_max"] {
+            v.extend(vrs(import, fam, nm)?);
+        }
+        for fam in ["R", "R_min", "R_max"] {
+            v.extend(diag_vrs(import, fam, nq)?);
+        }
+        v.push(vr(import, "torque_residual")?);
+        v.push(vr(import, "ik_residual")?);
+        let n = v.len();
+        Ok(Outputs { vrs: v, values: vec![0.0; n], qp_status: vr(import, "qp_status")?, nq, nm })
+    }
+
+    fn read(
+        &mut self,
+        cs: &mut fmi::fmi2::instance::InstanceCS,
+        frame: usize,
+        time_s: f64,
+    ) -> Result<FrameRecord, TrialRunError> {
+        let fail = |call, e: fmi::fmi2::Fmi2Error| TrialRunError::Fmi { call, frame, time_s, message: e.to_string() };
+        cs.get_real(&self.vrs, &mut self.values).map_err(|e| fail("fmi2GetReal", e))?;
+        let mut status = [0i32];
+        cs.get_integer(&[self.qp_status], &mut status).map_err(|e| fail("fmi2GetInteger", e))?;
+        let (nq, nm) = (self.nq, self.nm);
+        let mut rest = self.values.as_slice();
+        let mut take = |n: usize| {
+            let (a, b) = rest.split_at(n);
+            rest = b;
+            a.to_vec()
+        };
+        Ok(FrameRecord {
+            q: take(nq),
+            tau: take(nq),
+            phi: take(nm),
+            phi_min: take(nm),
+            phi_max: take(nm),
+            r_diag: take(nq),
+            r_min_diag: take(nq),
+            r_max_diag: take(nq),
+            torque_residual: take(1)[0],
+            ik_residual: take(1)[0],
+            qp_status: status[0],
+        })
+    }
+}
+
+/// Runs `trial` with excitations `u` (frames × nm) through the FMI 2.0
+/// ArmStiffness FMU at `fmu` for `model` (the model the FMU embeds); a
+/// progress line on stderr when `progress`.
+pub fn run_fmu_trial(
+    fmu: &Path,
+    model: &Model,
+    trial: &Trial,
+    u: &[Vec<f64>],
+    progress: bool,
+) -> Result<(TrialRecord, f64), TrialRunError> {
+    let (nq, ny, nm) = (model.coordinates.len(), model.marker_coordinates.len(), model.muscles.len());
+    let frames = trial.time.len();
+    if u.len() != frames {
+        return Err(TrialRunError::Shape { what: "excitation frames", found: u.len(), expected: frames });
+    }
+    if let Some(row) = u.iter().find(|r| r.len() != nm) {
+        return Err(TrialRunError::Shape { what: "excitations per frame", found: row.len(), expected: nm });
+    }
+    if let Some(row) = trial.y.iter().find(|r| r.len() != ny) {
+        return Err(TrialRunError::Shape { what: "marker coordinates per frame", found: row.len(), expected: ny });
+    }
+    let import: Fmi2Import = fmi::import::from_path(fmu)
+        .map_err(|e| TrialRunError::Import { fmu: fmu.to_path_buf(), message: e.to_string() })?;
+    let mut input_vrs = vrs(&import, "y", ny)?;
+    input_vrs.extend(vrs(&import, "u", nm)?);
+    let mut outputs = Outputs::new(&import, nq, nm)?;
+    let mut cs = import
+        .instantiate_cs("trial", false, false)
+        .map_err(|e| TrialRunError::Import { fmu: fmu.to_path_buf(), message: e.to_string() })?;
+
+    let mut inputs = vec![0.0; ny + nm];
+    let mut set_inputs = |cs: &mut fmi::fmi2::instance::InstanceCS, k: usize| {
+        inputs[..ny].copy_from_slice(&trial.y[k]);
+        inputs[ny..].copy_from_slice(&u[k]);
+        cs.set_real(&input_vrs, &inputs).map(|_| ()).map_err(|e| TrialRunError::Fmi {
+            call: "fmi2SetReal",
+            frame: k,
+            time_s: trial.time[k],
+            message: e.to_string(),
+        })
+    };
+    let t0 = trial.time[0];
+    let init_err = |call, e: fmi::fmi2::Fmi2Error| TrialRunError::Fmi { call, frame: 0, time_s: t0, message: e.to_string() };
+    cs.setup_experiment(None, t0, trial.time.last().copied()).map_err(|e| init_err("fmi2SetupExperiment", e))?;
+    cs.enter_initialization_mode().map_err(|e| init_err("fmi2EnterInitializationMode", e))?;
+    set_inputs(&mut cs, 0)?;
+    cs.exit_initialization_mode().map_err(|e| init_err("fmi2ExitInitializationMode", e))?;
+
+    let mut record = TrialRecord {
+        coordinates: model
+            .coordinates
+            .iter()
+            .map(|c| CoordinateInfo { name: c.name.clone(), kind: c.kind })
+            .collect(),
+        muscles: model.muscles.iter().map(|m| m.name.clone()).collect(),
+        time: Vec::with_capacity(frames),
+        frames: Vec::with_capacity(frames),
+    };
+    record.time.push(t0);
+    record.frames.push(outputs.read(&mut cs, 0, t0)?);
+
+    let start = Instant::now();
+    let mut last_print = start;
+    let mut stderr = std::io::stderr();
+    for k in 1..frames {
+        let (t_prev, t) = (trial.time[k - 1], trial.time[k]);
+        set_inputs(&mut cs, k)?;
+        cs.do_step(t_prev, t - t_prev, true).map_err(|e| TrialRunError::Fmi {
+            call: "fmi2DoStep",
+            frame: k,
+            time_s: t,
+            message: e.to_string(),
+        })?;
+        record.time.push(t);
+        record.frames.push(outputs.read(&mut cs, k, t)?);
+        if progress && (k + 1 == frames || last_print.elapsed().as_secs_f64() >= 0.25) {
+            last_print = Instant::now();
+            let wall = start.elapsed().as_secs_f64();
+            // Real-time factor: wall-clock time per simulated second (< 1 is faster than real time).
+            let rtf = wall / (t - t0).max(f64::MIN_POSITIVE);
+            let _ = write!(
+                stderr,
+                "\rArmStiffness trial: frame {:>4} / {frames}, elapsed {wall:6.2} s, real-time factor {rtf:6.2}",
+                k + 1
+            );
+            let _ = stderr.flush();
+        }
+    }
+    if progress {
+        let _ = writeln!(stderr);
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    cs.terminate().map_err(|e| TrialRunError::Fmi {
+        call: "fmi2Terminate",
+        frame: frames - 1,
+        time_s: trial.time[frames - 1],
+        message: e.to_string(),
+    })?;
+    Ok((record, elapsed))
+}
+
+fn write_file(path: &Path, body: impl FnOnce(&mut BufWriter<std::fs::File>) -> Result<(), TrialRunError>) -> Result<(), TrialRunError> {
+    let io_err = |error| TrialRunError::Io { path: path.to_path_buf(), error };
+    let mut w = BufWriter::new(std::fs::File::create(path).map_err(io_err)?);
+    body(&mut w)?;
+    w.flush().map_err(io_err)
+}
+
+/// Writes `reach.csv`, `reach_stiffness.svg` and `reach_forces.svg` of
+/// `record` into `out_dir`; returns their paths in that order.
+pub fn write_reports(record: &TrialRecord, out_dir: &Path) -> Result<[PathBuf; 3], TrialRunError> {
+    let csv = out_dir.join("reach.csv");
+    let stiffness = out_dir.join("reach_stiffness.svg");
+    let forces = out_dir.join("reach_forces.svg");
+    write_file(&csv, |w| Ok(record.write_csv(w)?))?;
+    let svg = record.stiffness_svg()?;
+    write_file(&stiffness, |w| w.write_all(svg.as_bytes()).map_err(|error| TrialRunError::Io { path: stiffness.clone(), error }))?;
+    let svg = record.forces_svg()?;
+    write_file(&forces, |w| w.write_all(svg.as_bytes()).map_err(|error| TrialRunError::Io { path: forces.clone(), error }))?;
+    Ok([csv, stiffness, forces])
+}
+
+/// The main job's trial: the default model's reaching trial through
+/// `fmu` (the FMI 2.0 ArmStiffness FMU with the embedded default model),
+/// reports into `out_dir`.
+pub fn run_default_trial(fmu: &Path, out_dir: &Path, progress: bool) -> Result<TrialRunOutput, TrialRunError> {
+    let model = default_model();
+    let trial = default_trial();
+    let u = default_trial_excitations(&model, &trial);
+    let (record, elapsed_s) = run_fmu_trial(fmu, &model, &trial, &u, progress)?;
+    let [csv, stiffness_svg, forces_svg] = write_reports(&record, out_dir)?;
+    Ok(TrialRunOutput { record, csv, stiffness_svg, forces_svg, elapsed_s })
+}
+
+/// `cargo run --release -p fmu_build`'s trial: runs the default trial
+/// through `out_dir/ArmStiffness.fmu`, writes the reports beside it and
+/// prints the summary and the paths to stdout (progress on stderr).
+pub fn main_job(out_dir: &Path) -> Result<TrialRunOutput, TrialRunError> {
+    let fmu = out_dir.join("ArmStiffness.fmu");
+    eprintln!("running the default reaching trial through {}", fmu.display());
+    let out = run_default_trial(&fmu, out_dir, true)?;
+    let frames = out.record.frames.len();
+    let simulated = out.record.time.last().copied().unwrap_or(0.0) - out.record.time.first().copied().unwrap_or(0.0);
+    println!(
+        "reaching trial: {frames} frames, {simulated:.3} s simulated in {:.2} s ({:.1} µs per frame)",
+        out.elapsed_s,
+        1e6 * out.elapsed_s / frames.max(1) as f64
+    );
+    print!("{}", out.record.summary()?);
+    for p in [&out.csv, &out.stiffness_svg, &out.forces_svg] {
+        println!("wrote {}", p.display());
+    }
+    Ok(out)
+}
