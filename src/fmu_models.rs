@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::cosim::hash::{fnv1a_128, uuid_string};
 use crate::cosim::CoSimModel;
 use crate::fmi::model_description::{DefaultExperiment, FmuInfo};
+use crate::arm_fmu::ArmStiffnessModel;
 use crate::pt_joint::PtJointModel;
 
 /// Name of the file in `resources/` that says which model an FMU holds.
@@ -28,15 +29,22 @@ pub struct FmuConfig {
 pub enum ModelKind {
     /// The lumped third-order Poynting–Thomson joint (seed 000 Fig. 1B).
     PtJoint,
+    /// The arm-stiffness estimator of seed 001 on an arm model file
+    /// (default: the embedded 15-coordinate, 39-muscle arm).
+    ArmStiffness,
 }
 
+/// Name of the arm model file in an ArmStiffness FMU's `resources/`.
+pub const ARM_MODEL_FILE: &str = "model.json";
+
 impl ModelKind {
-    pub const ALL: [ModelKind; 1] = [ModelKind::PtJoint];
+    pub const ALL: [ModelKind; 2] = [ModelKind::PtJoint, ModelKind::ArmStiffness];
 
     /// Name used in `fmu.json`.
     pub fn name(self) -> &'static str {
         match self {
             ModelKind::PtJoint => "pt_joint",
+            ModelKind::ArmStiffness => "arm_stiffness",
         }
     }
 
@@ -48,6 +56,12 @@ impl ModelKind {
     pub fn build_default(self) -> Result<Box<dyn CoSimModel>, RegistryError> {
         match self {
             ModelKind::PtJoint => Ok(Box::new(PtJointModel::new())),
+            ModelKind::ArmStiffness => ArmStiffnessModel::default_arm()
+                .map(|m| Box::new(m) as Box<dyn CoSimModel>)
+                .map_err(|e| RegistryError::ModelFile {
+                    model: self.name().into(),
+                    reason: format!("the embedded default arm model: {e}"),
+                }),
         }
     }
 
@@ -65,6 +79,23 @@ impl ModelKind {
                 version: env!("CARGO_PKG_VERSION").into(),
                 license: "MIT OR Apache-2.0".into(),
                 default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 1e-3 }),
+                can_interpolate_inputs: true,
+            },
+            ModelKind::ArmStiffness => FmuInfo {
+                model_name: "ArmStiffness".into(),
+                model_identifier: "ArmStiffness".into(),
+                description: "Arm stiffness estimator (Piovesan et al., seed 001): marker coordinates y and \
+                              muscle excitations u in; inverse kinematics, inverse dynamics, bounded \
+                              force-sharing QP, joint stiffness R, R_min, R_max and per-joint \
+                              Poynting-Thomson analysis out. Inputs are sampled at the end of each \
+                              communication step."
+                    .into(),
+                author: "armstiff contributors".into(),
+                version: env!("CARGO_PKG_VERSION").into(),
+                license: "MIT OR Apache-2.0".into(),
+                // The default reaching trial: 3000 frames over 1.2 s (seed 001), h = 1.2 s / 2999.
+                default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 1.2, step_size: 4e-4 }),
+                // fmi2SetRealInputDerivatives of y (orders 1 and 2) are used as the velocities.
                 can_interpolate_inputs: true,
             },
         }
@@ -145,6 +176,17 @@ pub fn build(
                 resources.join(f).display()
             ),
         }),
+        (ModelKind::ArmStiffness, Some(f)) => {
+            let path = resources.join(f);
+            let err = |reason: String| RegistryError::ModelFile {
+                model: kind.name().into(),
+                reason: format!("{}: {reason}", path.display()),
+            };
+            let bytes = std::fs::read(&path).map_err(|e| err(e.to_string()))?;
+            let text = String::from_utf8(bytes).map_err(|e| err(e.to_string()))?;
+            let model = ArmStiffnessModel::from_json(&text).map_err(|e| err(e.to_string()))?;
+            Ok((kind, Box::new(model)))
+        }
         (_, None) => Ok((kind, kind.build_default()?)),
     }
 }

@@ -19,6 +19,7 @@ pub mod trial;
 pub mod plot;
 
 // Co-simulation interface and the thin FMI layer.
+pub mod arm_fmu;
 pub mod cosim;
 pub mod fmi;
 pub mod fmu_models;

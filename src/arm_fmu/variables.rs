@@ -1,0 +1,702 @@
+//! The ArmStiffness variable table, generated from the model: array sizes,
+//! per-element units (rad or m, N·m or N) and per-element labels (the
+//! coordinate, marker coordinate or muscle of each element) all come from
+//! the model file, so an FMU built for another model describes itself.
+use crate::cosim::{
+    BaseUnit, Causality, Start, TableError, UnitDefinitions, Variability, Variable, VariableTable,
+};
+use crate::model::compile::MarkerCoordinateKind;
+use crate::model::format::CoordinateKind;
+use crate::model::Model;
+
+/// Short-range stiffness factor γ (seed 001 Eq. 7: K = γ·F/l₀ ... with γ = 23.4–24.5; the
+/// estimator's default, `EstimatorOptions::default().gamma`).
+pub const DEFAULT_GAMMA: f64 = 24.5;
+/// Differentiator cut-off (Hz), the estimator's default.
+pub const DEFAULT_CUTOFF_HZ: f64 = 10.0;
+
+/// `mode` values (Int32): the force-sharing QP of the estimator.
+pub const MODE_MIN_NORM: i32 = 0;
+pub const MODE_HYBRID: i32 = 1;
+
+/// Table index of every ArmStiffness variable (also its FMI 3.0 value reference).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ArmIdx {
+    pub time: usize,
+    pub gamma: usize,
+    pub mode: usize,
+    pub cutoff_hz: usize,
+    pub height: usize,
+    pub mass: usize,
+    pub y: usize,
+    pub u: usize,
+    pub f_ext: usize,
+    pub q: usize,
+    pub qd: usize,
+    pub tau: usize,
+    pub phi: usize,
+    pub phi_min: usize,
+    pub phi_max: usize,
+    pub phi_emg: usize,
+    pub r: usize,
+    pub r_min: usize,
+    pub r_max: usize,
+    pub kappa: usize,
+    pub c_crit_low: usize,
+    pub c_crit_high: usize,
+    pub damping_ratio: usize,
+    pub has_critical_interval: usize,
+    pub oscillatory: usize,
+    pub qp_status: usize,
+    pub torque_residual: usize,
+    pub torque_norm: usize,
+    pub ik_residual: usize,
+    pub cond_w: usize,
+    pub clamped_excitations: usize,
+}
+
+/// The generated table with its index map and the model sizes.
+#[derive(Debug, Clone)]
+pub struct ArmTable {
+    pub table: VariableTable,
+    pub idx: ArmIdx,
+    pub nq: usize,
+    pub ny: usize,
+    pub nm: usize,
+}
+
+/// Units beyond the standard table that mixed revolute/prismatic stiffness needs.
+fn units() -> UnitDefinitions {
+    let mut u = UnitDefinitions::standard();
+    // ∂F/∂θ of a prismatic row and a revolute column: N/rad.
+    u.define(
+        "N/rad",
+        BaseUnit {
+            kg: 1,
+            m: 1,
+            s: -2,
+            rad: -1,
+            ..BaseUnit::default()
+        },
+    );
+    u
+}
+
+/// Units of a coordinate's position, velocity, generalized force, stiffness
+/// per unit of another coordinate, and damping.
+struct CoordUnits {
+    pos: &'static str,
+    vel: &'static str,
+    force: &'static str,
+    damping: &'static str,
+}
+
+fn coord_units(kind: CoordinateKind) -> CoordUnits {
+    match kind {
+        CoordinateKind::Revolute => CoordUnits {
+            pos: "rad",
+            vel: "rad/s",
+            force: "N.m",
+            damping: "N.m.s/rad",
+        },
+        CoordinateKind::Prismatic => CoordUnits {
+            pos: "m",
+            vel: "m/s",
+            force: "N",
+            damping: "N.s/m",
+        },
+    }
+}
+
+/// ∂(generalized force of row i)/∂(coordinate j).
+fn stiffness_unit(row: CoordinateKind, col: CoordinateKind) -> &'static str {
+    use CoordinateKind::{Prismatic, Revolute};
+    match (row, col) {
+        (Revolute, Revolute) => "N.m/rad",
+        (Revolute, Prismatic) => "N",
+        (Prismatic, Revolute) => "N/rad",
+        (Prismatic, Prismatic) => "N/m",
+    }
+}
+
+/// The most frequent unit of an array (its FMI 3.0 unit).
+fn majority(units: &[&'static str]) -> &'static str {
+    let mut best = ("", 0usize);
+    for &u in units {
+        let n = units.iter().filter(|&&x| x == u).count();
+        if n > best.1 {
+            best = (u, n);
+        }
+    }
+    best.0
+}
+
+fn owned(v: &[&str]) -> Vec<String> {
+    v.iter().map(|s| s.to_string()).collect()
+}
+
+/// An array with per-element units (written only when they differ) and labels.
+fn array(
+    v: Variable,
+    dims: &[usize],
+    element_units: &[&'static str],
+    labels: Vec<String>,
+) -> Variable {
+    let unit = majority(element_units);
+    let mixed = element_units.iter().any(|&u| u != unit);
+    let mut v = v.dims(dims).labels(labels);
+    if !unit.is_empty() {
+        v = v.unit(unit);
+    }
+    if mixed {
+        v = v.element_units(owned(element_units));
+    }
+    v
+}
+
+/// Marker coordinates y of `model` at its default pose (m, rad): the start
+/// values of the `y` inputs, so an instance initialised without inputs
+/// solves IK at the model's default pose.
+pub fn default_marker_coordinates(model: &Model) -> Result<Vec<f64>, String> {
+    let mut ws = model.workspace();
+    model
+        .evaluate_markers(&model.default_q(), &mut ws)
+        .map_err(|e| format!("marker coordinates at the default pose: {e}"))?;
+    let y: Vec<f64> = ws.y.iter().copied().collect();
+    match y.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(format!(
+            "marker coordinate {} at the default pose is {}",
+            model.marker_coordinates[k].name, y[k]
+        )),
+        None => Ok(y),
+    }
+}
+
+/// Builds the ArmStiffness table of `model`. Fails when the model has no
+/// coordinates, marker coordinates or muscles, or its default pose is not
+/// finite.
+pub fn arm_table(model: &Model) -> Result<ArmTable, String> {
+    let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
+    let missing: Vec<&str> = [
+        (nq == 0, "generalized coordinates"),
+        (ny == 0, "marker coordinates"),
+        (nm == 0, "muscles"),
+    ]
+    .into_iter()
+    .filter_map(|(m, what)| m.then_some(what))
+    .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "model `{}` has no {}: the ArmStiffness FMU needs coordinates, marker coordinates and muscles",
+            model.name,
+            missing.join(", no ")
+        ));
+    }
+    let y0 = default_marker_coordinates(model)?;
+    let subject = &model.subject;
+
+    let kinds: Vec<CoordinateKind> = model.coordinates.iter().map(|c| c.kind).collect();
+    let cu: Vec<CoordUnits> = kinds.iter().map(|&k| coord_units(k)).collect();
+    let qname: Vec<String> = model.coordinates.iter().map(|c| c.name.clone()).collect();
+    let mname: Vec<String> = model.muscles.iter().map(|m| m.name.clone()).collect();
+    let y_is_angle: Vec<bool> = model
+        .marker_coordinates
+        .iter()
+        .map(|c| matches!(c.kind, MarkerCoordinateKind::Orientation { .. }))
+        .collect();
+    let y_units: Vec<&'static str> = y_is_angle
+        .iter()
+        .map(|&a| if a { "rad" } else { "m" })
+        .collect();
+    let f_units: Vec<&'static str> = y_is_angle
+        .iter()
+        .map(|&a| if a { "N.m" } else { "N" })
+        .collect();
+    let y_labels: Vec<String> = model
+        .marker_coordinates
+        .iter()
+        .zip(&y_units)
+        .map(|(c, u)| format!("{} ({u})", c.name))
+        .collect();
+    let q_labels = |units: &[&'static str]| -> Vec<String> {
+        qname
+            .iter()
+            .zip(units)
+            .map(|(n, u)| format!("{n} ({u})"))
+            .collect()
+    };
+    let pos: Vec<&'static str> = cu.iter().map(|c| c.pos).collect();
+    let vel: Vec<&'static str> = cu.iter().map(|c| c.vel).collect();
+    let force: Vec<&'static str> = cu.iter().map(|c| c.force).collect();
+    let damping: Vec<&'static str> = cu.iter().map(|c| c.damping).collect();
+    let mut r_units = Vec::with_capacity(nq * nq);
+    let mut r_labels = Vec::with_capacity(nq * nq);
+    for i in 0..nq {
+        for j in 0..nq {
+            let u = stiffness_unit(kinds[i], kinds[j]);
+            r_units.push(u);
+            r_labels.push(format!("d tau({}) / d {} ({u})", qname[i], qname[j]));
+        }
+    }
+    let muscle_labels = || -> Vec<String> { mname.clone() };
+    let n_units = vec!["N"; nm];
+
+    use Causality::{Input, Output, Parameter};
+    use Variability::{Continuous, Discrete, Fixed};
+    let mut idx = ArmIdx::default();
+    let mut vars: Vec<Variable> = Vec::new();
+    let mut push = |slot: &mut usize, v: Variable| {
+        *slot = vars.len();
+        vars.push(v);
+    };
+    let param = |name: &str, unit: Option<&str>, start: f64, d: &str| {
+        let v = Variable::float64(name, Parameter, Fixed, d).start(Start::Float64(vec![start]));
+        match unit {
+            Some(u) => v.unit(u),
+            None => v,
+        }
+    };
+    push(&mut idx.time, Variable::time());
+    push(
+        &mut idx.gamma,
+        param(
+            "gamma",
+            None,
+            DEFAULT_GAMMA,
+            "Short-range stiffness factor gamma of K_M (seed 001 Eq. 7); > 0",
+        )
+        .bounds(Some(0.0), None),
+    );
+    push(
+        &mut idx.mode,
+        Variable::int32(
+            "mode",
+            Parameter,
+            Fixed,
+            "Force sharing: 0 min_norm (minimum sum of squared forces, seed 001), \
+             1 hybrid (closest to the EMG-driven forces, normalised by the maximal isometric force)",
+        )
+        .start(Start::Int32(vec![MODE_MIN_NORM]))
+        .bounds(Some(MODE_MIN_NORM as f64), Some(MODE_HYBRID as f64)),
+    );
+    push(
+        &mut idx.cutoff_hz,
+        param(
+            "cutoff_hz",
+            Some("Hz"),
+            DEFAULT_CUTOFF_HZ,
+            "Cut-off of the causal differentiator giving qd and qdd from q; > 0",
+        )
+        .bounds(Some(0.0), None),
+    );
+    push(
+        &mut idx.height,
+        param(
+            "height",
+            Some("m"),
+            subject.height_m,
+            "Subject height; the model is scaled from its subject's height (the start value); > 0",
+        )
+        .bounds(Some(0.0), None),
+    );
+    push(
+        &mut idx.mass,
+        param(
+            "mass",
+            Some("kg"),
+            subject.mass_kg,
+            "Subject mass; the model is scaled from its subject's mass (the start value); > 0",
+        )
+        .bounds(Some(0.0), None),
+    );
+    push(
+        &mut idx.y,
+        array(
+            Variable::float64(
+                "y",
+                Input,
+                Continuous,
+                "Marker coordinates at the END of the communication step (positions in m, \
+                 cluster angles in rad; FMI 3 array unit m)",
+            )
+            .start(Start::Float64(y0)),
+            &[ny],
+            &y_units,
+            y_labels.clone(),
+        ),
+    );
+    push(
+        &mut idx.u,
+        array(
+            Variable::float64(
+                "u",
+                Input,
+                Continuous,
+                "Muscle excitation at the end of the communication step, 0..1 \
+                 (values outside are clamped and counted in clamped_excitations)",
+            )
+            .start(Start::Float64(vec![0.0; nm])),
+            &[nm],
+            &vec![""; nm],
+            muscle_labels(),
+        ),
+    );
+    push(
+        &mut idx.f_ext,
+        array(
+            Variable::float64(
+                "F_ext",
+                Input,
+                Continuous,
+                "External generalized force on the arm at the marker coordinates \
+                 (N at positions, N.m at angles; FMI 3 array unit N)",
+            )
+            .start(Start::Float64(vec![0.0; ny])),
+            &[ny],
+            &f_units,
+            y_labels,
+        ),
+    );
+    let out = |name: &str, var: Variability, d: &str| {
+        Variable::float64(name, Output, var, d).depends_on(&[])
+    };
+    push(
+        &mut idx.q,
+        array(
+            out(
+                "q",
+                Continuous,
+                "Generalized coordinates from inverse kinematics (rad; prismatic m)",
+            ),
+            &[nq],
+            &pos,
+            q_labels(&pos),
+        ),
+    );
+    push(
+        &mut idx.qd,
+        array(
+            out(
+                "qd",
+                Continuous,
+                "Generalized velocities (rad/s; prismatic m/s)",
+            ),
+            &[nq],
+            &vel,
+            q_labels(&vel),
+        ),
+    );
+    push(
+        &mut idx.tau,
+        array(
+            out(
+                "tau",
+                Continuous,
+                "Inverse-dynamics generalized forces T the muscles must supply (N.m; prismatic rows N)",
+            ),
+            &[nq],
+            &force,
+            q_labels(&force),
+        ),
+    );
+    for (slot, name, d) in [
+        (
+            &mut idx.phi,
+            "phi",
+            "Muscle force from the force-sharing QP",
+        ),
+        (
+            &mut idx.phi_min,
+            "phi_min",
+            "Lower bound of the muscle force (at u = 0, passive)",
+        ),
+        (
+            &mut idx.phi_max,
+            "phi_max",
+            "Upper bound of the muscle force (at u = 1, maximal activation)",
+        ),
+        (
+            &mut idx.phi_emg,
+            "phi_emg",
+            "Muscle force driven by the excitation u (EMG-driven)",
+        ),
+    ] {
+        push(
+            slot,
+            array(out(name, Continuous, d), &[nm], &n_units, muscle_labels()),
+        );
+    }
+    for (slot, name, d) in [
+        (
+            &mut idx.r,
+            "R",
+            "Joint stiffness R = B^T K_M B + Gamma at the QP forces (seed 001 Eq. 12)",
+        ),
+        (
+            &mut idx.r_min,
+            "R_min",
+            "Joint stiffness at the lower force bounds phi_min",
+        ),
+        (
+            &mut idx.r_max,
+            "R_max",
+            "Joint stiffness at the upper force bounds phi_max",
+        ),
+    ] {
+        push(
+            slot,
+            array(
+                out(
+                    name,
+                    Continuous,
+                    &format!(
+                        "{d}; R[i,j] = d tau_i / d q_j: N.m/rad, prismatic rows N/rad, prismatic \
+                         columns N, both N/m (FMI 3 array unit N.m/rad)"
+                    ),
+                ),
+                &[nq, nq],
+                &r_units,
+                r_labels.clone(),
+            ),
+        );
+    }
+    push(
+        &mut idx.kappa,
+        array(
+            out(
+                "kappa",
+                Continuous,
+                "Per coordinate: stiffness ratio K_S/K_P of the lumped muscle-tendon units crossing it (seed 000)",
+            ),
+            &[nq],
+            &vec![""; nq],
+            qname.clone(),
+        ),
+    );
+    for (slot, name, d) in [
+        (
+            &mut idx.c_crit_low,
+            "c_crit_low",
+            "Per coordinate: lower critical damping of the lumped units (0: no interval)",
+        ),
+        (
+            &mut idx.c_crit_high,
+            "c_crit_high",
+            "Per coordinate: upper critical damping of the lumped units (0: no interval)",
+        ),
+    ] {
+        push(
+            slot,
+            array(
+                out(name, Continuous, d),
+                &[nq],
+                &damping,
+                q_labels(&damping),
+            ),
+        );
+    }
+    push(
+        &mut idx.damping_ratio,
+        array(
+            out(
+                "damping_ratio",
+                Continuous,
+                "Per coordinate: damping ratio of the quadratic factor (seed 000 Eq. 24)",
+            ),
+            &[nq],
+            &vec![""; nq],
+            qname.clone(),
+        ),
+    );
+    for (slot, name, d) in [
+        (
+            &mut idx.has_critical_interval,
+            "has_critical_interval",
+            "Per coordinate: a critical-damping interval exists (kappa >= 8)",
+        ),
+        (
+            &mut idx.oscillatory,
+            "oscillatory",
+            "Per coordinate: the free response of the lumped joint oscillates",
+        ),
+    ] {
+        push(
+            slot,
+            Variable::boolean(name, Output, Discrete, d)
+                .depends_on(&[])
+                .dims(&[nq])
+                .labels(qname.clone()),
+        );
+    }
+    push(
+        &mut idx.qp_status,
+        Variable::int32(
+            "qp_status",
+            Output,
+            Discrete,
+            "Force QP: 0 solved, 1 penalised (torques out of reach within the force bounds; see torque_residual), 2 failed",
+        )
+        .depends_on(&[]),
+    );
+    push(
+        &mut idx.torque_residual,
+        out(
+            "torque_residual",
+            Continuous,
+            "Euclidean norm of B^T phi - T over the coordinates (N.m; prismatic rows enter in N)",
+        )
+        .unit("N.m"),
+    );
+    push(
+        &mut idx.torque_norm,
+        out(
+            "torque_norm",
+            Continuous,
+            "Euclidean norm of T, same units as torque_residual",
+        )
+        .unit("N.m"),
+    );
+    push(
+        &mut idx.ik_residual,
+        out(
+            "ik_residual",
+            Continuous,
+            "Inverse-kinematics residual norm of y - y(q) (m, angles enter in rad)",
+        )
+        .unit("m"),
+    );
+    push(
+        &mut idx.cond_w,
+        out(
+            "cond_w",
+            Continuous,
+            "Condition number of the marker Jacobian W = dy/dq at q",
+        ),
+    );
+    push(
+        &mut idx.clamped_excitations,
+        Variable::int32(
+            "clamped_excitations",
+            Output,
+            Discrete,
+            "Number of excitations u outside 0..1 clamped in the last step",
+        )
+        .depends_on(&[]),
+    );
+    let table = VariableTable::new(vars, units()).map_err(|e: TableError| e.to_string())?;
+    Ok(ArmTable {
+        table,
+        idx,
+        nq,
+        ny,
+        nm,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::default::default_model;
+
+    #[test]
+    fn default_model_table_has_the_seed_sizes_units_and_labels() {
+        let m = default_model();
+        let t = arm_table(&m).unwrap();
+        assert_eq!((t.nq, t.ny, t.nm), (15, 15, 39));
+        let tab = &t.table;
+        let count = |name: &str| {
+            tab.get(tab.index_of(name).unwrap())
+                .unwrap()
+                .element_count()
+        };
+        assert_eq!(count("y"), 15);
+        assert_eq!(count("u"), 39);
+        assert_eq!(count("F_ext"), 15);
+        assert_eq!(count("R"), 225);
+        assert_eq!(count("phi_emg"), 39);
+        assert_eq!(count("oscillatory"), 15);
+        // 1 time + 5 parameters + (15 + 39 + 15) inputs + 3·15 + 4·39 + 3·225 + 6·15 + 6 scalars.
+        assert_eq!(tab.scalar_count(), 1 + 5 + 69 + 45 + 156 + 675 + 90 + 6);
+        let y = tab.get(t.idx.y).unwrap();
+        assert_eq!(y.element_unit(0), Some("m"));
+        assert_eq!(
+            y.element_unit(12),
+            Some("rad"),
+            "wrist_rx is a cluster angle"
+        );
+        assert!(y.element_description(12).contains("wrist_rx"));
+        let r = tab.get(t.idx.r).unwrap();
+        let elbow = m.coordinate_index("elbow_rz").unwrap();
+        let wrist_pz = m.coordinate_index("wrist_pz").unwrap();
+        let e = elbow * 15 + elbow;
+        assert_eq!(r.element_unit(e), Some("N.m/rad"));
+        assert_eq!(r.element_name(e), format!("R[{},{}]", elbow + 1, elbow + 1));
+        assert!(r.element_description(e).contains("elbow_rz"));
+        assert_eq!(r.element_unit(wrist_pz * 15 + wrist_pz), Some("N/m"));
+        assert_eq!(r.element_unit(wrist_pz * 15 + elbow), Some("N/rad"));
+        assert_eq!(r.element_unit(elbow * 15 + wrist_pz), Some("N"));
+        let phi = tab.get(t.idx.phi).unwrap();
+        assert_eq!(phi.unit.as_deref(), Some("N"));
+        assert!(phi.element_units.is_none(), "one unit for all forces");
+        assert!(phi.element_description(3).contains("brachialis"));
+        let tau = tab.get(t.idx.tau).unwrap();
+        assert_eq!(tau.element_unit(wrist_pz), Some("N"));
+        assert_eq!(tau.element_unit(elbow), Some("N.m"));
+    }
+
+    #[test]
+    fn value_references_map_back_to_each_variable_and_element() {
+        let t = arm_table(&default_model()).unwrap();
+        let tab = &t.table;
+        // FMI 2: one VR per scalar, in table order.
+        let y_vr = tab.fmi2_vr(t.idx.y, 0);
+        assert_eq!(y_vr, 6, "time and 5 parameters come first");
+        assert_eq!(tab.from_fmi2_vr(y_vr + 14), Some((t.idx.y, 14)));
+        assert_eq!(tab.from_fmi2_vr(y_vr + 15), Some((t.idx.u, 0)));
+        let r_vr = tab.fmi2_vr(t.idx.r, 0);
+        assert_eq!(tab.from_fmi2_vr(r_vr + 224), Some((t.idx.r, 224)));
+        assert_eq!(tab.from_fmi2_vr(r_vr + 225), Some((t.idx.r_min, 0)));
+        for v in 0..tab.len() {
+            let n = tab.get(v).unwrap().element_count();
+            assert_eq!(tab.from_fmi2_vr(tab.fmi2_vr(v, n - 1)), Some((v, n - 1)));
+            assert_eq!(tab.from_fmi3_vr(tab.fmi3_vr(v)), Some(v));
+        }
+        assert_eq!(tab.from_fmi2_vr(tab.scalar_count() as u32), None);
+    }
+
+    #[test]
+    fn a_small_model_gets_a_table_of_its_own_sizes() {
+        let m =
+            Model::from_json_str(include_str!("../../tests/model_fixtures/test_arm.json")).unwrap();
+        let t = arm_table(&m).unwrap();
+        assert_eq!((t.nq, t.ny, t.nm), (7, 11, 3));
+        let tab = &t.table;
+        assert_eq!(tab.get(t.idx.r).unwrap().dims, vec![7, 7]);
+        assert_eq!(
+            tab.scalar_count(),
+            1 + 5 + (11 + 3 + 11) + 3 * 7 + 4 * 3 + 3 * 49 + 6 * 7 + 6
+        );
+        let u = tab.get(t.idx.u).unwrap();
+        assert!(u
+            .element_description(2)
+            .ends_with(&format!("[{}]", m.muscles[2].name)));
+        let prismatic = m
+            .coordinates
+            .iter()
+            .position(|c| c.kind == CoordinateKind::Prismatic)
+            .unwrap();
+        assert_eq!(tab.get(t.idx.q).unwrap().element_unit(prismatic), Some("m"));
+        assert_eq!(tab.get(t.idx.q).unwrap().unit.as_deref(), Some("rad"));
+        let y0 = default_marker_coordinates(&m).unwrap();
+        assert_eq!(tab.get(t.idx.y).unwrap().start, Some(Start::Float64(y0)));
+    }
+
+    #[test]
+    fn a_model_without_marker_coordinates_is_refused_by_name() {
+        let mut spec = default_model().spec.clone();
+        spec.marker_coordinates.clear();
+        let m = Model::from_spec(spec).unwrap();
+        let e = arm_table(&m).unwrap_err();
+        assert!(e.contains("no marker coordinates"), "{e}");
+    }
+}
