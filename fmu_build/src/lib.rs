@@ -297,7 +297,75 @@ pub fn builtin_fmus() -> Vec<(ModelKind, FmiVersion, &'static str)> {
     vec![
         (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint.fmu"),
         (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.fmu"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi2, "ArmStiffness.fmu"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi3, "ArmStiffness_fmi3.fmu"),
     ]
+}
+
+/// The spec of a built-in FMU. An ArmStiffness FMU carries its (default) arm
+/// model as `resources/model.json`, staged under `staging`.
+pub fn builtin_spec(
+    kind: ModelKind,
+    fmi: FmiVersion,
+    out: PathBuf,
+    staging: &Path,
+) -> Result<PackageSpec, BuildError> {
+    match kind {
+        ModelKind::ArmStiffness => {
+            arm_stiffness_spec(&armstiff::arm_fmu::default_model_json(), fmi, out, staging)
+        }
+        _ => Ok(PackageSpec::builtin(kind, fmi, out)),
+    }
+}
+
+/// The spec of an ArmStiffness FMU for the JSON model-file text `model_json`,
+/// which is written to `staging/model.json` and packaged as `resources/model.json`.
+pub fn arm_stiffness_spec(
+    model_json: &str,
+    fmi: FmiVersion,
+    out: PathBuf,
+    staging: &Path,
+) -> Result<PackageSpec, BuildError> {
+    std::fs::create_dir_all(staging).map_err(io(staging))?;
+    let file = staging.join(fmu_models::ARM_MODEL_FILE);
+    std::fs::write(&file, model_json).map_err(io(&file))?;
+    Ok(PackageSpec {
+        config: FmuConfig {
+            model: ModelKind::ArmStiffness.name().into(),
+            model_file: Some(fmu_models::ARM_MODEL_FILE.into()),
+        },
+        model_file_src: Some(file),
+        fmi,
+        out,
+    })
+}
+
+/// Why another model file cannot become an ArmStiffness FMU.
+#[derive(Debug)]
+pub struct ModelFileError {
+    pub path: PathBuf,
+    pub reason: String,
+}
+
+impl fmt::Display for ModelFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "model file {}: {}", self.path.display(), self.reason)
+    }
+}
+
+impl std::error::Error for ModelFileError {}
+
+/// Reads a model file (JSON, or `.osim` through the importer) and returns its
+/// JSON text, refusing a model the ArmStiffness FMU cannot serve (no marker
+/// coordinates, no muscles, ...) with what is missing named.
+pub fn arm_model_json(path: &Path) -> Result<String, ModelFileError> {
+    let err = |reason: String| ModelFileError {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let model = armstiff::model::Model::from_path(path).map_err(|e| err(e.to_string()))?;
+    armstiff::arm_fmu::arm_table(&model).map_err(err)?;
+    Ok(model.to_json())
 }
 
 /// Checked-in modelDescription files: (kind, version, path under `modelDescription/`).
@@ -305,6 +373,8 @@ pub fn checked_in_model_descriptions() -> Vec<(ModelKind, FmiVersion, &'static s
     vec![
         (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint_fmi2.xml"),
         (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.xml"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi2, "ArmStiffness_fmi2.xml"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi3, "ArmStiffness_fmi3.xml"),
     ]
 }
 

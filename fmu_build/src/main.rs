@@ -5,8 +5,8 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use fmu_build::{
-    build_release_cdylib, builtin_fmus, package, target_dir, workspace_root,
-    write_model_descriptions, PackageSpec,
+    arm_model_json, arm_stiffness_spec, build_release_cdylib, builtin_fmus, builtin_spec, package,
+    target_dir, workspace_root, write_model_descriptions, FmiVersion,
 };
 
 /// Packages the armstiff cdylib into FMI 2.0 and FMI 3.0 co-simulation FMUs.
@@ -25,6 +25,26 @@ struct Args {
     /// Only build the FMUs: skip the reaching trial through ArmStiffness.fmu.
     #[arg(long)]
     no_trial: bool,
+    /// Build one ArmStiffness FMU for this arm model file (JSON, or OpenSim .osim
+    /// with marker coordinates) instead of the built-in FMUs; needs --out.
+    #[arg(long, value_name = "FILE", requires = "out")]
+    model: Option<PathBuf>,
+    /// Output path of the FMU built with --model.
+    #[arg(long, value_name = "PATH.fmu", requires = "model")]
+    out: Option<PathBuf>,
+    /// FMI version of the FMU built with --model: 2 (default) or 3.
+    #[arg(long, value_name = "2|3", default_value_t = 2,
+          value_parser = clap::value_parser!(u8).range(2..=3))]
+    fmi: u8,
+}
+
+/// Staging folder for the model file packaged into the FMU `out`.
+fn staging_for(out: &std::path::Path) -> PathBuf {
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "fmu".into());
+    target_dir().join("fmu_staging").join(name)
 }
 
 fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
@@ -34,16 +54,29 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         }
         return Ok(());
     }
+    // Read and check the model file before the (long) cdylib build.
+    let other_model = match &args.model {
+        Some(path) => Some(arm_model_json(path)?),
+        None => None,
+    };
     let cdylib = match &args.cdylib {
         Some(p) => p.clone(),
         None => build_release_cdylib()?,
     };
+    if let (Some(json), Some(out)) = (&other_model, &args.out) {
+        let fmi = if args.fmi == 3 { FmiVersion::Fmi3 } else { FmiVersion::Fmi2 };
+        let spec = arm_stiffness_spec(json, fmi, out.clone(), &staging_for(out))?;
+        package(&cdylib, &spec)?;
+        println!("wrote {}", spec.out.display());
+        return Ok(());
+    }
     let out_dir = args
         .out_dir
         .clone()
         .unwrap_or_else(|| target_dir().join("fmu"));
     for (kind, fmi, name) in builtin_fmus() {
-        let spec = PackageSpec::builtin(kind, fmi, out_dir.join(name));
+        let out = out_dir.join(name);
+        let spec = builtin_spec(kind, fmi, out.clone(), &staging_for(&out))?;
         package(&cdylib, &spec)?;
         println!("wrote {}", spec.out.display());
     }
