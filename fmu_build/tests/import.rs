@@ -154,3 +154,131 @@ fn fmi2_and_fmi3_ptjoint_follow_the_exact_free_response_identically() {
         "FMI 2 and FMI 3 results differ"
     );
 }
+
+mod arm_stiffness {
+    //! ArmStiffness FMUs (default arm model in resources/) loaded with the `fmi` crate:
+    //! a few frames of a short reach through both versions, identical outputs.
+    use super::*;
+    use armstiff::arm_fmu::ArmStiffnessModel;
+    use armstiff::trial::{generate_trial, Trial, TrialSpec};
+    use fmu_build::builtin_spec;
+
+    /// 6 frames at the default trial's frame rate (2500 Hz), a 1 mm reach.
+    fn trial() -> Trial {
+        let spec = TrialSpec {
+            duration_s: 5.0 * 1.2 / 2999.0,
+            frames: 6,
+            onset_s: 0.0,
+            movement_s: 5.0 * 1.2 / 2999.0,
+            distance_m: 0.001,
+            ..TrialSpec::default()
+        };
+        generate_trial(&armstiff::model::default::default_model(), &spec).unwrap()
+    }
+
+    fn packaged(fmi: FmiVersion, dir: &tempfile::TempDir) -> PathBuf {
+        let out = dir.path().join("ArmStiffness.fmu");
+        let spec = builtin_spec(ModelKind::ArmStiffness, fmi, out.clone(), &dir.path().join("staging"))
+            .expect("spec");
+        package(&cdylib(), &spec).expect("packaging");
+        out
+    }
+
+    /// Output variables compared between the versions (table indices).
+    fn compared(m: &ArmStiffnessModel) -> Vec<usize> {
+        let i = m.idx();
+        vec![i.q, i.qd, i.tau, i.phi, i.phi_min, i.phi_max, i.r, i.r_min, i.r_max, i.torque_residual]
+    }
+
+    fn run_fmi2(trial: &Trial) -> Vec<f64> {
+        let m = ArmStiffnessModel::default_arm().unwrap();
+        let t = armstiff::cosim::CoSimModel::variables(&m).clone();
+        let i = *m.idx();
+        let dir = tempfile::tempdir().unwrap();
+        let import: Fmi2Import =
+            fmi::import::from_path(packaged(FmiVersion::Fmi2, &dir)).expect("import FMI 2");
+        let mut cs = import.instantiate_cs("arm2", false, true).expect("instantiate FMI 2");
+        cs.setup_experiment(None, 0.0, None).unwrap();
+        let y_vrs: Vec<u32> = (0..15).map(|k| t.fmi2_vr(i.y, k)).collect();
+        cs.set_real(&y_vrs, &trial.y[0]).unwrap();
+        cs.enter_initialization_mode().unwrap();
+        cs.exit_initialization_mode().unwrap();
+        let h = trial.time[1] - trial.time[0];
+        let mut out = Vec::new();
+        for k in 1..trial.time.len() {
+            cs.set_real(&y_vrs, &trial.y[k]).unwrap();
+            cs.do_step(trial.time[k - 1], h, true).unwrap();
+            for var in compared(&m) {
+                let n = t.get(var).unwrap().element_count();
+                let vrs: Vec<u32> = (0..n).map(|e| t.fmi2_vr(var, e)).collect();
+                let mut v = vec![0.0; n];
+                cs.get_real(&vrs, &mut v).unwrap();
+                out.extend(v);
+            }
+            let mut status = [0];
+            cs.get_integer(&[t.fmi2_vr(i.qp_status, 0)], &mut status).unwrap();
+            assert!(status[0] <= 1, "qp_status {}", status[0]);
+        }
+        cs.terminate().unwrap();
+        out
+    }
+
+    fn run_fmi3(trial: &Trial) -> Vec<f64> {
+        let m = ArmStiffnessModel::default_arm().unwrap();
+        let t = armstiff::cosim::CoSimModel::variables(&m).clone();
+        let i = *m.idx();
+        let dir = tempfile::tempdir().unwrap();
+        let import: Fmi3Import =
+            fmi::import::from_path(packaged(FmiVersion::Fmi3, &dir)).expect("import FMI 3");
+        let mut cs = import
+            .instantiate_cs("arm3", false, true, false, false, &[])
+            .expect("instantiate FMI 3");
+        let y_vr = [t.fmi3_vr(i.y)];
+        cs.set_float64(&y_vr, &trial.y[0]).unwrap();
+        cs.enter_initialization_mode(None, 0.0, None).unwrap();
+        cs.exit_initialization_mode().unwrap();
+        let h = trial.time[1] - trial.time[0];
+        let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+        let mut out = Vec::new();
+        for k in 1..trial.time.len() {
+            cs.set_float64(&y_vr, &trial.y[k]).unwrap();
+            cs.do_step(trial.time[k - 1], h, true, &mut ev, &mut term, &mut early, &mut last)
+                .unwrap();
+            for var in compared(&m) {
+                let mut v = vec![0.0; t.get(var).unwrap().element_count()];
+                cs.get_float64(&[t.fmi3_vr(var)], &mut v).unwrap();
+                out.extend(v);
+            }
+        }
+        cs.terminate().unwrap();
+        out
+    }
+
+    #[test]
+    fn fmi2_and_fmi3_arm_stiffness_step_a_reach_identically() {
+        let trial = trial();
+        let a = run_fmi2(&trial);
+        let b = run_fmi3(&trial);
+        assert!(!a.is_empty() && a.len() == b.len());
+        assert!(a.iter().all(|x| x.is_finite()));
+        assert!(
+            a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "FMI 2 and FMI 3 ArmStiffness results differ"
+        );
+        // Elbow flexion stiffness on the diagonal of R is positive and below R_max.
+        let m = ArmStiffnessModel::default_arm().unwrap();
+        let elbow = armstiff::model::default::default_model().coordinate_index("elbow_rz").unwrap();
+        let per_frame = a.len() / (trial.time.len() - 1);
+        let offset = |var: usize| -> usize {
+            compared(&m)
+                .iter()
+                .take_while(|&&v| v != var)
+                .map(|&v| armstiff::cosim::CoSimModel::variables(&m).get(v).unwrap().element_count())
+                .sum()
+        };
+        let last = &a[a.len() - per_frame..];
+        let d = elbow * 15 + elbow;
+        let (r, r_max) = (last[offset(m.idx().r) + d], last[offset(m.idx().r_max) + d]);
+        assert!(r > 0.0 && r <= r_max + 1e-9, "R_elbow {r}, R_max {r_max}");
+    }
+}
