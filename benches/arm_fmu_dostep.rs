@@ -1,0 +1,96 @@
+//! Cost of one `fmi2DoStep` of ArmStiffness (default arm model, 15 coordinates,
+//! 39 muscles) at the default trial's frame rate (h = 1.2 s / 2999 = 0.4 ms),
+//! through the exported C functions as an importer calls them. Each iteration
+//! sets the next frame of the reaching trial (y and the synthetic excitations u;
+//! the frames run forward then backward so consecutive inputs stay one frame apart).
+use std::ffi::{c_char, c_void, CString};
+use std::hint::black_box;
+
+use armstiff::arm_fmu::ArmStiffnessModel;
+use armstiff::cosim::CoSimModel;
+use armstiff::estimator::pipeline::default_trial_excitations;
+use armstiff::fmi::fmi2::*;
+use armstiff::fmi::types::*;
+use armstiff::fmu_models::{token, ModelKind};
+use armstiff::model::default::default_model;
+use armstiff::trial::default_trial;
+use criterion::{criterion_group, criterion_main, Criterion};
+
+unsafe extern "C" fn quiet_logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: Fmi2Status,
+    _cat: *const c_char,
+    _msg: *const c_char,
+) {
+}
+
+fn bench(c: &mut Criterion) {
+    let trial = default_trial();
+    let excitations = default_trial_excitations(&default_model(), &trial);
+    let h = trial.time[1] - trial.time[0];
+    let model = ArmStiffnessModel::default_arm().expect("default ArmStiffness model");
+    let idx = *model.idx();
+    let table = model.variables().clone();
+    let y_vrs: Vec<u32> = (0..15).map(|k| table.fmi2_vr(idx.y, k)).collect();
+    let u_vrs: Vec<u32> = (0..39).map(|k| table.fmi2_vr(idx.u, k)).collect();
+    let elbow = default_model().coordinate_index("elbow_rz").expect("elbow_rz");
+    let r_elbow = table.fmi2_vr(idx.r, elbow * 15 + elbow);
+    let guid = CString::new(token(ModelKind::ArmStiffness, &model)).unwrap();
+    let name = CString::new("bench").unwrap();
+    let callbacks = Fmi2CallbackFunctions {
+        // SAFETY: on x86_64 SysV a non-variadic callee may be called through a variadic
+        // pointer (the extra argument is ignored); stable Rust cannot define a variadic fn.
+        logger: unsafe {
+            std::mem::transmute::<*const (), Fmi2CallbackLogger>(quiet_logger as *const ())
+        },
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    unsafe {
+        // NULL resource location: the embedded default model, found by its GUID.
+        let comp = fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
+        assert!(!comp.is_null());
+        assert_eq!(fmi2SetupExperiment(comp, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[0].as_ptr());
+        fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[0].as_ptr());
+        assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
+        let n = trial.time.len();
+        let mut k = 0usize;
+        let mut forward = true;
+        let mut t = 0.0;
+        let mut r = [0.0];
+        c.bench_function("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms", |b| {
+            b.iter(|| {
+                if forward && k + 1 == n {
+                    forward = false;
+                } else if !forward && k == 0 {
+                    forward = true;
+                }
+                k = if forward { k + 1 } else { k - 1 };
+                fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[k].as_ptr());
+                fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[k].as_ptr());
+                let s = fmi2DoStep(comp, black_box(t), h, 1);
+                assert_eq!(s, Fmi2Status::Ok, "frame {k}");
+                t += h;
+                fmi2GetReal(comp, [r_elbow].as_ptr(), 1, r.as_mut_ptr());
+                black_box(r[0])
+            })
+        });
+        fmi2FreeInstance(comp);
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
