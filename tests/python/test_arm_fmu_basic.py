@@ -139,7 +139,7 @@ def test_model_description_declares_the_generated_interface(version):
     for p in ["gamma", "mode", "cutoff_hz", "height", "mass", "qp_status", "torque_residual", "ik_residual", "cond_w"]:
         assert p in a.vars, p
     assert float(a.vars["gamma"].start) == 24.5
-    a.free()
+    a.s.freeInstance()
 
 
 @pytest.mark.parametrize("version", [2, 3])
