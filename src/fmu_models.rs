@@ -277,4 +277,34 @@ mod tests {
         ));
         std::fs::remove_dir_all(&dir).unwrap();
     }
+
+    #[test]
+    fn arm_stiffness_token_hashes_the_model_file_and_null_resources_find_the_default() {
+        let default = ModelKind::ArmStiffness.build_default().unwrap();
+        let t = token(ModelKind::ArmStiffness, default.as_ref());
+        let found = instantiate(None, &t).unwrap();
+        assert_eq!(found.variables().scalar_count(), default.variables().scalar_count());
+        let dir = std::env::temp_dir().join(format!("armstiff_registry_arm_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join(CONFIG_FILE),
+            r#"{"model": "arm_stiffness", "model_file": "model.json"}"#,
+        )
+        .unwrap();
+        let json = crate::arm_fmu::default_model_json();
+        std::fs::write(dir.join(ARM_MODEL_FILE), &json).unwrap();
+        assert!(instantiate(Some(&dir), &t).is_ok(), "same bytes, same token");
+        // Another model file (here: the same model, other bytes) has another token.
+        std::fs::write(dir.join(ARM_MODEL_FILE), json.replace("\n", "\r\n")).unwrap();
+        assert!(matches!(
+            instantiate(Some(&dir), &t),
+            Err(RegistryError::TokenMismatch { .. })
+        ));
+        std::fs::write(dir.join(ARM_MODEL_FILE), "{}").unwrap();
+        assert!(matches!(
+            instantiate(Some(&dir), &t),
+            Err(RegistryError::ModelFile { .. })
+        ));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
