@@ -16,6 +16,7 @@
 //! internal timer per solve (see the estimator README section).
 mod error;
 mod excitations;
+mod fit_lengths;
 mod linsolve;
 mod state;
 
@@ -54,6 +55,10 @@ pub struct EstimatorOptions {
     pub ik: IkOptions,
     /// Muscle-model settings (`gamma` is overridden by [`EstimatorOptions::gamma`]).
     pub muscle: MuscleOptions,
+    /// Scale each muscle's tendon and optimal fascicle lengths to the model's path
+    /// geometry (see `fit_lengths`; needed by the default model, whose paths do not
+    /// match the Table C lengths). The factors: [`Estimator::muscle_length_scales`].
+    pub fit_muscle_lengths: bool,
 }
 
 impl Default for EstimatorOptions {
@@ -66,6 +71,7 @@ impl Default for EstimatorOptions {
             mass_kg: None,
             ik: IkOptions::default(),
             muscle: MuscleOptions::default(),
+            fit_muscle_lengths: true,
         }
     }
 }
@@ -120,6 +126,8 @@ pub struct StepOutput {
     /// 0: rᵀΦ = T solved; 1: penalised (T out of reach of the bounds; the residual is
     /// reported). A failed QP is an [`EstimatorError::ForceSolver`], not an output.
     pub qp_status: i32,
+    /// Clarabel solves of this step's QP (1 or 2; each costs one timer allocation inside Clarabel).
+    pub qp_solves: u32,
     /// ‖rᵀΦ − T‖₂ in the mixed units of T (N·m rows, N for prismatic rows; each
     /// prismatic newton weighs like one N·m).
     pub torque_residual: f64,
@@ -154,6 +162,7 @@ impl StepOutput {
             k_cartesian: DMatrix::zeros(ny, ny),
             joint_pt,
             qp_status: 0,
+            qp_solves: 0,
             torque_residual: 0.0,
             torque_norm: 0.0,
             ik_residual: 0.0,
@@ -195,6 +204,7 @@ pub struct Estimator {
     /// External force of the last step (ny; N, N·m), zeros without contact.
     f_ext: Vec<f64>,
     scalars: StepScalars,
+    qp_solves: u32,
     // Per-step scratch.
     q_trial: Vec<f64>,
     qd_in: Vec<f64>,
@@ -208,6 +218,7 @@ pub struct Estimator {
     inertia: Vec<f64>,
     x0: Vec<f64>,
     snapshot: Vec<f64>,
+    length_scales: Vec<f64>,
     out: StepOutput,
 }
 
@@ -239,13 +250,14 @@ impl Estimator {
         if let Some(m) = options.mass_kg {
             opt("mass_kg", m, m > 0.0, "> 0 kg")?;
         }
-        let model = if options.height_m.is_some() || options.mass_kg.is_some() {
+        let mut model = if options.height_m.is_some() || options.mass_kg.is_some() {
             let h = options.height_m.unwrap_or(model.subject.height_m);
             let m = options.mass_kg.unwrap_or(model.subject.mass_kg);
             model.scaled(h, m).map_err(EstimatorError::Scaling)?
         } else {
             model
         };
+        let length_scales = if options.fit_muscle_lengths { fit_lengths::fit_muscle_lengths(&mut model) } else { vec![1.0; model.nm()] };
         let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
         let mut muscle_options = options.muscle.clone();
         muscle_options.gamma = options.gamma;
@@ -282,6 +294,7 @@ impl Estimator {
             started: false,
             f_ext: vec![0.0; ny],
             scalars: StepScalars { cond_w: f64::NAN, ..StepScalars::default() },
+            qp_solves: 0,
             q_trial: vec![0.0; nq],
             qd_in: vec![0.0; nq],
             qdd_in: vec![0.0; nq],
@@ -294,6 +307,7 @@ impl Estimator {
             inertia: vec![0.0; nq],
             x0,
             snapshot: Vec::new(),
+            length_scales,
             out,
             model,
             options,
@@ -320,6 +334,11 @@ impl Estimator {
     /// The muscle bank (its per-muscle linearisation, fascicle lengths, …) after the last step.
     pub fn muscles(&self) -> &MuscleBank {
         &self.bank
+    }
+    /// Factor applied to each muscle's tendon and optimal fascicle lengths (1 without
+    /// `fit_muscle_lengths`); `model()` holds the scaled parameters.
+    pub fn muscle_length_scales(&self) -> &[f64] {
+        &self.length_scales
     }
     /// Whether a first step has been taken since `new` or `reset`.
     pub fn started(&self) -> bool {
@@ -461,13 +480,14 @@ impl Estimator {
         for (j, i) in self.inertia.iter_mut().enumerate() {
             *i = self.mass[(j, j)];
         }
-        self.qp.solve(&QpProblem {
+        let report = self.qp.solve(&QpProblem {
             moment_arms: &self.r,
             torque: &self.tau,
             phi_min: self.bank.force_min(),
             phi_max: self.bank.force_max(),
             phi_emg: Some(self.bank.force()),
         })?;
+        self.qp_solves = report.clarabel_solves;
         self.stiffness.assemble(&StiffnessInput {
             moment_arms: &self.r,
             hessians: &self.ws.length_hessians,
@@ -511,6 +531,7 @@ impl Estimator {
         o.k_cartesian.copy_from(self.cartesian.stiffness());
         o.joint_pt.copy_from_slice(self.joint_pt.results());
         o.qp_status = self.qp.last_status().code();
+        o.qp_solves = self.qp_solves;
         let phi = self.qp.forces();
         let mut res2 = 0.0;
         for j in 0..self.tau.len() {

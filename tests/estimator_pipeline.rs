@@ -1,0 +1,327 @@
+//! The whole estimator on the default model over the default reaching trial with the
+//! default synthetic excitations (seed 001's setting): force bounds, torque balance,
+//! the stiffness envelope against seed 001, transactional errors, save/restore.
+//!
+//! The full 3000-frame trial runs once per test binary (`OnceLock`); tests that need
+//! no trajectory use a few frames.
+use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorError, EstimatorOptions, StepInput, StepOutput};
+use armstiff::model::default::default_model;
+use armstiff::model::Model;
+use armstiff::trial::{default_trial, Trial};
+use std::sync::OnceLock;
+
+/// What the tests keep of one frame.
+struct Frame {
+    t: f64,
+    phi: Vec<f64>,
+    phi_min: Vec<f64>,
+    phi_max: Vec<f64>,
+    r_diag: Vec<f64>,
+    r_min_diag: Vec<f64>,
+    r_max_diag: Vec<f64>,
+    qp_status: i32,
+    torque_residual: f64,
+    torque_norm: f64,
+}
+
+struct Run {
+    model: Model,
+    frames: Vec<Frame>,
+}
+
+fn diag(m: &nalgebra::DMatrix<f64>) -> Vec<f64> {
+    (0..m.nrows()).map(|i| m[(i, i)]).collect()
+}
+
+fn keep(t: f64, o: &StepOutput) -> Frame {
+    Frame {
+        t,
+        phi: o.phi.clone(),
+        phi_min: o.phi_min.clone(),
+        phi_max: o.phi_max.clone(),
+        r_diag: diag(&o.r),
+        r_min_diag: diag(&o.r_min),
+        r_max_diag: diag(&o.r_max),
+        qp_status: o.qp_status,
+        torque_residual: o.torque_residual,
+        torque_norm: o.torque_norm,
+    }
+}
+
+fn inputs() -> &'static (Trial, Vec<Vec<f64>>) {
+    static INPUTS: OnceLock<(Trial, Vec<Vec<f64>>)> = OnceLock::new();
+    INPUTS.get_or_init(|| {
+        let trial = default_trial();
+        let u = default_trial_excitations(&default_model(), &trial);
+        (trial, u)
+    })
+}
+
+fn estimator() -> Estimator {
+    Estimator::new(default_model(), EstimatorOptions::default()).expect("estimator")
+}
+
+fn input<'a>(trial: &'a Trial, u: &'a [Vec<f64>], k: usize) -> StepInput<'a> {
+    StepInput { y: &trial.y[k], u: &u[k], f_ext: None, y_dot: None, y_ddot: None }
+}
+
+fn step_h(trial: &Trial, k: usize) -> f64 {
+    if k == 0 {
+        0.0
+    } else {
+        trial.time[k] - trial.time[k - 1]
+    }
+}
+
+/// The full trial, once.
+fn full_run() -> &'static Run {
+    static RUN: OnceLock<Run> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let (trial, u) = inputs();
+        let mut est = estimator();
+        let frames = (0..trial.time.len())
+            .map(|k| {
+                let o = est.step(step_h(trial, k), &input(trial, u, k)).unwrap_or_else(|e| panic!("frame {k}: {e}"));
+                keep(trial.time[k], o)
+            })
+            .collect();
+        Run { model: default_model(), frames }
+    })
+}
+
+fn coord(model: &Model, name: &str) -> usize {
+    model.coordinate_index(name).unwrap_or_else(|| panic!("coordinate {name}"))
+}
+
+#[test]
+fn forces_lie_within_their_bounds_every_frame() {
+    let run = full_run();
+    for (k, f) in run.frames.iter().enumerate() {
+        for m in 0..f.phi.len() {
+            // 1e-9 N: the QP puts Clarabel's interior-point round-off back on the bounds.
+            assert!(
+                f.phi_min[m] - 1e-9 <= f.phi[m] && f.phi[m] <= f.phi_max[m] + 1e-9,
+                "frame {k} muscle {} ({}): phi {} outside [{}, {}]",
+                m,
+                run.model.muscles[m].name,
+                f.phi[m],
+                f.phi_min[m],
+                f.phi_max[m]
+            );
+        }
+    }
+}
+
+#[test]
+fn torque_residual_is_below_one_percent_where_solved() {
+    let run = full_run();
+    let solved: Vec<&Frame> = run.frames.iter().filter(|f| f.qp_status == 0).collect();
+    assert!(solved.len() * 2 > run.frames.len(), "only {} of {} frames solved", solved.len(), run.frames.len());
+    for f in solved {
+        assert!(f.torque_residual <= 0.01 * f.torque_norm, "t = {:.4} s: residual {} vs |T| {}", f.t, f.torque_residual, f.torque_norm);
+    }
+}
+
+/// Range over the trial of R's diagonal entry at `j` (N·m/rad): (min, max) of R, R_max.
+fn ranges(run: &Run, j: usize) -> ((f64, f64), (f64, f64)) {
+    let mm = |it: &mut dyn Iterator<Item = f64>| it.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    (mm(&mut run.frames.iter().map(|f| f.r_diag[j])), mm(&mut run.frames.iter().map(|f| f.r_max_diag[j])))
+}
+
+#[test]
+fn stiffness_summary_against_seed_001() {
+    let run = full_run();
+    for name in ["elbow_rz", "gh_rz", "gh_rx", "gh_ry", "wrist_ry", "wrist_rz"] {
+        let j = coord(&run.model, name);
+        let ((r_lo, r_hi), (x_lo, x_hi)) = ranges(run, j);
+        eprintln!("{name:10} R {r_lo:8.2} .. {r_hi:8.2}   R_max {x_lo:8.2} .. {x_hi:8.2} N·m/rad");
+    }
+    let penal = run.frames.iter().filter(|f| f.qp_status != 0).count();
+    eprintln!("penalised frames: {penal} of {}", run.frames.len());
+}
+
+#[test]
+fn elbow_flexion_stiffness_is_in_seed_001_envelope() {
+    // Seed 001 Sec. 3: the elbow-flexion estimate ranges ~10–83 N·m/rad and its maximal-
+    // activation bound 43–251 N·m/rad. Our trial, excitations and muscle set differ from the
+    // subject's, so we test the order of magnitude: R within [10/3, 3·83] and R_max within
+    // [43/3, 3·251] N·m/rad at every frame (a factor 3 covers the spread between subjects
+    // and models the seed discusses; a unit or sign error would miss by 10–1000×).
+    let run = full_run();
+    let j = coord(&run.model, "elbow_rz");
+    let ((r_lo, r_hi), (x_lo, x_hi)) = ranges(run, j);
+    assert!(r_lo >= 10.0 / 3.0 && r_hi <= 3.0 * 83.0, "elbow R {r_lo}..{r_hi} N·m/rad");
+    assert!(x_lo >= 43.0 / 3.0 && x_hi <= 3.0 * 251.0, "elbow R_max {x_lo}..{x_hi} N·m/rad");
+}
+
+#[test]
+fn shoulder_and_wrist_stiffness_are_of_seed_001_order() {
+    // Seed 001: shoulder R_Z_GH 5.45–16.02 N·m/rad (estimate) and 11.2–19.97 (bound);
+    // wrist up to 1.65 / 2.49 N·m/rad. "Same order": the trial maximum within a factor 10.
+    let run = full_run();
+    let gh = coord(&run.model, "gh_rz");
+    let ((_, r_hi), (_, x_hi)) = ranges(run, gh);
+    assert!((16.02 / 10.0..=16.02 * 10.0).contains(&r_hi), "gh_rz R max {r_hi} N·m/rad");
+    assert!((19.97 / 10.0..=19.97 * 10.0).contains(&x_hi), "gh_rz R_max max {x_hi} N·m/rad");
+    for name in ["wrist_ry", "wrist_rz"] {
+        let j = coord(&run.model, name);
+        let ((_, r_hi), (_, x_hi)) = ranges(run, j);
+        assert!((1.65 / 10.0..=1.65 * 10.0).contains(&r_hi), "{name} R max {r_hi} N·m/rad");
+        assert!((2.49 / 10.0..=2.49 * 10.0).contains(&x_hi), "{name} R_max max {x_hi} N·m/rad");
+    }
+}
+
+#[test]
+fn stiffness_bounds_enclose_the_estimate_on_the_diagonal() {
+    // R is affine in Φ through K_M = γΦ/x₀ (seed 001 Eq. 12): R_jj − R_min,jj =
+    // Σ_m (Φ − Φ_min)_m (γ r_mj²/x₀ − H_m,jj), which is ≥ 0 where γ r²/x₀ ≥ H_m,jj
+    // for every crossing muscle. That holds at the arm's revolute joints (see the README);
+    // the prismatic slides and the scapular coordinates are reported, not asserted.
+    let run = full_run();
+    for name in ["elbow_rz", "gh_rx", "gh_ry", "gh_rz", "wrist_ry", "wrist_rz"] {
+        let j = coord(&run.model, name);
+        for f in &run.frames {
+            let tol = 1e-9 * f.r_max_diag[j].abs().max(1.0);
+            assert!(
+                f.r_min_diag[j] - tol <= f.r_diag[j] && f.r_diag[j] <= f.r_max_diag[j] + tol,
+                "{name} t = {:.4} s: R {} outside [{}, {}]",
+                f.t,
+                f.r_diag[j],
+                f.r_min_diag[j],
+                f.r_max_diag[j]
+            );
+        }
+    }
+}
+
+#[test]
+fn nan_input_is_named_state_unchanged_and_next_step_identical() {
+    let (trial, u) = inputs();
+    let mut a = estimator();
+    let mut b = estimator();
+    for k in 0..5 {
+        a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
+        b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
+    }
+    let before = b.save_state();
+    let mut y = trial.y[5];
+    y[7] = f64::NAN;
+    let e = b.step(step_h(trial, 5), &StepInput { y: &y, ..input(trial, u, 5) }).expect_err("NaN must fail");
+    assert!(matches!(e, EstimatorError::NonFinite { input: "y", index: 7, value } if value.is_nan()), "{e:?}");
+    assert!(e.to_string().contains("y[7] = NaN"), "{e}");
+    assert_eq!(b.save_state(), before, "state changed by the failed step");
+    let mut uu = u[5].clone();
+    uu[3] = f64::INFINITY;
+    let e = b.step(step_h(trial, 5), &StepInput { u: &uu, ..input(trial, u, 5) }).expect_err("inf must fail");
+    assert!(e.to_string().contains("u[3] = inf"), "{e}");
+    for k in 5..10 {
+        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
+        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
+        assert_eq!(oa, ob, "frame {k} differs after the rejected steps");
+    }
+}
+
+#[test]
+fn unreachable_markers_are_an_error_and_recoverable() {
+    let (trial, u) = inputs();
+    let mut a = estimator();
+    let mut b = estimator();
+    for k in 0..3 {
+        a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
+        b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
+    }
+    let before = b.save_state();
+    let mut y = trial.y[3];
+    y[0] += 1.0; // the fingertip 1 m away from where the arm can reach
+    let e = b.step(step_h(trial, 3), &StepInput { y: &y, ..input(trial, u, 3) }).expect_err("unreachable");
+    match &e {
+        EstimatorError::Unreachable { residual, .. } => assert!(residual.abs() > 0.01, "{e}"),
+        other => panic!("expected Unreachable, got {other}"),
+    }
+    assert!(e.to_string().starts_with("markers unreachable"), "{e}");
+    assert_eq!(b.save_state(), before);
+    let oa = a.step(step_h(trial, 3), &input(trial, u, 3)).expect("a").clone();
+    let ob = b.step(step_h(trial, 3), &input(trial, u, 3)).expect("b").clone();
+    assert_eq!(oa, ob);
+}
+
+#[test]
+fn save_and_restore_continue_bit_identically() {
+    let (trial, u) = inputs();
+    let mut a = estimator();
+    for k in 0..900 {
+        if k % 100 == 0 || k > 880 {
+            a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
+        } else {
+            // Decimated start: one frame in 100 up to the movement (h is then 100 frames).
+            continue;
+        }
+    }
+    let saved = a.save_state();
+    let out_saved = a.output().clone();
+    let mut b = estimator();
+    b.restore_state(&saved).expect("restore");
+    assert_eq!(b.output(), &out_saved, "outputs recomputed after restore");
+    for k in 900..910 {
+        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
+        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
+        assert_eq!(oa, ob, "frame {k}");
+    }
+    // Restoring into the original rewinds it.
+    a.restore_state(&saved).expect("rewind");
+    let again = a.step(step_h(trial, 900), &input(trial, u, 900)).expect("a").clone();
+    let mut c = estimator();
+    c.restore_state(&saved).expect("restore");
+    assert_eq!(&again, c.step(step_h(trial, 900), &input(trial, u, 900)).expect("c"));
+    // Garbage is refused and leaves the estimator alone.
+    let before = c.save_state();
+    assert!(matches!(c.restore_state(&saved[..saved.len() - 8]), Err(EstimatorError::State(_))));
+    assert!(matches!(c.restore_state(b"nonsense"), Err(EstimatorError::State(_))));
+    assert_eq!(c.save_state(), before);
+}
+
+#[test]
+fn bad_step_size_and_lengths_are_errors() {
+    let (trial, u) = inputs();
+    let mut e = estimator();
+    assert!(matches!(e.step(f64::NAN, &input(trial, u, 0)), Err(EstimatorError::BadStep { .. })));
+    e.step(0.0, &input(trial, u, 0)).expect("first");
+    assert!(matches!(e.step(0.0, &input(trial, u, 1)), Err(EstimatorError::BadStep { .. })));
+    assert!(matches!(e.step(-1e-3, &input(trial, u, 1)), Err(EstimatorError::BadStep { .. })));
+    let short = &trial.y[1][..3];
+    assert!(matches!(
+        e.step(4e-4, &StepInput { y: short, ..input(trial, u, 1) }),
+        Err(EstimatorError::Dimension { input: "y", expected: 15, got: 3 })
+    ));
+}
+
+#[test]
+fn clamped_excitations_are_counted() {
+    let (trial, u) = inputs();
+    let mut e = estimator();
+    let mut uu = u[0].clone();
+    uu[0] = 1.5;
+    uu[1] = -0.2;
+    let o = e.step(0.0, &StepInput { u: &uu, ..input(trial, u, 0) }).expect("step");
+    assert_eq!(o.clamped_excitations, 2);
+}
+
+#[test]
+fn supplied_marker_derivatives_map_to_coordinate_derivatives() {
+    // At a pose with W invertible, ẏ = W q̇ and ÿ = W q̈ + Ẇq̇: the estimator must give back
+    // the q̇, q̈ that produced them. Take ẏ, ÿ by central differences of the trial's y(t)
+    // and compare with the same differences of the trial's q(t).
+    let (trial, u) = inputs();
+    let k = 1500;
+    let h = trial.time[k + 1] - trial.time[k];
+    let yd: Vec<f64> = (0..15).map(|i| (trial.y[k + 1][i] - trial.y[k - 1][i]) / (2.0 * h)).collect();
+    let ydd: Vec<f64> = (0..15).map(|i| (trial.y[k + 1][i] - 2.0 * trial.y[k][i] + trial.y[k - 1][i]) / (h * h)).collect();
+    let qd: Vec<f64> = (0..15).map(|i| (trial.q[k + 1][i] - trial.q[k - 1][i]) / (2.0 * h)).collect();
+    let qdd: Vec<f64> = (0..15).map(|i| (trial.q[k + 1][i] - 2.0 * trial.q[k][i] + trial.q[k - 1][i]) / (h * h)).collect();
+    let mut e = estimator();
+    let o = e.step(0.0, &StepInput { y_dot: Some(&yd), y_ddot: Some(&ydd), ..input(trial, u, k) }).expect("step");
+    for i in 0..15 {
+        assert!((o.qd[i] - qd[i]).abs() < 1e-4 * (1.0 + qd[i].abs()), "qd[{i}] {} vs {}", o.qd[i], qd[i]);
+        assert!((o.qdd[i] - qdd[i]).abs() < 1e-2 * (1.0 + qdd[i].abs()), "qdd[{i}] {} vs {}", o.qdd[i], qdd[i]);
+    }
+}
