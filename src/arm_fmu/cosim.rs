@@ -841,4 +841,20 @@ mod tests {
         m.reset();
         assert!(m.estimator().is_none());
     }
+
+    #[test]
+    fn a_small_model_initialises_and_steps_at_its_default_pose() {
+        let text = include_str!("../../tests/model_fixtures/test_arm.json");
+        let mut m = ArmStiffnessModel::from_json(text).unwrap();
+        m.initialize(0.0).unwrap();
+        let i = *m.idx();
+        for k in 0..3 {
+            m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let q0 = m.model.default_q();
+        for (e, q) in q0.iter().enumerate() {
+            assert!((m.get_float64(i.q, e).unwrap() - q).abs() < 1e-6, "q[{e}]");
+        }
+        assert_eq!(m.model_data(), text.as_bytes());
+    }
 }
