@@ -26,7 +26,8 @@ pub struct FrameRecord {
     pub r_diag: Vec<f64>,
     pub r_min_diag: Vec<f64>,
     pub r_max_diag: Vec<f64>,
-    /// 0 solved, 1 penalised (torque out of reach), 2 failed.
+    /// 0 solved, 1 penalised (torque out of reach), 2 failed; −1 marks a
+    /// frame whose step the FMU discarded (every value NaN).
     pub qp_status: i32,
     /// ‖rᵀΦ − T‖₂ (N·m; prismatic rows contribute N).
     pub torque_residual: f64,
@@ -34,7 +35,27 @@ pub struct FrameRecord {
     pub ik_residual: f64,
 }
 
+/// `qp_status` of a frame whose step the FMU discarded.
+pub const DISCARDED: i32 = -1;
+
 impl FrameRecord {
+    /// A frame the FMU discarded: every value NaN, status [`DISCARDED`].
+    pub fn discarded(nq: usize, nm: usize) -> Self {
+        FrameRecord {
+            q: vec![f64::NAN; nq],
+            tau: vec![f64::NAN; nq],
+            phi: vec![f64::NAN; nm],
+            phi_min: vec![f64::NAN; nm],
+            phi_max: vec![f64::NAN; nm],
+            r_diag: vec![f64::NAN; nq],
+            r_min_diag: vec![f64::NAN; nq],
+            r_max_diag: vec![f64::NAN; nq],
+            qp_status: DISCARDED,
+            torque_residual: f64::NAN,
+            ik_residual: f64::NAN,
+        }
+    }
+
     /// ‖T‖₂ of this frame, same units as `torque_residual`.
     pub fn torque_norm(&self) -> f64 {
         self.tau.iter().map(|t| t * t).sum::<f64>().sqrt()
@@ -199,7 +220,7 @@ impl TrialRecord {
                 write!(out, ",{prefix}_diag[{}] {} ({})", i + 1, c.name, c.stiffness_unit())?;
             }
         }
-        writeln!(out, ",qp_status (0 solved 1 penalised 2 failed),torque_residual (N.m),torque_norm (N.m),ik_residual")?;
+        writeln!(out, ",qp_status (0 solved 1 penalised 2 failed -1 discarded),torque_residual (N.m),torque_norm (N.m),ik_residual")?;
         for (t, fr) in self.time.iter().zip(&self.frames) {
             write!(out, "{t}")?;
             for v in fr.q.iter().chain(&fr.tau).chain(&fr.phi).chain(&fr.phi_min).chain(&fr.phi_max) {
@@ -245,10 +266,10 @@ impl TrialRecord {
     /// of Φ_min (u = 0) and Φ_max (u = 1) as its range.
     pub fn forces_svg(&self) -> Result<String, ReportError> {
         self.validate()?;
-        let n = self.frames.len().max(1) as f64;
-        let rms = |m: usize, f: fn(&FrameRecord) -> &Vec<f64>| {
-            (self.frames.iter().map(|fr| f(fr)[m] * f(fr)[m]).sum::<f64>() / n).sqrt()
-        };
+        // Over the frames the FMU computed (discarded ones carry NaN).
+        let kept = || self.frames.iter().filter(|fr| fr.qp_status != DISCARDED);
+        let n = kept().count().max(1) as f64;
+        let rms = |m: usize, f: fn(&FrameRecord) -> &Vec<f64>| (kept().map(|fr| f(fr)[m] * f(fr)[m]).sum::<f64>() / n).sqrt();
         let bars = (0..self.nm())
             .map(|m| RangeBar {
                 label: self.muscles[m].clone(),
@@ -286,35 +307,41 @@ impl TrialRecord {
             ));
         }
         let mut counts = [0usize; 3];
-        let mut other = 0usize;
+        let (mut discarded, mut other) = (0usize, 0usize);
         for f in &self.frames {
             match f.qp_status {
                 0..=2 => counts[f.qp_status as usize] += 1,
+                DISCARDED => discarded += 1,
                 _ => other += 1,
             }
         }
         s.push_str(&format!(
-            "  QP status: {} solved, {} penalised, {} failed{}\n",
+            "  QP status: {} solved, {} penalised, {} failed; {discarded} steps discarded by the FMU{}\n",
             counts[0],
             counts[1],
             counts[2],
             if other > 0 { format!(", {other} unknown") } else { String::new() }
         ));
-        let worst = self
-            .frames
-            .iter()
-            .enumerate()
-            .filter(|(_, f)| f.qp_status == 0)
-            .map(|(k, f)| (k, f.torque_residual / f.torque_norm().max(f64::MIN_POSITIVE)))
-            .fold(None, |acc: Option<(usize, f64)>, x| match acc {
-                Some(a) if a.1 >= x.1 => Some(a),
-                _ => Some(x),
-            });
-        if let Some((k, rel)) = worst {
-            s.push_str(&format!(
-                "  worst torque residual where solved: {:.3e} N·m = {:.3e} of ‖T‖ (t = {:.4} s)\n",
-                self.frames[k].torque_residual, rel, self.time[k]
-            ));
+        if let Some(k) = self.frames.iter().position(|f| f.qp_status == DISCARDED) {
+            s.push_str(&format!("  first discarded step ends at t = {:.4} s\n", self.time[k]));
+        }
+        for (what, status) in [("solved", 0), ("penalised", 1)] {
+            let worst = self
+                .frames
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| f.qp_status == status)
+                .map(|(k, f)| (k, f.torque_residual / f.torque_norm().max(f64::MIN_POSITIVE)))
+                .fold(None, |acc: Option<(usize, f64)>, x| match acc {
+                    Some(a) if a.1 >= x.1 => Some(a),
+                    _ => Some(x),
+                });
+            if let Some((k, rel)) = worst {
+                s.push_str(&format!(
+                    "  worst torque residual where {what}: {:.3e} N·m = {:.3e} of ‖T‖ (t = {:.4} s)\n",
+                    self.frames[k].torque_residual, rel, self.time[k]
+                ));
+            }
         }
         let (_, ik) = range(&mut self.frames.iter().map(|f| f.ik_residual));
         s.push_str(&format!("  worst IK residual: {ik:.3e}\n"));

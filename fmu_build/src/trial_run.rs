@@ -76,6 +76,39 @@ pub struct TrialRunOutput {
     pub elapsed_s: f64,
 }
 
+/// Prints the FMU's warnings, discards and errors on stderr, on their own
+/// line. The `fmi` crate's logger callback passes them to `log`, mapping
+/// fmi2Warning to `Warn`, fmi2Error/Fatal to `Error` and fmi2Discard to
+/// `Trace` (fmi-sys 0.6 `callback_log`); fmi2OK lines (`Info`) are dropped.
+struct StderrLogger;
+
+impl log::Log for StderrLogger {
+    fn enabled(&self, metadata: &log::Metadata<'_>) -> bool {
+        metadata.level() != log::Level::Info && metadata.level() != log::Level::Debug
+    }
+    fn log(&self, record: &log::Record<'_>) {
+        // Only the FMU's own lines (fmi-sys tags them with module path "logger").
+        if self.enabled(record.metadata()) && record.module_path() == Some("logger") {
+            let what = match record.level() {
+                log::Level::Trace => "discard",
+                log::Level::Warn => "warning",
+                _ => "error",
+            };
+            eprintln!("\nFMU {what}: {}", record.args());
+        }
+    }
+    fn flush(&self) {}
+}
+
+static LOGGER: StderrLogger = StderrLogger;
+
+/// Installs [`StderrLogger`] unless the program has its own logger.
+fn install_logger() {
+    if log::set_logger(&LOGGER).is_ok() {
+        log::set_max_level(log::LevelFilter::Trace);
+    }
+}
+
 /// Value references of one indexed FMI 2.0 variable family (`phi[1]`…).
 fn vrs(import: &Fmi2Import, name: &str, n: usize) -> Result<Vec<u32>, TrialRunError> {
     (1..=n).map(|i| vr(import, &format!("{name}[{i}]"))).collect()
@@ -175,13 +208,14 @@ pub fn run_fmu_trial(
     if let Some(row) = trial.y.iter().find(|r| r.len() != ny) {
         return Err(TrialRunError::Shape { what: "marker coordinates per frame", found: row.len(), expected: ny });
     }
+    install_logger();
     let import: Fmi2Import = fmi::import::from_path(fmu)
         .map_err(|e| TrialRunError::Import { fmu: fmu.to_path_buf(), message: e.to_string() })?;
     let mut input_vrs = vrs(&import, "y", ny)?;
     input_vrs.extend(vrs(&import, "u", nm)?);
     let mut outputs = Outputs::new(&import, nq, nm)?;
     let mut cs = import
-        .instantiate_cs("trial", false, false)
+        .instantiate_cs("trial", false, true)
         .map_err(|e| TrialRunError::Import { fmu: fmu.to_path_buf(), message: e.to_string() })?;
 
     let mut inputs = vec![0.0; ny + nm];
@@ -218,17 +252,32 @@ pub fn run_fmu_trial(
     let start = Instant::now();
     let mut last_print = start;
     let mut stderr = std::io::stderr();
+    // After a discarded step the FMU stays at its last successful time; the
+    // next frame is then stepped from there (a longer step), as the FMI
+    // layer allows. A discarded frame is recorded as NaN with status −1.
+    let mut t_from = t0;
     for k in 1..frames {
-        let (t_prev, t) = (trial.time[k - 1], trial.time[k]);
+        let t = trial.time[k];
         set_inputs(&mut cs, k)?;
-        cs.do_step(t_prev, t - t_prev, true).map_err(|e| TrialRunError::Fmi {
-            call: "fmi2DoStep",
-            frame: k,
-            time_s: t,
-            message: e.to_string(),
-        })?;
+        match cs.do_step(t_from, t - t_from, true) {
+            Ok(_) => {
+                record.frames.push(outputs.read(&mut cs, k, t)?);
+                t_from = t;
+            }
+            Err(fmi::fmi2::Fmi2Error::Discard) => {
+                record.frames.push(FrameRecord::discarded(nq, nm));
+                t_from = cs.last_successful_time().map_err(|e| TrialRunError::Fmi {
+                    call: "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
+                    frame: k,
+                    time_s: t,
+                    message: e.to_string(),
+                })?;
+            }
+            Err(e) => {
+                return Err(TrialRunError::Fmi { call: "fmi2DoStep", frame: k, time_s: t, message: e.to_string() })
+            }
+        }
         record.time.push(t);
-        record.frames.push(outputs.read(&mut cs, k, t)?);
         if progress && (k + 1 == frames || last_print.elapsed().as_secs_f64() >= 0.25) {
             last_print = Instant::now();
             let wall = start.elapsed().as_secs_f64();

@@ -101,7 +101,7 @@ fn summary_counts_statuses_and_reports_the_ranges() {
     let rec = synthetic(50);
     let s = rec.summary().unwrap();
     let solved = rec.frames.iter().filter(|f| f.qp_status == 0).count();
-    assert!(s.contains(&format!("{solved} solved, {} penalised, 0 failed", 50 - solved)), "{s}");
+    assert!(s.contains(&format!("{solved} solved, {} penalised, 0 failed; 0 steps discarded by the FMU", 50 - solved)), "{s}");
     assert!(s.contains("elbow flexion"));
     assert!(s.contains("worst torque residual where solved: 1.000e-6 N·m = 2.000e-7 of ‖T‖"), "{s}");
 }
