@@ -437,4 +437,32 @@ mod tests {
         }
         std::fs::remove_dir_all(&dir).unwrap();
     }
+
+    #[test]
+    fn another_model_file_becomes_an_arm_stiffness_fmu_with_its_model_in_resources() {
+        let dir = std::env::temp_dir().join(format!("fmu_build_arm_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let src = workspace_root().join("tests/model_fixtures/test_arm.json");
+        let json = arm_model_json(&src).unwrap();
+        let spec = arm_stiffness_spec(&json, FmiVersion::Fmi2, dir.join("Small.fmu"), &dir.join("stage")).unwrap();
+        let (xml, _) = model_description(&spec).unwrap();
+        // 7 coordinates: R has 49 elements; 11 marker coordinates, 3 muscles.
+        assert!(xml.contains("name=\"R[7,7]\"") && !xml.contains("name=\"R[8,1]\""));
+        assert!(xml.contains("name=\"y[11]\"") && xml.contains("name=\"u[3]\""));
+        let fake = dir.join("lib.so");
+        std::fs::write(&fake, b"\x7fELF").unwrap();
+        package(&fake, &spec).unwrap();
+        let bytes = std::fs::read(dir.join("Small.fmu")).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(text.contains("resources/model.json") && text.contains("binaries/linux64/ArmStiffness.so"));
+
+        // A model without marker coordinates is refused, naming what is missing.
+        let mut file = armstiff::model::Model::from_path(&src).unwrap().spec.clone();
+        file.marker_coordinates.clear();
+        let bare = dir.join("bare.json");
+        std::fs::write(&bare, serde_json::to_string(&file).unwrap()).unwrap();
+        let e = arm_model_json(&bare).unwrap_err().to_string();
+        assert!(e.contains("bare.json") && e.contains("no marker coordinates"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
