@@ -857,4 +857,40 @@ mod tests {
         }
         assert_eq!(m.model_data(), text.as_bytes());
     }
+
+    #[test]
+    fn input_derivatives_of_y_replace_the_differentiator_once_complete() {
+        let trial = default_trial();
+        let h = trial.time[1] - trial.time[0];
+        let mut with = model();
+        let mut without = model();
+        for m in [&mut with, &mut without] {
+            set_frame(m, &trial.y[0]);
+            m.initialize(0.0).unwrap();
+        }
+        let i = *with.idx();
+        assert_eq!(with.max_input_derivative_order(), 2);
+        assert!(matches!(
+            with.set_input_derivative(i.u, 0, 1, 1.0),
+            Err(ModelError::Unsupported(_))
+        ));
+        for k in 0..15 {
+            with.set_input_derivative(i.y, k, 1, 0.0).unwrap();
+            with.set_input_derivative(i.y, k, 2, 0.0).unwrap();
+        }
+        for k in 1..4 {
+            set_frame(&mut with, &trial.y[k]);
+            set_frame(&mut without, &trial.y[k]);
+            with.do_step(trial.time[k - 1], h).unwrap();
+            without.do_step(trial.time[k - 1], h).unwrap();
+        }
+        // ẏ = 0 given by the importer maps to q̇ = 0; the differentiator sees the motion.
+        let qd = |m: &ArmStiffnessModel| {
+            (0..15)
+                .map(|e| m.get_float64(i.qd, e).unwrap().abs())
+                .sum::<f64>()
+        };
+        assert_eq!(qd(&with), 0.0);
+        assert!(qd(&without) > 0.0);
+    }
 }
