@@ -34,7 +34,11 @@ impl BarChart {
         let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let (ylo, yhi, yt) = nice_ticks(lo, hi, 5);
         let slot = 18.0;
-        let (ml, mr, mt, mb) = (62.0, 14.0, 44.0, 115.0);
+        // Labels are rotated by −60°: the bottom margin must hold the longest
+        // one (≈ 6.5 px per character at the default 11 px font), or it is clipped.
+        let longest = self.bars.iter().map(|b| b.label.chars().count()).max().unwrap_or(0) as f64;
+        let (ml, mr, mt) = (62.0, 14.0, 44.0);
+        let mb = (20.0 + longest * 6.5 * (60f64.to_radians()).sin()).max(115.0);
         let aw = slot * self.bars.len().max(1) as f64;
         let ah = 260.0;
         let (width, height) = (ml + aw + mr, mt + ah + mb);
@@ -98,6 +102,27 @@ mod tests {
         let svg = chart.to_svg().unwrap();
         assert_eq!(svg.matches("<rect").count(), 2 + 39, "background, frame and 39 bars");
         assert!(svg.contains(">m38</text>"));
+    }
+
+    #[test]
+    fn the_bottom_margin_holds_the_longest_rotated_label() {
+        let chart = |label: &str| BarChart {
+            title: "t".into(),
+            y_label: String::new(),
+            value_name: String::new(),
+            range_name: String::new(),
+            bars: vec![RangeBar { label: label.into(), value: 1.0, low: 0.5, high: 2.0 }],
+        };
+        let height = |svg: &str| -> f64 {
+            let h = svg.split("height=\"").nth(1).unwrap();
+            h[..h.find('"').unwrap()].parse().unwrap()
+        };
+        let short = height(&chart("m1").to_svg().unwrap());
+        let long = height(&chart("extensor_carpi_radialis_brevis").to_svg().unwrap());
+        // 30 characters at 6.5 px, rotated by 60°: 168.9 px below the axis (+ 20 px of gap),
+        // where the default margin is 115 px.
+        let need = 20.0 + 30.0 * 6.5 * 60f64.to_radians().sin();
+        assert!((long - short - (need - 115.0)).abs() < 1e-9, "{short} vs {long}");
     }
 
     #[test]
