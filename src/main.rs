@@ -17,6 +17,8 @@ enum Cli {
     Model(cli::model::ModelArgs),
     /// Write the default reaching trial as a marker CSV (time, y[1]…y[15]).
     Trial(cli::trial::TrialArgs),
+    /// Run the joint-stiffness estimator offline over a trial and write a CSV (seed 001).
+    Estimate(cli::estimate::EstimateArgs),
     /// Convert an OpenSim .osim model into the project's JSON model format.
     ImportOsim(cli::import_osim::ImportOsimArgs),
 }
@@ -28,6 +30,7 @@ fn main() -> ExitCode {
         Cli::Muscle(args) => cli::muscle::run(&args).map_err(Into::into),
         Cli::Model(args) => cli::model::run(&args).map_err(Into::into),
         Cli::Trial(args) => cli::trial::run(&args).map_err(Into::into),
+        Cli::Estimate(args) => cli::estimate::run(&args).map_err(Into::into),
         Cli::ImportOsim(args) => cli::import_osim::run(&args).map_err(Into::into),
     };
     match result {

@@ -1,0 +1,195 @@
+//! `armstiff estimate [--model FILE] [--markers FILE.csv] [--excitations FILE.csv]
+//! [--mode min_norm|hybrid] [--out FILE.csv]`: runs the joint-stiffness estimator
+//! offline over a trial (default: the embedded reaching trial with the default
+//! synthetic excitations) and writes one CSV line per frame.
+//!
+//! Input CSVs have a header; the markers file needs `time` (s) and `y[1]`…`y[ny]`
+//! (m, rad), the excitations `u[1]`…`u[nm]` (0..1) come from `--excitations` or
+//! from `u[i]` columns of the markers file (as `armstiff trial --with-excitations`
+//! writes them); both files have one row per frame.
+use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
+use armstiff::estimator::qp::QpMode;
+use armstiff::model::default::default_model;
+use armstiff::model::format::CoordinateKind;
+use armstiff::model::Model;
+use armstiff::trial::default_trial;
+use std::fs::File;
+use std::io::{self, BufWriter, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModeArg {
+    MinNorm,
+    Hybrid,
+}
+
+/// Arguments of `armstiff estimate`.
+#[derive(clap::Args, Debug)]
+pub struct EstimateArgs {
+    /// Model file (JSON or .osim); default: the embedded arm model.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Marker CSV (`time`, `y[1]`…`y[ny]`, optional `u[1]`…); default: the embedded trial.
+    #[arg(long, value_name = "FILE.csv")]
+    pub markers: Option<PathBuf>,
+    /// Excitation CSV (`u[1]`…`u[nm]`, one row per marker frame); default: the markers
+    /// file's u columns, or the default trial excitations for the embedded trial.
+    #[arg(long, value_name = "FILE.csv")]
+    pub excitations: Option<PathBuf>,
+    /// Force sharing: seed 001's minimum norm, or closest to the EMG-driven forces.
+    #[arg(long, value_enum, default_value = "min-norm")]
+    pub mode: ModeArg,
+    /// Output CSV (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// A CSV file's header and numeric rows.
+struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+fn read_table(path: &Path) -> Result<Table, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+    let (_, head) = lines.next().ok_or_else(|| format!("{}: empty file", path.display()))?;
+    let header: Vec<String> = head.split(',').map(|s| s.trim().to_string()).collect();
+    let mut rows = Vec::new();
+    for (n, line) in lines {
+        let row = line
+            .split(',')
+            .enumerate()
+            .map(|(c, s)| {
+                s.trim().parse::<f64>().map_err(|_| format!("{}:{}: column {} = {s:?} is not a number", path.display(), n + 1, header.get(c).map_or("?", String::as_str)))
+            })
+            .collect::<Result<Vec<f64>, String>>()?;
+        if row.len() != header.len() {
+            return Err(format!("{}:{}: {} values, the header has {}", path.display(), n + 1, row.len(), header.len()));
+        }
+        rows.push(row);
+    }
+    Ok(Table { header, rows })
+}
+
+impl Table {
+    /// Columns `prefix[1]`…`prefix[n]`, or None when `prefix[1]` is absent.
+    fn columns(&self, prefix: &str, n: usize, path: &Path) -> Result<Option<Vec<Vec<f64>>>, String> {
+        let find = |name: String| self.header.iter().position(|h| *h == name);
+        if find(format!("{prefix}[1]")).is_none() {
+            return Ok(None);
+        }
+        let idx = (1..=n)
+            .map(|i| find(format!("{prefix}[{i}]")).ok_or_else(|| format!("{}: column {prefix}[{i}] missing (the model needs {n})", path.display())))
+            .collect::<Result<Vec<usize>, String>>()?;
+        Ok(Some(self.rows.iter().map(|r| idx.iter().map(|&c| r[c]).collect()).collect()))
+    }
+}
+
+/// Frame times (s), marker coordinates and excitations of the run.
+fn load_inputs(args: &EstimateArgs, model: &Model) -> Result<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>), String> {
+    let (ny, nm) = (model.ny(), model.nm());
+    let (time, y, u_markers) = match &args.markers {
+        None => {
+            let trial = default_trial();
+            if trial.y[0].len() != ny {
+                return Err(format!("the embedded trial has {} marker coordinates, the model {ny}: give --markers", trial.y[0].len()));
+            }
+            let u = if args.excitations.is_none() && nm == default_model().nm() { Some(default_trial_excitations(model, &trial)) } else { None };
+            (trial.time.clone(), trial.y.iter().map(|r| r.to_vec()).collect(), u)
+        }
+        Some(path) => {
+            let t = read_table(path)?;
+            let ti = t.header.iter().position(|h| h == "time").ok_or_else(|| format!("{}: no time column", path.display()))?;
+            let y = t.columns("y", ny, path)?.ok_or_else(|| format!("{}: no y[1] column", path.display()))?;
+            let u = t.columns("u", nm, path)?;
+            (t.rows.iter().map(|r| r[ti]).collect(), y, u)
+        }
+    };
+    let u = match &args.excitations {
+        Some(path) => read_table(path)?.columns("u", nm, path)?.ok_or_else(|| format!("{}: no u[1] column", path.display()))?,
+        None => u_markers.ok_or("no excitations: give --excitations FILE.csv or u[i] columns in the markers file")?,
+    };
+    if u.len() != y.len() {
+        return Err(format!("{} excitation rows for {} marker frames", u.len(), y.len()));
+    }
+    for k in 1..time.len() {
+        if !(time[k] > time[k - 1]) {
+            return Err(format!("time must increase: row {} has {} after {}", k + 1, time[k], time[k - 1]));
+        }
+    }
+    Ok((time, y, u))
+}
+
+/// Column name unit of a diagonal stiffness entry.
+fn stiffness_unit(model: &Model, j: usize) -> &'static str {
+    match model.coordinates[j].kind {
+        CoordinateKind::Revolute => "Nm_per_rad",
+        CoordinateKind::Prismatic => "N_per_m",
+    }
+}
+
+fn header(model: &Model) -> String {
+    let mut h = vec!["time_s".to_string()];
+    for c in &model.coordinates {
+        h.push(format!("q_{}_{}", c.name, if c.kind == CoordinateKind::Revolute { "rad" } else { "m" }));
+    }
+    for m in &model.muscles {
+        h.push(format!("phi_{}_N", m.name));
+    }
+    for prefix in ["R", "R_min", "R_max"] {
+        for (j, c) in model.coordinates.iter().enumerate() {
+            h.push(format!("{prefix}_{}_{}", c.name, stiffness_unit(model, j)));
+        }
+    }
+    h.extend(["qp_status".into(), "torque_residual_Nm".into(), "torque_norm_Nm".into(), "ik_residual_m_rad".into()]);
+    h.join(",")
+}
+
+/// Runs the estimator over the trial; errors name the frame.
+pub fn run(args: &EstimateArgs) -> Result<(), String> {
+    let model = match &args.model {
+        Some(p) => Model::from_path(p).map_err(|e| e.to_string())?,
+        None => default_model(),
+    };
+    let (time, y, u) = load_inputs(args, &model)?;
+    let mode = match args.mode {
+        ModeArg::MinNorm => QpMode::MinNorm,
+        ModeArg::Hybrid => QpMode::Hybrid,
+    };
+    let mut est = Estimator::new(model, EstimatorOptions { mode, ..EstimatorOptions::default() }).map_err(|e| e.to_string())?;
+    let sink: Box<dyn Write> = match &args.out {
+        Some(path) => Box::new(File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?),
+        None => Box::new(io::stdout()),
+    };
+    let mut w = BufWriter::new(sink);
+    let io_err = |e: io::Error| format!("writing the output: {e}");
+    writeln!(w, "{}", header(est.model())).map_err(io_err)?;
+    let frames = time.len();
+    let progress = io::stderr().is_terminal();
+    let nq = est.nq();
+    for k in 0..frames {
+        let h = if k == 0 { 0.0 } else { time[k] - time[k - 1] };
+        let o = est
+            .step(h, &StepInput { y: &y[k], u: &u[k], f_ext: None, y_dot: None, y_ddot: None })
+            .map_err(|e| format!("frame {} (t = {} s): {e}", k + 1, time[k]))?;
+        write!(w, "{}", time[k]).map_err(io_err)?;
+        let diag = |m: &nalgebra::DMatrix<f64>| (0..nq).map(move |j| m[(j, j)]).collect::<Vec<f64>>();
+        for v in o.q.iter().chain(&o.phi).chain(&diag(&o.r)).chain(&diag(&o.r_min)).chain(&diag(&o.r_max)) {
+            write!(w, ",{v:e}").map_err(io_err)?;
+        }
+        writeln!(w, ",{},{:e},{:e},{:e}", o.qp_status, o.torque_residual, o.torque_norm, o.ik_residual).map_err(io_err)?;
+        if k % 100 == 0 || k + 1 == frames {
+            let line = format!("estimate: frame {}/{frames} (t = {:.3} s)", k + 1, time[k]);
+            if progress {
+                eprint!("\r{line}");
+            } else if k + 1 == frames {
+                eprintln!("{line}");
+            }
+        }
+    }
+    if progress {
+        eprintln!();
+    }
+    w.flush().map_err(io_err)
+}

@@ -1,0 +1,56 @@
+//! `armstiff estimate`: the embedded trial end to end, a marker file with excitation
+//! columns, and bad input reported on stderr with a non-zero status.
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_armstiff"))
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("armstiff_cli_estimate_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+#[test]
+fn estimate_writes_a_csv_per_frame_from_a_trial_file() {
+    // A 60-frame cut of the trial (with its excitation columns) keeps the debug run short.
+    let trial = tmp("trial.csv");
+    let st = bin().args(["trial", "--with-excitations", "--out"]).arg(&trial).status().expect("run trial");
+    assert!(st.success());
+    let text = std::fs::read_to_string(&trial).expect("trial csv");
+    let cut: String = text.lines().take(61).map(|l| format!("{l}\n")).collect();
+    std::fs::write(&trial, cut).expect("write cut");
+    let out = tmp("est.csv");
+    let o = bin().args(["estimate", "--mode", "hybrid", "--markers"]).arg(&trial).arg("--out").arg(&out).output().expect("run estimate");
+    assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("frame 60/60"), "progress line: {}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(&out).expect("output");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    // time + 15 q + 39 phi + 3 × 15 stiffness diagonals + 4 status/residual columns.
+    assert_eq!(header.len(), 1 + 15 + 39 + 45 + 4, "{header:?}");
+    for name in ["time_s", "q_elbow_rz_rad", "phi_biceps_long_head_N", "R_elbow_rz_Nm_per_rad", "R_min_wrist_pz_N_per_m", "R_max_gh_rz_Nm_per_rad", "qp_status", "torque_residual_Nm", "ik_residual_m_rad"] {
+        assert!(header.contains(&name), "no column {name}");
+    }
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().expect("number")).collect()).collect();
+    assert_eq!(rows.len(), 60);
+    let col = |n: &str| header.iter().position(|h| *h == n).expect("column");
+    let (r, lo, hi) = (col("R_elbow_rz_Nm_per_rad"), col("R_min_elbow_rz_Nm_per_rad"), col("R_max_elbow_rz_Nm_per_rad"));
+    for row in &rows {
+        assert!(row.iter().all(|v| v.is_finite()));
+        assert!(row[lo] <= row[r] && row[r] <= row[hi] && row[r] > 1.0, "elbow R {} in [{}, {}]", row[r], row[lo], row[hi]);
+    }
+}
+
+#[test]
+fn estimate_reports_bad_input_on_stderr() {
+    let o = bin().args(["estimate", "--markers", "/nonexistent/markers.csv"]).output().expect("run");
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read /nonexistent/markers.csv"));
+    let bad = tmp("bad.csv");
+    std::fs::write(&bad, "time,y[1]\n0,0.1\n").expect("write");
+    let o = bin().args(["estimate", "--markers"]).arg(&bad).output().expect("run");
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("column y[2] missing"), "{}", String::from_utf8_lossy(&o.stderr));
+}
