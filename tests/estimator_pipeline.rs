@@ -143,6 +143,12 @@ fn stiffness_summary_against_seed_001() {
         let ((r_lo, r_hi), (x_lo, x_hi)) = ranges(run, j);
         eprintln!("{name:10} R {r_lo:8.2} .. {r_hi:8.2}   R_max {x_lo:8.2} .. {x_hi:8.2} N·m/rad");
     }
+    for (j, c) in run.model.coordinates.iter().enumerate() {
+        let out = run.frames.iter().filter(|f| !(f.r_min_diag[j] <= f.r_diag[j] && f.r_diag[j] <= f.r_max_diag[j])).count();
+        if out > 0 {
+            eprintln!("R_min <= R <= R_max fails at {} in {out} frames", c.name);
+        }
+    }
     let penal = run.frames.iter().filter(|f| f.qp_status != 0).count();
     eprintln!("penalised frames: {penal} of {}", run.frames.len());
 }
@@ -188,10 +194,10 @@ fn wrist_stiffness_is_of_seed_001_order() {
 
 #[test]
 fn stiffness_bounds_enclose_the_estimate_on_the_diagonal() {
-    // R is affine in Φ through K_M = γΦ/x₀ (seed 001 Eq. 12): R_jj − R_min,jj =
-    // Σ_m (Φ − Φ_min)_m (γ r_mj²/x₀ − H_m,jj), which is ≥ 0 where γ r²/x₀ ≥ H_m,jj
-    // for every crossing muscle. That holds at the arm's revolute joints (see the README);
-    // the prismatic slides and the scapular coordinates are reported, not asserted.
+    // R = rᵀK_M r + Σ Φ_m H_m is affine in Φ (K_M = γΦ/x₀, seed 001 Eqs. 7, 12): R_jj − R_min,jj =
+    // Σ_m (Φ − Φ_min)_m (γ r_mj²/x₀ + H_m,jj), ≥ 0 wherever H_m,jj ≥ −γ r_mj²/x₀ for every muscle
+    // (the estimator README's condition), and likewise up to R_max. Asserted at the arm's
+    // revolute joints named below; not asserted at the scapular coordinates and slides.
     let run = full_run();
     for name in ["elbow_rz", "gh_rx", "gh_ry", "gh_rz", "wrist_ry", "wrist_rz"] {
         let j = coord(&run.model, name);
