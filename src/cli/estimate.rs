@@ -86,8 +86,11 @@ impl Table {
     }
 }
 
-/// Frame times (s), marker coordinates and excitations of the run.
-fn load_inputs(args: &EstimateArgs, model: &Model) -> Result<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>), String> {
+/// Frame times (s), marker coordinates (m, rad) and excitations (0..1), one row per frame.
+type Inputs = (Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>);
+
+/// The inputs of the run.
+fn load_inputs(args: &EstimateArgs, model: &Model) -> Result<Inputs, String> {
     let (ny, nm) = (model.ny(), model.nm());
     let (time, y, u_markers) = match &args.markers {
         None => {
@@ -114,7 +117,7 @@ fn load_inputs(args: &EstimateArgs, model: &Model) -> Result<(Vec<f64>, Vec<Vec<
         return Err(format!("{} excitation rows for {} marker frames", u.len(), y.len()));
     }
     for k in 1..time.len() {
-        if !(time[k] > time[k - 1]) {
+        if time[k].partial_cmp(&time[k - 1]) != Some(std::cmp::Ordering::Greater) {
             return Err(format!("time must increase: row {} has {} after {}", k + 1, time[k], time[k - 1]));
         }
     }

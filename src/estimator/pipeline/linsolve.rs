@@ -28,7 +28,8 @@ impl NormalSolver {
         for c in 0..nq {
             let p = (c..nq).max_by(|&i, &j| self.a[(i, c)].abs().total_cmp(&self.a[(j, c)].abs())).unwrap_or(c);
             let pivot = self.a[(p, c)];
-            if !(pivot.abs() > 1e-12 * scale) {
+            // NaN pivots fail too.
+            if pivot.abs().partial_cmp(&(1e-12 * scale)) != Some(std::cmp::Ordering::Greater) {
                 return Err(pivot);
             }
             if p != c {
