@@ -119,8 +119,11 @@ pub struct StepOutput {
     /// R from Φ_max.
     pub r_max: DMatrix<f64>,
     /// Stiffness at the marker coordinates (ny×ny; N/m, N·m/rad, mixed), by the
-    /// congruence of Chen & Kao (2000).
+    /// congruence of Chen & Kao (2000). Needs a square W (ny = nq): for other models it
+    /// stays zero and `has_cartesian` is false.
     pub k_cartesian: DMatrix<f64>,
+    /// Whether `k_cartesian` is computed (the model has ny = nq).
+    pub has_cartesian: bool,
     /// Per-coordinate Poynting–Thomson analysis of the lumped crossing units.
     pub joint_pt: Vec<JointPt>,
     /// 0: rᵀΦ = T solved; 1: penalised (T out of reach of the bounds; the residual is
@@ -160,6 +163,7 @@ impl StepOutput {
             r_min: DMatrix::zeros(nq, nq),
             r_max: DMatrix::zeros(nq, nq),
             k_cartesian: DMatrix::zeros(ny, ny),
+            has_cartesian: false,
             joint_pt,
             qp_status: 0,
             qp_solves: 0,
@@ -195,7 +199,8 @@ pub struct Estimator {
     diff: Differentiator,
     qp: ForceSolver,
     stiffness: StiffnessAssembler,
-    cartesian: CartesianStiffness,
+    /// None unless ny = nq (the congruence inverts W).
+    cartesian: Option<CartesianStiffness>,
     joint_pt: JointPtAnalyser,
     normal: NormalSolver,
     /// Current IK solution (rad, m) and whether a first step has been taken.
@@ -287,7 +292,7 @@ impl Estimator {
             diff,
             qp,
             stiffness: StiffnessAssembler::new(nm, nq),
-            cartesian: CartesianStiffness::new(ny),
+            cartesian: (ny == nq).then(|| CartesianStiffness::new(ny)),
             joint_pt,
             normal: NormalSolver::new(nq),
             q: model.default_q(),
@@ -497,12 +502,14 @@ impl Estimator {
             x0: &self.x0,
             gamma: self.options.gamma,
         })?;
-        self.cartesian.compute(&CartesianInput {
-            joint_stiffness: self.stiffness.joint(),
-            jacobian: &self.ws.w,
-            marker_hessians: &self.ws.y_hessians,
-            external_force: &self.f_ext,
-        })?;
+        if let Some(cartesian) = self.cartesian.as_mut() {
+            cartesian.compute(&CartesianInput {
+                joint_stiffness: self.stiffness.joint(),
+                jacobian: &self.ws.w,
+                marker_hessians: &self.ws.y_hessians,
+                external_force: &self.f_ext,
+            })?;
+        }
         self.joint_pt.analyse(&JointPtInput {
             moment_arms: &self.r,
             k_s: self.bank.k_s(),
@@ -528,7 +535,10 @@ impl Estimator {
         o.r.copy_from(self.stiffness.joint());
         o.r_min.copy_from(self.stiffness.joint_min());
         o.r_max.copy_from(self.stiffness.joint_max());
-        o.k_cartesian.copy_from(self.cartesian.stiffness());
+        o.has_cartesian = self.cartesian.is_some();
+        if let Some(cartesian) = &self.cartesian {
+            o.k_cartesian.copy_from(cartesian.stiffness());
+        }
         o.joint_pt.copy_from_slice(self.joint_pt.results());
         o.qp_status = self.qp.last_status().code();
         o.qp_solves = self.qp_solves;
