@@ -1,0 +1,101 @@
+//! The main job's trial runner on a short reach through the ArmStiffness
+//! FMI 2.0 FMU (the debug cdylib packaged into a temp dir): every frame
+//! recorded, the FMU's q follows the trial's, the forces keep their bounds,
+//! the reports are written; bad inputs are named errors.
+use std::path::PathBuf;
+
+use armstiff::estimator::pipeline::default_trial_excitations;
+use armstiff::fmu_models::ModelKind;
+use armstiff::model::default::default_model;
+use armstiff::trial::{generate_trial, Trial, TrialSpec};
+use fmu_build::report::DISCARDED;
+use fmu_build::trial_run::{run_fmu_trial, write_reports, TrialRunError};
+use fmu_build::{builtin_spec, package, target_dir, FmiVersion};
+
+/// The newest `libarmstiff.so` cargo built (as in tests/import.rs).
+fn cdylib() -> PathBuf {
+    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
+    for profile in ["debug", "release"] {
+        for dir in [target_dir().join(profile).join("deps"), target_dir().join(profile)] {
+            let p = dir.join("libarmstiff.so");
+            if let Ok(t) = std::fs::metadata(&p).and_then(|m| m.modified()) {
+                found.push((t, p));
+            }
+        }
+    }
+    found.sort();
+    found.pop().map(|(_, p)| p).expect("libarmstiff.so built under target/")
+}
+
+/// 25 frames at the default trial's frame rate, a 5 mm minimum-jerk reach.
+fn short_trial() -> Trial {
+    let h = 1.2 / 2999.0;
+    let spec = TrialSpec {
+        duration_s: 24.0 * h,
+        frames: 25,
+        onset_s: 0.0,
+        movement_s: 24.0 * h,
+        distance_m: 0.005,
+        ..TrialSpec::default()
+    };
+    generate_trial(&default_model(), &spec).expect("short trial")
+}
+
+fn packaged(dir: &tempfile::TempDir) -> PathBuf {
+    let out = dir.path().join("ArmStiffness.fmu");
+    let spec = builtin_spec(ModelKind::ArmStiffness, FmiVersion::Fmi2, out.clone(), &dir.path().join("staging"))
+        .expect("spec");
+    package(&cdylib(), &spec).expect("packaging");
+    out
+}
+
+#[test]
+fn a_short_reach_through_the_fmu_is_recorded_frame_by_frame_and_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = packaged(&dir);
+    let model = default_model();
+    let trial = short_trial();
+    let u = default_trial_excitations(&model, &trial);
+    let (rec, elapsed) = run_fmu_trial(&fmu, &model, &trial, &u, false).expect("trial run");
+    assert!(elapsed > 0.0);
+    assert_eq!(rec.frames.len(), trial.time.len());
+    assert_eq!(rec.time, trial.time);
+    assert_eq!(rec.coordinates.len(), 15);
+    assert_eq!(rec.muscles.len(), model.muscles.len());
+    for (k, fr) in rec.frames.iter().enumerate() {
+        assert_ne!(fr.qp_status, DISCARDED, "frame {k} discarded");
+        assert!((0..=1).contains(&fr.qp_status), "frame {k}: qp_status {}", fr.qp_status);
+        for (j, (&a, &b)) in fr.q.iter().zip(&trial.q[k]).enumerate() {
+            assert!((a - b).abs() < 1e-6, "frame {k}: q[{j}] = {a} vs the trial's {b}");
+        }
+        for m in 0..fr.phi.len() {
+            assert!(fr.phi_min[m] - 1e-6 <= fr.phi[m] && fr.phi[m] <= fr.phi_max[m] + 1e-6, "frame {k}, muscle {m}");
+        }
+        assert!(fr.r_diag.iter().chain(&fr.tau).all(|v| v.is_finite()), "frame {k}");
+    }
+    let out = tempfile::tempdir().unwrap();
+    let [csv, stiffness, forces] = write_reports(&rec, out.path()).expect("reports");
+    let text = std::fs::read_to_string(csv).unwrap();
+    assert_eq!(text.lines().count(), 1 + trial.time.len());
+    for svg in [stiffness, forces] {
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("valid SVG XML");
+        assert_eq!(doc.root_element().tag_name().name(), "svg", "{}", svg.display());
+    }
+}
+
+#[test]
+fn wrong_inputs_and_a_missing_fmu_are_named_errors() {
+    let model = default_model();
+    let trial = short_trial();
+    let mut u = default_trial_excitations(&model, &trial);
+    u[3].pop();
+    let e = run_fmu_trial(&PathBuf::from("/nonexistent/ArmStiffness.fmu"), &model, &trial, &u, false).unwrap_err();
+    assert!(matches!(e, TrialRunError::Shape { what: "excitations per frame", found: 38, expected: 39 }), "{e}");
+    u.pop();
+    let e = run_fmu_trial(&PathBuf::from("/nonexistent/ArmStiffness.fmu"), &model, &trial, &u, false).unwrap_err();
+    assert!(matches!(e, TrialRunError::Shape { what: "excitation frames", .. }), "{e}");
+    let u = default_trial_excitations(&model, &trial);
+    let e = run_fmu_trial(&PathBuf::from("/nonexistent/ArmStiffness.fmu"), &model, &trial, &u, false).unwrap_err();
+    assert!(e.to_string().contains("/nonexistent/ArmStiffness.fmu"), "{e}");
+}
