@@ -2,8 +2,9 @@
 //! default synthetic excitations (seed 001's setting): force bounds, torque balance,
 //! the stiffness envelope against seed 001, transactional errors, save/restore.
 //!
-//! The full 3000-frame trial runs once per test binary (`OnceLock`); tests that need
-//! no trajectory use a few frames.
+//! The full 3000-frame trial runs once (`OnceLock`, and one test `default_trial_properties`
+//! checks all its properties, since nextest gives every test its own process); tests that
+//! need no trajectory use a few frames.
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorError, EstimatorOptions, StepInput, StepOutput};
 use armstiff::model::default::default_model;
 use armstiff::model::Model;
@@ -73,6 +74,18 @@ fn step_h(trial: &Trial, k: usize) -> f64 {
     }
 }
 
+/// Every property of the full trial in one test: nextest runs each test in its own
+/// process, so the 3000-frame trial (about 100 s in a debug build) runs only once.
+#[test]
+fn default_trial_properties() {
+    stiffness_summary_against_seed_001();
+    forces_lie_within_their_bounds_every_frame();
+    torque_residual_is_below_one_percent_where_solved();
+    elbow_flexion_stiffness_is_in_seed_001_envelope();
+    shoulder_stiffness_is_of_seed_001_order();
+    stiffness_bounds_enclose_the_estimate_on_the_diagonal();
+}
+
 /// The full trial, once.
 fn full_run() -> &'static Run {
     static RUN: OnceLock<Run> = OnceLock::new();
@@ -93,7 +106,6 @@ fn coord(model: &Model, name: &str) -> usize {
     model.coordinate_index(name).unwrap_or_else(|| panic!("coordinate {name}"))
 }
 
-#[test]
 fn forces_lie_within_their_bounds_every_frame() {
     let run = full_run();
     for (k, f) in run.frames.iter().enumerate() {
@@ -121,7 +133,6 @@ fn most_frames_solve_the_torque_equality() {
     assert!(solved * 2 > run.frames.len(), "only {solved} of {} frames solved", run.frames.len());
 }
 
-#[test]
 fn torque_residual_is_below_one_percent_where_solved() {
     let run = full_run();
     for f in run.frames.iter().filter(|f| f.qp_status == 0) {
@@ -135,7 +146,6 @@ fn ranges(run: &Run, j: usize) -> ((f64, f64), (f64, f64)) {
     (mm(&mut run.frames.iter().map(|f| f.r_diag[j])), mm(&mut run.frames.iter().map(|f| f.r_max_diag[j])))
 }
 
-#[test]
 fn stiffness_summary_against_seed_001() {
     let run = full_run();
     for name in ["elbow_rz", "gh_rz", "gh_rx", "gh_ry", "wrist_ry", "wrist_rz"] {
@@ -153,7 +163,6 @@ fn stiffness_summary_against_seed_001() {
     eprintln!("penalised frames: {penal} of {}", run.frames.len());
 }
 
-#[test]
 fn elbow_flexion_stiffness_is_in_seed_001_envelope() {
     // Seed 001 Sec. 3: the elbow-flexion estimate ranges ~10–83 N·m/rad and its maximal-
     // activation bound 43–251 N·m/rad. Our trial, excitations and muscle set differ from the
@@ -167,7 +176,6 @@ fn elbow_flexion_stiffness_is_in_seed_001_envelope() {
     assert!(x_lo >= 43.0 / 3.0 && x_hi <= 3.0 * 251.0, "elbow R_max {x_lo}..{x_hi} N·m/rad");
 }
 
-#[test]
 fn shoulder_stiffness_is_of_seed_001_order() {
     // Seed 001: shoulder R_Z_GH 5.45–16.02 N·m/rad (estimate) and 11.2–19.97 (bound).
     // "Same order": the trial maximum within a factor 10.
@@ -192,7 +200,6 @@ fn wrist_stiffness_is_of_seed_001_order() {
     }
 }
 
-#[test]
 fn stiffness_bounds_enclose_the_estimate_on_the_diagonal() {
     // R = rᵀK_M r + Σ Φ_m H_m is affine in Φ (K_M = γΦ/x₀, seed 001 Eqs. 7, 12): R_jj − R_min,jj =
     // Σ_m (Φ − Φ_min)_m (γ r_mj²/x₀ + H_m,jj), ≥ 0 wherever H_m,jj ≥ −γ r_mj²/x₀ for every muscle
