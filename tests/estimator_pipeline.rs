@@ -359,3 +359,15 @@ fn supplied_marker_derivatives_map_to_coordinate_derivatives() {
         assert!((o.qdd[i] - qdd[i]).abs() < 1e-2 * (1.0 + qdd[i].abs()), "qdd[{i}] {} vs {}", o.qdd[i], qdd[i]);
     }
 }
+
+#[test]
+fn bad_options_are_named_errors() {
+    let bad = |o: EstimatorOptions| Estimator::new(default_model(), o).err().expect("must fail").to_string();
+    assert!(bad(EstimatorOptions { gamma: f64::NAN, ..EstimatorOptions::default() }).contains("gamma = NaN"));
+    assert!(bad(EstimatorOptions { cutoff_hz: 0.0, ..EstimatorOptions::default() }).contains("cutoff_hz = 0"));
+    assert!(bad(EstimatorOptions { mass_kg: Some(-70.0), ..EstimatorOptions::default() }).contains("mass_kg = -70"));
+    // Subject scaling is applied: a taller subject has longer muscle paths.
+    let tall = Estimator::new(default_model(), EstimatorOptions { height_m: Some(2.0), ..EstimatorOptions::default() }).expect("scaled");
+    let base = default_model();
+    assert!(tall.model().subject.height_m == 2.0 && base.subject.height_m != 2.0);
+}

@@ -34,3 +34,34 @@ impl Differentiator {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::estimator::differentiator::DerivativeSource;
+
+    #[test]
+    fn restored_filter_continues_bit_identically_and_bad_state_is_refused() {
+        let mut a = Differentiator::new(2, 10.0).expect("new");
+        for k in 0..5 {
+            let t = 4e-4 * k as f64;
+            a.step(4e-4, &[t.sin(), t * t], DerivativeSource::Filter).expect("step");
+        }
+        let mut saved = Vec::new();
+        a.write_state(&mut saved);
+        assert_eq!(saved.len(), a.state_len());
+        let mut b = Differentiator::new(2, 10.0).expect("new");
+        assert!(b.read_state(&saved));
+        for k in 5..10 {
+            let t = 4e-4 * k as f64;
+            a.step(4e-4, &[t.sin(), t * t], DerivativeSource::Filter).expect("a");
+            b.step(4e-4, &[t.sin(), t * t], DerivativeSource::Filter).expect("b");
+            assert_eq!(a.velocity(), b.velocity());
+            assert_eq!(a.acceleration(), b.acceleration());
+        }
+        let mut bad = saved.clone();
+        bad[0] = 7.0;
+        assert!(!b.read_state(&bad));
+        assert!(!b.read_state(&saved[1..]));
+    }
+}

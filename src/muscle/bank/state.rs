@@ -108,3 +108,51 @@ impl MuscleBank {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::muscle::{MuscleBank, MuscleOptions, MuscleParams};
+
+    fn params() -> MuscleParams {
+        MuscleParams {
+            mass_kg: 0.1,
+            tendon_length_m: 0.2,
+            optimal_fascicle_length_m: 0.1,
+            pcsa_m2: 0.001,
+            phi0_n: 300.0,
+            x_path_m: 0.35,
+            x_max_rel: 1.3,
+            u_r: 0.8,
+            slow_fraction: 0.5,
+            fast_fraction: 0.5,
+            pennation_rad: 0.0,
+        }
+    }
+
+    #[test]
+    fn restored_bank_continues_bit_identically_and_wrong_sizes_are_refused() {
+        let p = params();
+        let mut a = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
+        a.step(&[0.3, 0.31], &[0.0, 0.0], &[0.2, 0.4], 4e-4).expect("init");
+        for k in 1..4 {
+            let x = 0.3 + 1e-4 * k as f64;
+            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("step");
+        }
+        let mut saved = Vec::new();
+        a.write_state(&mut saved);
+        assert_eq!(saved.len(), a.state_len());
+        let mut b = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
+        assert!(b.read_state(&saved));
+        assert_eq!(a.force(), b.force());
+        for k in 4..8 {
+            let x = 0.3 + 1e-4 * k as f64;
+            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("a");
+            b.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("b");
+            assert_eq!(a.force(), b.force());
+            assert_eq!(a.force_min(), b.force_min());
+            assert_eq!(a.k_s(), b.k_s());
+        }
+        let mut one = MuscleBank::new(&[p], MuscleOptions::default()).expect("bank");
+        assert!(!one.read_state(&saved));
+    }
+}
