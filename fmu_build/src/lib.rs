@@ -2,6 +2,9 @@
 //! from the model's variable table, the binary as
 //! `binaries/<platform>/<modelIdentifier>.so`, `resources/fmu.json` (which
 //! model the one shared library serves) and `documentation/index.html`.
+pub mod report;
+pub mod trial_run;
+
 use std::fmt;
 use std::fs::File;
 use std::io::Write;
@@ -294,7 +297,75 @@ pub fn builtin_fmus() -> Vec<(ModelKind, FmiVersion, &'static str)> {
     vec![
         (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint.fmu"),
         (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.fmu"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi2, "ArmStiffness.fmu"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi3, "ArmStiffness_fmi3.fmu"),
     ]
+}
+
+/// The spec of a built-in FMU. An ArmStiffness FMU carries its (default) arm
+/// model as `resources/model.json`, staged under `staging`.
+pub fn builtin_spec(
+    kind: ModelKind,
+    fmi: FmiVersion,
+    out: PathBuf,
+    staging: &Path,
+) -> Result<PackageSpec, BuildError> {
+    match kind {
+        ModelKind::ArmStiffness => {
+            arm_stiffness_spec(&armstiff::arm_fmu::default_model_json(), fmi, out, staging)
+        }
+        _ => Ok(PackageSpec::builtin(kind, fmi, out)),
+    }
+}
+
+/// The spec of an ArmStiffness FMU for the JSON model-file text `model_json`,
+/// which is written to `staging/model.json` and packaged as `resources/model.json`.
+pub fn arm_stiffness_spec(
+    model_json: &str,
+    fmi: FmiVersion,
+    out: PathBuf,
+    staging: &Path,
+) -> Result<PackageSpec, BuildError> {
+    std::fs::create_dir_all(staging).map_err(io(staging))?;
+    let file = staging.join(fmu_models::ARM_MODEL_FILE);
+    std::fs::write(&file, model_json).map_err(io(&file))?;
+    Ok(PackageSpec {
+        config: FmuConfig {
+            model: ModelKind::ArmStiffness.name().into(),
+            model_file: Some(fmu_models::ARM_MODEL_FILE.into()),
+        },
+        model_file_src: Some(file),
+        fmi,
+        out,
+    })
+}
+
+/// Why another model file cannot become an ArmStiffness FMU.
+#[derive(Debug)]
+pub struct ModelFileError {
+    pub path: PathBuf,
+    pub reason: String,
+}
+
+impl fmt::Display for ModelFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "model file {}: {}", self.path.display(), self.reason)
+    }
+}
+
+impl std::error::Error for ModelFileError {}
+
+/// Reads a model file (JSON, or `.osim` through the importer) and returns its
+/// JSON text, refusing a model the ArmStiffness FMU cannot serve (no marker
+/// coordinates, no muscles, ...) with what is missing named.
+pub fn arm_model_json(path: &Path) -> Result<String, ModelFileError> {
+    let err = |reason: String| ModelFileError {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let model = armstiff::model::Model::from_path(path).map_err(|e| err(e.to_string()))?;
+    armstiff::arm_fmu::arm_table(&model).map_err(err)?;
+    Ok(model.to_json())
 }
 
 /// Checked-in modelDescription files: (kind, version, path under `modelDescription/`).
@@ -302,6 +373,8 @@ pub fn checked_in_model_descriptions() -> Vec<(ModelKind, FmiVersion, &'static s
     vec![
         (ModelKind::PtJoint, FmiVersion::Fmi2, "PTJoint_fmi2.xml"),
         (ModelKind::PtJoint, FmiVersion::Fmi3, "PTJoint_fmi3.xml"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi2, "ArmStiffness_fmi2.xml"),
+        (ModelKind::ArmStiffness, FmiVersion::Fmi3, "ArmStiffness_fmi3.xml"),
     ]
 }
 
@@ -362,6 +435,34 @@ mod tests {
         ] {
             assert!(text.contains(name), "{name} missing from the archive");
         }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn another_model_file_becomes_an_arm_stiffness_fmu_with_its_model_in_resources() {
+        let dir = std::env::temp_dir().join(format!("fmu_build_arm_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let src = workspace_root().join("tests/model_fixtures/test_arm.json");
+        let json = arm_model_json(&src).unwrap();
+        let spec = arm_stiffness_spec(&json, FmiVersion::Fmi2, dir.join("Small.fmu"), &dir.join("stage")).unwrap();
+        let (xml, _) = model_description(&spec).unwrap();
+        // 7 coordinates: R has 49 elements; 11 marker coordinates, 3 muscles.
+        assert!(xml.contains("name=\"R[7,7]\"") && !xml.contains("name=\"R[8,1]\""));
+        assert!(xml.contains("name=\"y[11]\"") && xml.contains("name=\"u[3]\""));
+        let fake = dir.join("lib.so");
+        std::fs::write(&fake, b"\x7fELF").unwrap();
+        package(&fake, &spec).unwrap();
+        let bytes = std::fs::read(dir.join("Small.fmu")).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(text.contains("resources/model.json") && text.contains("binaries/linux64/ArmStiffness.so"));
+
+        // A model without marker coordinates is refused, naming what is missing.
+        let mut file = armstiff::model::Model::from_path(&src).unwrap().spec.clone();
+        file.marker_coordinates.clear();
+        let bare = dir.join("bare.json");
+        std::fs::write(&bare, serde_json::to_string(&file).unwrap()).unwrap();
+        let e = arm_model_json(&bare).unwrap_err().to_string();
+        assert!(e.contains("bare.json") && e.contains("no marker coordinates"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
