@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The main job: builds the release binaries and runs the default job.
+# The main job: builds the four FMUs (PTJoint and ArmStiffness, FMI 2.0 and 3.0)
+# into target/fmu/ and runs the embedded default reaching trial through
+# ArmStiffness.fmu, writing target/fmu/reach.csv, reach_stiffness.svg and
+# reach_forces.svg. Also builds the `armstiff` command-line tool.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-cargo build --release
-# The FMUs: target/fmu/PTJoint.fmu (FMI 2.0) and target/fmu/PTJoint_fmi3.fmu (FMI 3.0).
-cargo run --release -q -p fmu_build
+cargo build --release --bin armstiff
+cargo run --release -p fmu_build
