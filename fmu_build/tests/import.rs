@@ -11,33 +11,10 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
-use fmu_build::{package, target_dir, FmiVersion, PackageSpec};
+use fmu_build::{package, FmiVersion, PackageSpec};
 
-/// The cdylib cargo built with this test: the newest `libarmstiff.so` of the
-/// debug/release output and deps folders (`deps/` holds the copy built as this
-/// test's dependency; the uplifted one beside it can be older).
-fn cdylib() -> PathBuf {
-    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
-    for profile in ["debug", "release"] {
-        for dir in [
-            target_dir().join(profile).join("deps"),
-            target_dir().join(profile),
-        ] {
-            let p = dir.join("libarmstiff.so");
-            if let Ok(t) = std::fs::metadata(&p).and_then(|m| m.modified()) {
-                found.push((t, p));
-            }
-        }
-    }
-    found.sort();
-    match found.pop() {
-        Some((_, p)) => p,
-        None => panic!(
-            "libarmstiff.so not found under {}: build the armstiff cdylib first",
-            target_dir().display()
-        ),
-    }
-}
+mod support;
+use support::cdylib;
 
 fn packaged(fmi: FmiVersion, dir: &tempfile::TempDir) -> PathBuf {
     let out = dir.path().join(match fmi {

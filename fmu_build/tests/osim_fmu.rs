@@ -1,40 +1,15 @@
 //! An ArmStiffness FMU built from an OpenSim model (issue 7): OpenSim's arm26
 //! (wrapped paths, Thelen muscles) is imported, packaged with the cdylib and
 //! co-simulated with the `fmi` import crate at its default pose.
-use std::path::PathBuf;
 
 use armstiff::arm_fmu::ArmStiffnessModel;
 use armstiff::cosim::CoSimModel;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
-use fmu_build::{arm_model_json, arm_stiffness_spec, package, target_dir, FmiVersion};
+use fmu_build::{arm_model_json, arm_stiffness_spec, package, FmiVersion};
 
-fn shared_dir() -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var("CI").map(|v| v == "true").unwrap_or(false) {
-        panic!("../shared is missing at {} but CI=true", dir.display());
-    }
-    eprintln!("skipped: ../shared not found at {}", dir.display());
-    None
-}
-
-/// The newest `libarmstiff.so` cargo built (see tests/import.rs for why the newest).
-fn cdylib() -> PathBuf {
-    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
-    for profile in ["debug", "release"] {
-        for dir in [target_dir().join(profile).join("deps"), target_dir().join(profile)] {
-            let p = dir.join("libarmstiff.so");
-            if let Ok(t) = std::fs::metadata(&p).and_then(|m| m.modified()) {
-                found.push((t, p));
-            }
-        }
-    }
-    found.sort();
-    found.pop().map(|(_, p)| p).expect("libarmstiff.so not built")
-}
+mod support;
+use support::{cdylib, shared_dir};
 
 #[test]
 fn arm26_osim_becomes_an_arm_stiffness_fmu_that_steps_at_its_default_pose() {

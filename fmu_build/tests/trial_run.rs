@@ -10,22 +10,10 @@ use armstiff::model::default::default_model;
 use armstiff::trial::{generate_trial, Trial, TrialSpec};
 use fmu_build::report::DISCARDED;
 use fmu_build::trial_run::{run_fmu_trial, write_reports, TrialRunError};
-use fmu_build::{builtin_spec, package, target_dir, FmiVersion};
+use fmu_build::{builtin_spec, package, FmiVersion};
 
-/// The newest `libarmstiff.so` cargo built (as in tests/import.rs).
-fn cdylib() -> PathBuf {
-    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
-    for profile in ["debug", "release"] {
-        for dir in [target_dir().join(profile).join("deps"), target_dir().join(profile)] {
-            let p = dir.join("libarmstiff.so");
-            if let Ok(t) = std::fs::metadata(&p).and_then(|m| m.modified()) {
-                found.push((t, p));
-            }
-        }
-    }
-    found.sort();
-    found.pop().map(|(_, p)| p).expect("libarmstiff.so built under target/")
-}
+mod support;
+use support::cdylib;
 
 /// 25 frames at the default trial's frame rate, a 5 mm minimum-jerk reach.
 fn short_trial() -> Trial {
