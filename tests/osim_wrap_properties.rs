@@ -21,8 +21,15 @@ proptest! {
         let w = wrap_sphere(p1, p2, 1.0, Quadrant::All);
         let d = p2 - p1;
         let t = (-p1.dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-        let penetrates = (p1 + t * d).norm() < 0.999 && t > 0.0 && t < 1.0;
-        prop_assert_eq!(w.wraps(), penetrates);
+        let inside = t > 0.0 && t < 1.0;
+        let closest = (p1 + t * d).norm();
+        // A segment clearly through the sphere must wrap and one clearly outside must not;
+        // within 0.1 % of the radius either answer is right (the chord grazes the surface).
+        if inside && closest < 0.999 {
+            prop_assert!(w.wraps(), "closest approach {closest} through the unit sphere but no wrap");
+        } else if !inside || closest > 1.001 {
+            prop_assert!(!w.wraps(), "closest approach {closest} (t = {t}) outside the unit sphere but wrapped");
+        }
         if w.wraps() {
             for (r, p) in [(w.r1, p1), (w.r2, p2)] {
                 prop_assert!((r.norm() - 1.0).abs() < 1e-9);
@@ -60,4 +67,19 @@ proptest! {
             prop_assert!(total(p1, p2, w.r1, w.r2, w.surface_length_m) >= (p2 - p1).norm() - 1e-9);
         }
     }
+}
+
+/// The case proptest found in CI: the chord passes 0.99982 of the radius from the
+/// centre, so it does cut the sphere, and the wrap must be tangent like any other.
+#[test]
+fn a_chord_grazing_the_sphere_wraps_tangentially() {
+    let p1 = V3::new(1.2517466590827153, -2.4197933559554823, -0.9587003914153478);
+    let p2 = V3::new(-1.1820627377486785, 3.6747760766675572, -0.9716240025385043);
+    let w = wrap_sphere(p1, p2, 1.0, Quadrant::All);
+    assert!(w.wraps());
+    for (r, p) in [(w.r1, p1), (w.r2, p2)] {
+        assert!((r.norm() - 1.0).abs() < 1e-9, "{r:?}");
+        assert!((r - p).dot(&r).abs() < 1e-9, "tangent at {r:?}");
+    }
+    assert!(total(p1, p2, w.r1, w.r2, w.surface_length_m) >= (p2 - p1).norm() - 1e-12);
 }
