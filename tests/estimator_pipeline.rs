@@ -80,7 +80,6 @@ fn step_h(trial: &Trial, k: usize) -> f64 {
 fn default_trial_properties() {
     stiffness_summary_against_seed_001();
     forces_lie_within_their_bounds_every_frame();
-    torque_residual_is_below_one_percent_where_solved();
     elbow_flexion_stiffness_is_in_seed_001_envelope();
     shoulder_stiffness_is_of_seed_001_order();
     stiffness_bounds_enclose_the_estimate_on_the_diagonal();
@@ -131,6 +130,9 @@ fn most_frames_solve_the_torque_equality() {
     let run = full_run();
     let solved = run.frames.iter().filter(|f| f.qp_status == 0).count();
     assert!(solved * 2 > run.frames.len(), "only {solved} of {} frames solved", run.frames.len());
+    // Only meaningful once frames solve: on today's default model it would check nothing,
+    // so it lives here with the known failure instead of in `default_trial_properties`.
+    torque_residual_is_below_one_percent_where_solved();
 }
 
 fn torque_residual_is_below_one_percent_where_solved() {
