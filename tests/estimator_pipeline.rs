@@ -373,3 +373,41 @@ fn bad_options_are_named_errors() {
     let base = default_model();
     assert!(tall.model().subject.height_m == 2.0 && base.subject.height_m != 2.0);
 }
+
+/// The three sliding centres of rotation get joint contact (`EstimatorOptions::joint_contact`):
+/// the surfaces carry force only on those rows, only in the direction opposite to the
+/// muscles' pull, and with it those rows balance; with contact off they do not.
+#[test]
+fn joint_contact_balances_the_slides_the_muscles_pull_one_way() {
+    let (trial, u) = inputs();
+    let model = default_model();
+    let slides: Vec<usize> = ["wrist_pz", "elbow_px", "ac_pz"].iter().map(|n| coord(&model, n)).collect();
+    let h = trial.time[1] - trial.time[0];
+    let mut worst_off = 0.0f64;
+    for contact in [true, false] {
+        let mut est = Estimator::new(model.clone(), EstimatorOptions { joint_contact: contact, ..EstimatorOptions::default() }).unwrap();
+        let mut ws = est.model().workspace();
+        for f in (0..trial.time.len()).step_by(300) {
+            let step = if f == 0 { 0.0 } else { h };
+            let o = est.step(step, &StepInput { y: &trial.y[f], u: &u[f], f_ext: None, y_dot: None, y_ddot: None }).unwrap().clone();
+            est.model().evaluate_muscles(&o.q, &mut ws).unwrap();
+            for j in 0..model.nq() {
+                let produced: f64 = (0..model.nm()).map(|i| -ws.b[(i, j)] * o.phi[i]).sum();
+                let c = o.contact_force[j];
+                if !contact || !slides.contains(&j) {
+                    assert_eq!(c, 0.0, "frame {f}: contact force at {}", model.coordinates[j].name);
+                    if !contact && slides.contains(&j) {
+                        worst_off = worst_off.max((produced - o.tau[j]).abs());
+                    }
+                    continue;
+                }
+                // Every crossing muscle pulls these slides in +x (wrist, elbow) or −z (AC) of their
+                // joint frames at the default pose; the surfaces push the other way.
+                let muscles_pull: f64 = (0..model.nm()).map(|i| -ws.b[(i, j)] * est.model().muscles[i].params.phi0_n).sum();
+                assert!(c * muscles_pull <= 0.0, "frame {f}, {}: contact {c} with the muscles' pull {muscles_pull}", model.coordinates[j].name);
+                assert!((produced + c - o.tau[j]).abs() < 1e-6 * (1.0 + o.tau[j].abs() + produced.abs()), "frame {f}, {}: {produced} + {c} vs {}", model.coordinates[j].name, o.tau[j]);
+            }
+        }
+    }
+    assert!(worst_off > 1.0, "without contact the slides stay balanced ({worst_off} N): the test lost its point");
+}

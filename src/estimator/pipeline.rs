@@ -14,6 +14,7 @@
 //! q) is copied into a preallocated snapshot and restored on any later error.
 //! Nothing allocates per step after [`Estimator::new`] except Clarabel's one
 //! internal timer per solve (see the estimator README section).
+mod contacts;
 mod error;
 mod excitations;
 mod fit_lengths;
@@ -59,6 +60,10 @@ pub struct EstimatorOptions {
     /// geometry (see `fit_lengths`; needed by the default model, whose paths do not
     /// match the Table C lengths). The factors: [`Estimator::muscle_length_scales`].
     pub fit_muscle_lengths: bool,
+    /// Joint contact on the sliding coordinates that the muscles pull one way (see
+    /// `contacts` and `estimator::qp`): their surfaces carry what the muscles cannot push.
+    /// Off: every row of rᵀΦ = T is an equality, as printed in seed 001.
+    pub joint_contact: bool,
 }
 
 impl Default for EstimatorOptions {
@@ -72,6 +77,7 @@ impl Default for EstimatorOptions {
             ik: IkOptions::default(),
             muscle: MuscleOptions::default(),
             fit_muscle_lengths: true,
+            joint_contact: true,
         }
     }
 }
@@ -134,6 +140,9 @@ pub struct StepOutput {
     /// ‖rᵀΦ − T‖₂ in the mixed units of T (N·m rows, N for prismatic rows; each
     /// prismatic newton weighs like one N·m).
     pub torque_residual: f64,
+    /// Generalized force the joint surfaces carry per coordinate (N·m, N; non-zero only on
+    /// contact rows, see [`EstimatorOptions::joint_contact`]).
+    pub contact_force: Vec<f64>,
     /// ‖T‖₂, same units.
     pub torque_norm: f64,
     /// ‖y − y(q)‖₂ after inverse kinematics (mixed m and rad).
@@ -168,6 +177,7 @@ impl StepOutput {
             qp_status: 0,
             qp_solves: 0,
             torque_residual: 0.0,
+            contact_force: vec![0.0; nq],
             torque_norm: 0.0,
             ik_residual: 0.0,
             ik_iterations: 0,
@@ -273,6 +283,9 @@ impl Estimator {
         let x0: Vec<f64> = bank.units().iter().map(|u| u.x0_m).collect();
         let mut config = ForceSolverConfig::new(options.mode, phi0);
         config.crossings = Some(model.muscles.iter().map(|m| m.coordinates.clone()).collect());
+        if options.joint_contact {
+            config.contacts = contacts::contact_rows(&model, &config.phi0_n);
+        }
         let qp = ForceSolver::new(nm, nq, &config)?;
         let kinds: Vec<CoordinateKind> = model
             .coordinates
@@ -542,13 +555,8 @@ impl Estimator {
         o.joint_pt.copy_from_slice(self.joint_pt.results());
         o.qp_status = self.qp.last_status().code();
         o.qp_solves = self.qp_solves;
-        let phi = self.qp.forces();
-        let mut res2 = 0.0;
-        for j in 0..self.tau.len() {
-            let produced: f64 = (0..phi.len()).map(|m| self.r[(m, j)] * phi[m]).sum();
-            res2 += (produced - self.tau[j]).powi(2);
-        }
-        o.torque_residual = res2.sqrt();
+        o.torque_residual = self.qp.torque_error().iter().map(|e| e * e).sum::<f64>().sqrt();
+        o.contact_force.copy_from_slice(self.qp.contact_force());
         o.torque_norm = self.tau.iter().map(|t| t * t).sum::<f64>().sqrt();
         o.ik_residual = self.scalars.ik_residual;
         o.ik_iterations = self.scalars.ik_iterations;

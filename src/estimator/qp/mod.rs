@@ -18,6 +18,17 @@
 //! coefficients in [−1, 1]. A row no muscle crosses (s_j below 1e-12 of the largest s) is scaled
 //! by 1 of its own unit instead.
 //!
+//! # Joint contact on sliding coordinates
+//! A row j can be declared a *contact* row with direction d_j = ±1 ([`ForceSolverConfig::contacts`]):
+//! the joint's surfaces can add a generalized force λ_j d_j with λ_j ≥ 0 (bone on bone pushes,
+//! never pulls), so the row's balance is rᵀΦ + λ_j d_j = T_j, i.e. the inequality
+//! d_j (T_j − (rᵀΦ)_j) ≥ 0: the muscles must pull at least what the joint needs in the direction
+//! the surfaces cannot, and the surfaces carry the rest. This is the sliding centres of rotation of
+//! seed 001 (wrist Pz, elbow Px, AC Pz): every muscle crossing them pulls the joint closed, so an
+//! equality on those rows asks the muscles for a push they cannot give. λ is reported by
+//! [`ForceSolver::contact_force`]. In Clarabel's form the row is multiplied by d_j and moved to
+//! the non-negative cone.
+//!
 //! # Infeasible torques
 //! When T lies outside the interval hull of the torques the bounds allow (row by row, a cheap
 //! certain test of unreachability) or when Clarabel reports the equality-constrained problem
@@ -84,6 +95,9 @@ pub struct ForceSolverConfig {
     /// crosses); `None` for all. Clarabel then factorises only these entries, which makes the
     /// solve faster; a non-zero moment arm outside the pattern is an error.
     pub crossings: Option<Vec<Vec<usize>>>,
+    /// Contact rows (coordinate index, direction d = ±1 of the force the joint's surfaces can
+    /// exert on it); see the module docs. Empty: every row is an equality.
+    pub contacts: Vec<(usize, f64)>,
 }
 
 impl ForceSolverConfig {
@@ -96,6 +110,7 @@ impl ForceSolverConfig {
             max_iter: 100,
             iterative_refinement: false,
             crossings: None,
+            contacts: Vec::new(),
         }
     }
 }
@@ -143,6 +158,9 @@ pub struct ForceSolver {
     col_start: Vec<usize>,
     phi: Vec<f64>,
     torque_error: Vec<f64>,
+    // Per row: 0 for an equality, ±1 the direction d of a contact row; and λ of the last solve.
+    contact_dir: Vec<f64>,
+    contact: Vec<f64>,
     last_status: QpStatus,
 }
 
@@ -233,7 +251,23 @@ impl ForceSolver {
         let mut p_pen_diag = p_diag.clone();
         p_pen_diag.extend(std::iter::repeat_n(w, k));
         let p_pen = p_pen_diag.clone();
-        let cones_eq = [SupportedConeT::ZeroConeT(k), SupportedConeT::NonnegativeConeT(2 * m)];
+        let mut contact_dir = vec![0.0; k];
+        for &(j, d) in &config.contacts {
+            if j >= k || (d != 1.0 && d != -1.0) {
+                return Err(QpError::BadContact { coordinate: j, direction: d, coordinates: k });
+            }
+            contact_dir[j] = d;
+        }
+        // One cone per run of equality or contact rows, in row order, then the 2m bounds.
+        let mut cones_eq: Vec<SupportedConeT<f64>> = Vec::new();
+        let mut j = 0;
+        while j < k {
+            let contact = contact_dir[j] != 0.0;
+            let run = contact_dir[j..].iter().take_while(|&&d| (d != 0.0) == contact).count();
+            cones_eq.push(if contact { SupportedConeT::NonnegativeConeT(run) } else { SupportedConeT::ZeroConeT(run) });
+            j += run;
+        }
+        cones_eq.push(SupportedConeT::NonnegativeConeT(2 * m));
         let b = vec![0.0; k + 2 * m];
         let cross: Vec<Vec<usize>> = match &config.crossings {
             None => vec![(0..k).collect(); m],
@@ -265,6 +299,8 @@ impl ForceSolver {
             start += row.len() + 2;
         }
         let a_eq = constraint_pattern(m, k, &cross, false);
+        // The penalty variables t_j (column entries −1) live in the d-multiplied rows, so they are
+        // d_j times the residual there: the same ½w t² either way.
         let a_pen = constraint_pattern(m, k, &cross, true);
         let q_eq = vec![0.0; m];
         let q_pen = vec![0.0; m + k];
@@ -311,6 +347,8 @@ impl ForceSolver {
             col_start,
             phi: vec![0.0; m],
             torque_error: vec![0.0; k],
+            contact_dir,
+            contact: vec![0.0; k],
             last_status: QpStatus::Solved,
         })
     }
@@ -340,9 +378,16 @@ impl ForceSolver {
         &self.phi
     }
 
-    /// rᵀΦ − T of the last successful solve (N·m revolute, N prismatic).
+    /// rᵀΦ + λd − T of the last successful solve (N·m revolute, N prismatic): zero where the
+    /// torques were met, with the contact force λd of contact rows included.
     pub fn torque_error(&self) -> &[f64] {
         &self.torque_error
+    }
+
+    /// Generalized force λ_j d_j the joint's surfaces carry on each row in the last solve
+    /// (N·m revolute, N prismatic; 0 on equality rows), see the module docs.
+    pub fn contact_force(&self) -> &[f64] {
+        &self.contact
     }
 
     /// Per-row torque capacities s_j = Σ_i |r_ij| φ₀_i used to scale the last problem.
@@ -412,15 +457,17 @@ impl ForceSolver {
             }
         }
         // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern).
+        // A contact row enters Clarabel multiplied by d_j (module docs); `sign` is 1 elsewhere.
+        let sign = |d: f64| if d == 0.0 { 1.0 } else { d };
         for (i, rows) in self.cross.iter().enumerate() {
             for (n, &j) in rows.iter().enumerate() {
-                let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
+                let v = sign(self.contact_dir[j]) * r[(i, j)] * self.phi0[i] / self.row_scale[j];
                 self.a_eq[self.col_start[i] + n] = v;
                 self.a_pen[self.col_start[i] + n] = v;
             }
         }
         for j in 0..k {
-            self.b[j] = p.torque[j] / self.row_scale[j];
+            self.b[j] = sign(self.contact_dir[j]) * p.torque[j] / self.row_scale[j];
         }
         for i in 0..m {
             self.b[k + i] = p.phi_max[i] / self.phi0[i];
@@ -446,9 +493,11 @@ impl ForceSolver {
                 self.row_hi[j] += x.max(y);
             }
         }
+        // (Rows are already multiplied by d_j, so a contact row asks A_j z ≤ b_j: reachable iff
+        // lo_j ≤ b_j.)
         let mut rho = 0.0f64;
         for j in 0..k {
-            let clamped = self.b[j].clamp(self.row_lo[j], self.row_hi[j]);
+            let clamped = if self.contact_dir[j] != 0.0 { self.b[j].max(self.row_lo[j]) } else { self.b[j].clamp(self.row_lo[j], self.row_hi[j]) };
             self.t0[j] = clamped - self.b[j];
             rho = rho.max(self.t0[j].abs());
         }
@@ -524,7 +573,10 @@ impl ForceSolver {
         let mut sq = 0.0;
         for j in 0..k {
             let t: f64 = (0..m).map(|i| r[(i, j)] * self.phi[i]).sum();
-            self.torque_error[j] = t - p.torque[j];
+            let d = self.contact_dir[j];
+            let lambda = (d * (p.torque[j] - t)).max(0.0);
+            self.contact[j] = lambda * d;
+            self.torque_error[j] = t + lambda * d - p.torque[j];
             sq += self.torque_error[j] * self.torque_error[j];
         }
         self.last_status = status;

@@ -105,6 +105,8 @@ pub enum QpError {
     MissingEmg,
     /// A declared crossing names a coordinate that does not exist.
     BadCrossing { muscle: usize, coordinate: usize, coordinates: usize },
+    /// A contact row names a coordinate that does not exist or a direction other than ±1.
+    BadContact { coordinate: usize, direction: f64, coordinates: usize },
     /// A non-zero moment arm (m or dimensionless) where the crossings say there is none.
     OutsideCrossings { muscle: usize, coordinate: usize, value: f64 },
     /// Clarabel refused the problem at setup or update.
@@ -138,6 +140,10 @@ impl fmt::Display for QpError {
             QpError::BadCrossing { muscle, coordinate, coordinates } => write!(
                 f,
                 "crossings of muscle {muscle} name coordinate {coordinate}, but there are {coordinates}"
+            ),
+            QpError::BadContact { coordinate, direction, coordinates } => write!(
+                f,
+                "contact row at coordinate {coordinate} with direction {direction}: needs a coordinate below {coordinates} and a direction of +1 or -1"
             ),
             QpError::OutsideCrossings { muscle, coordinate, value } => write!(
                 f,

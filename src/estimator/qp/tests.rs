@@ -439,3 +439,82 @@ fn bad_inputs_are_typed_errors() {
     assert!(msg.contains("muscle 4") && msg.contains('3') && msg.contains('2'), "{msg}");
     assert!(s.solve(&base).is_ok());
 }
+
+/// Two rows: a revolute one crossed both ways (equality) and a slide that all three muscles
+/// pull the same way (+), with a contact row whose surfaces push the other way (d = −1).
+fn contact_solver(mode: QpMode) -> (ForceSolver, DMatrix<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let phi0 = vec![400.0, 300.0, 500.0];
+    let r = DMatrix::from_row_slice(3, 2, &[0.03, 0.4, -0.02, 0.5, 0.01, 0.3]);
+    let mut config = ForceSolverConfig::new(mode, phi0.clone());
+    config.contacts = vec![(1, -1.0)];
+    let lo = vec![2.0, 1.0, 3.0];
+    let hi = vec![300.0, 250.0, 400.0];
+    (ForceSolver::new(3, 2, &config).unwrap(), r, phi0, lo, hi)
+}
+
+#[test]
+fn a_contact_row_carries_the_push_the_muscles_cannot_give() {
+    let (mut solver, r, _, lo, hi) = contact_solver(QpMode::MinNorm);
+    // The slide needs −20 N (a push): no muscle force gives that; the contact does.
+    let torque = [1.0, -20.0];
+    let rep = solver.solve(&QpProblem { moment_arms: &r, torque: &torque, phi_min: &lo, phi_max: &hi, phi_emg: None }).unwrap();
+    assert_eq!(rep.status, QpStatus::Solved);
+    assert!(rep.torque_residual < 1e-6, "residual {}", rep.torque_residual);
+    let phi = solver.forces().to_vec();
+    assert_within_bounds(&phi, &lo, &hi);
+    let produced = torque_of(&r, &phi);
+    assert!((produced[0] - 1.0).abs() < 1e-6, "revolute row {}", produced[0]);
+    let contact = solver.contact_force();
+    assert_eq!(contact[0], 0.0);
+    assert!(contact[1] < 0.0, "the surfaces push in d = −1: {}", contact[1]);
+    assert!((produced[1] + contact[1] + 20.0).abs() < 1e-6, "slide balance {} + {}", produced[1], contact[1]);
+    // Without the contact row the same torque is out of reach.
+    let mut plain = ForceSolver::new(3, 2, &ForceSolverConfig::new(QpMode::MinNorm, vec![400.0, 300.0, 500.0])).unwrap();
+    let rep = plain.solve(&QpProblem { moment_arms: &r, torque: &torque, phi_min: &lo, phi_max: &hi, phi_emg: None }).unwrap();
+    assert!(matches!(rep.status, QpStatus::Penalised(_)), "{:?}", rep.status);
+}
+
+#[test]
+fn a_distracting_force_on_a_contact_row_is_held_by_the_muscles_alone() {
+    for mode in [QpMode::MinNorm, QpMode::Hybrid] {
+        let (mut solver, r, _, lo, hi) = contact_solver(mode);
+        let emg = [50.0, 40.0, 60.0];
+        // +60 N pulls the slide apart: the muscles must give at least that, and min-norm gives
+        // exactly that, so the contact carries nothing.
+        let torque = [0.5, 60.0];
+        let rep = solver.solve(&QpProblem { moment_arms: &r, torque: &torque, phi_min: &lo, phi_max: &hi, phi_emg: Some(&emg) }).unwrap();
+        assert_eq!(rep.status, QpStatus::Solved, "{mode:?}");
+        let phi = solver.forces().to_vec();
+        let produced = torque_of(&r, &phi);
+        let contact = solver.contact_force()[1];
+        assert!(contact <= 0.0 && (produced[1] + contact - 60.0).abs() < 1e-6, "{mode:?}: {} + {contact}", produced[1]);
+        assert!(produced[1] >= 60.0 - 1e-6, "{mode:?}: muscles give {} N", produced[1]);
+        if mode == QpMode::MinNorm {
+            assert!(contact.abs() < 1e-6, "min-norm does not over-pull: contact {contact}");
+        }
+    }
+}
+
+#[test]
+fn a_contact_row_beyond_the_muscles_pull_is_penalised_with_its_residual() {
+    let (mut solver, r, _, lo, hi) = contact_solver(QpMode::MinNorm);
+    // Muscles can pull at most 0.4·300 + 0.5·250 + 0.3·400 = 365 N: 500 N is out of reach.
+    let torque = [0.0, 500.0];
+    let rep = solver.solve(&QpProblem { moment_arms: &r, torque: &torque, phi_min: &lo, phi_max: &hi, phi_emg: None }).unwrap();
+    assert!(matches!(rep.status, QpStatus::Penalised(_)), "{:?}", rep.status);
+    assert_eq!(solver.contact_force()[1], 0.0);
+    let err = solver.torque_error();
+    assert!(err[1] < -100.0, "slide short of 500 N by {}", err[1]);
+    assert!((rep.torque_residual - err.iter().map(|e| e * e).sum::<f64>().sqrt()).abs() < 1e-9);
+}
+
+#[test]
+fn contact_rows_must_name_a_coordinate_and_a_unit_direction() {
+    for contacts in [vec![(2, -1.0)], vec![(1, 0.5)], vec![(0, f64::NAN)]] {
+        let mut config = ForceSolverConfig::new(QpMode::MinNorm, vec![1.0, 2.0]);
+        config.contacts = contacts.clone();
+        let err = ForceSolver::new(2, 2, &config).unwrap_err();
+        assert!(matches!(err, QpError::BadContact { .. }), "{contacts:?}: {err}");
+        assert!(err.to_string().contains("contact row"), "{err}");
+    }
+}
