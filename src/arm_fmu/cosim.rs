@@ -230,6 +230,8 @@ impl ArmStiffnessModel {
             at(&o.qd)
         } else if var == i.tau {
             at(&o.tau)
+        } else if var == i.contact_force {
+            at(&o.contact_force)
         } else if var == i.phi {
             at(&o.phi)
         } else if var == i.phi_min {

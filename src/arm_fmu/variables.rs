@@ -34,6 +34,7 @@ pub struct ArmIdx {
     pub q: usize,
     pub qd: usize,
     pub tau: usize,
+    pub contact_force: usize,
     pub phi: usize,
     pub phi_min: usize,
     pub phi_max: usize,
@@ -399,6 +400,20 @@ pub fn arm_table(model: &Model) -> Result<ArmTable, String> {
             q_labels(&force),
         ),
     );
+    push(
+        &mut idx.contact_force,
+        array(
+            out(
+                "contact_force",
+                Continuous,
+                "Generalized force the joint surfaces carry on the sliding coordinates the muscles pull one way \
+                 (tau = B^T phi + contact_force where solved); 0 elsewhere (N.m; prismatic rows N)",
+            ),
+            &[nq],
+            &force,
+            q_labels(&force),
+        ),
+    );
     for (slot, name, d) in [
         (
             &mut idx.phi,
@@ -543,7 +558,7 @@ pub fn arm_table(model: &Model) -> Result<ArmTable, String> {
         out(
             "torque_residual",
             Continuous,
-            "Euclidean norm of B^T phi - T over the coordinates (N.m; prismatic rows enter in N)",
+            "Euclidean norm of B^T phi + contact_force - T over the coordinates (N.m; prismatic rows enter in N)",
         )
         .unit("N.m"),
     );
@@ -615,8 +630,9 @@ mod tests {
         assert_eq!(count("R"), 225);
         assert_eq!(count("phi_emg"), 39);
         assert_eq!(count("oscillatory"), 15);
-        // 1 time + 5 parameters + (15 + 39 + 15) inputs + 3·15 + 4·39 + 3·225 + 6·15 + 6 scalars.
-        assert_eq!(tab.scalar_count(), 1 + 5 + 69 + 45 + 156 + 675 + 90 + 6);
+        // 1 time + 5 parameters + (15 + 39 + 15) inputs + 4·15 (q, qd, tau, contact_force)
+        // + 4·39 + 3·225 + 6·15 + 6 scalars.
+        assert_eq!(tab.scalar_count(), 1 + 5 + 69 + 60 + 156 + 675 + 90 + 6);
         let y = tab.get(t.idx.y).unwrap();
         assert_eq!(y.element_unit(0), Some("m"));
         assert_eq!(
@@ -674,7 +690,7 @@ mod tests {
         assert_eq!(tab.get(t.idx.r).unwrap().dims, vec![7, 7]);
         assert_eq!(
             tab.scalar_count(),
-            1 + 5 + (11 + 3 + 11) + 3 * 7 + 4 * 3 + 3 * 49 + 6 * 7 + 6
+            1 + 5 + (11 + 3 + 11) + 4 * 7 + 4 * 3 + 3 * 49 + 6 * 7 + 6
         );
         let u = tab.get(t.idx.u).unwrap();
         assert!(u
