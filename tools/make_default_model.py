@@ -5,7 +5,18 @@ Run by hand from the crate root (Python 3 standard library only):
 
     python3 tools/make_default_model.py [--osim ../shared/models/das4_v4.osim] [--check]
 
-The tests never run this script; the JSON it writes is committed.
+The tests never run this script; the JSON it writes is committed. To regenerate the model:
+
+    python3 tools/make_default_model.py
+    cargo run --release -- model --model resources/default_arm.json --fit-lengths resources/default_arm.json
+
+The second step fits each muscle's `length_scale` (Table C's tendon, optimal fascicle and x_path
+lengths are kept verbatim in `params`; the compiled muscle multiplies them by the scale, so that
+the longest path over the extreme postures equals the scaled x_path; see
+src/model/length_fit.rs). This script carries the `length_scale` values of the existing output
+file over and writes the file exactly as the Rust model format serialises it, so running it
+alone on unchanged inputs reproduces the committed file byte for byte; after a change of the
+geometry run the second step again (tests/default_model_lengths.rs fails until then).
 
 Sources of the numbers (each is cited again where it is used below):
 - Coordinates, markers, muscle list: Piovesan & Bortoletto (seed 001), Table 1 and Table A.
@@ -1036,10 +1047,129 @@ def check(model):
     for m in model["muscles"]:
         L = [fk.length(q, m) for q in poses]
         L0 = fk.length(q0, m)
-        flag = "  <-- above x_path" if max(L) > m["params"]["x_path_m"] else ""
+        x_path = m["params"]["x_path_m"] * m.get("length_scale", 1.0)
+        flag = "  <-- above x_path" if max(L) > x_path else ""
         print("%-34s L0 %.3f min %.3f max %.3f x_path %.3f opt %.3f%s" % (
-            m["name"], L0, min(L), max(L), m["params"]["x_path_m"],
-            m["params"]["tendon_length_m"] + m["params"]["optimal_fascicle_length_m"], flag))
+            m["name"], L0, min(L), max(L), x_path,
+            (m["params"]["tendon_length_m"] + m["params"]["optimal_fascicle_length_m"]) * m.get("length_scale", 1.0), flag))
+
+
+# ----------------------------------------------------------------------------- output
+
+# Field order of each object, as the Rust model format (src/model/format.rs) serialises it, so
+# that this script writes byte for byte what `armstiff model --fit-lengths` writes (serde_json
+# pretty printing). Keys are the JSON paths of the objects ("[]" for a list entry); None marks a
+# field serialised as null when absent, and a field absent from the dict is left out.
+FIELD_ORDER = {
+    "": ["name", "description", "sources", "ground", "gravity_m_s2", "subject", "bodies", "joints",
+         "coordinates", "markers", "marker_coordinates", "wrap_objects", "muscles"],
+    ".subject": ["height_m", "mass_kg"],
+    ".bodies[]": ["name", "mass_kg", "com_m", "inertia_kg_m2"],
+    ".joints[]": ["name", "parent", "child", "parent_frame", "child_frame", "transforms"],
+    ".joints[].parent_frame": ["translation_m", "rotation_xyz_rad"],
+    ".joints[].child_frame": ["translation_m", "rotation_xyz_rad"],
+    ".joints[].transforms[]": ["type", "axis", "coordinate", ("function", None)],
+    ".coordinates[]": ["name", "kind", "min", "max", "default", "locked", "clamped", "description"],
+    ".markers[]": ["name", "body", "location_m"],
+    ".marker_coordinates[]": ["name", ("position", None), ("orientation", None)],
+    ".marker_coordinates[].position": ["marker", "axis"],
+    ".marker_coordinates[].orientation": ["body", "axis", "cluster_rotation_xyz_rad"],
+    ".muscles[]": ["name", "params", "path", "length_scale"],
+    ".muscles[].params": ["mass_kg", "tendon_length_m", "optimal_fascicle_length_m", "pcsa_m2", "phi0_n",
+                          "x_path_m", "x_max_rel", "u_r", "slow_fraction", "fast_fraction", "pennation_rad"],
+    ".muscles[].path[]": ["body", "location_m"],
+}
+
+
+def canonical(v, path=""):
+    """v with objects in FIELD_ORDER and every number a float (the format has no integer fields
+    in what this script writes)."""
+    if isinstance(v, dict):
+        order = FIELD_ORDER.get(path)
+        if order is None:
+            raise ValueError("no field order for %s" % path)
+        names = [f if isinstance(f, str) else f[0] for f in order]
+        extra = set(v) - set(names)
+        if extra:
+            raise ValueError("fields %s of %s are not in FIELD_ORDER" % (sorted(extra), path))
+        out = {}
+        for f in order:
+            if isinstance(f, str):
+                if f in v:
+                    out[f] = canonical(v[f], path + "." + f)
+            else:
+                out[f[0]] = canonical(v[f[0]], path + "." + f[0]) if f[0] in v else f[1]
+        return out
+    if isinstance(v, list):
+        return [canonical(x, path + "[]") for x in v]
+    if isinstance(v, bool) or v is None or isinstance(v, str):
+        return v
+    return float(v)
+
+
+def rust_float(x):
+    """x as serde_json (ryu) writes an f64: the shortest round-trip digits (as Python's repr),
+    positional for decimal exponents -5 < k <= 16, else d.ddde-N without a plus sign or padding."""
+    if not math.isfinite(x):
+        raise ValueError("JSON has no %r" % x)
+    r = repr(abs(x))
+    mant, _, exp = r.partition("e")
+    ip, _, fp = mant.partition(".")
+    digits = (ip + fp).lstrip("0")
+    point = len(ip) + (int(exp) if exp else 0)  # decimal point after this many digits of ip+fp
+    point -= len(ip + fp) - len((ip + fp).lstrip("0"))
+    digits = digits.rstrip("0")
+    sign = "-" if x < 0 or (x == 0 and math.copysign(1.0, x) < 0) else ""
+    if not digits:
+        return sign + "0.0"
+    n, kk = len(digits), point
+    if 0 <= kk - n and kk <= 16:
+        s = digits + "0" * (kk - n) + ".0"
+    elif 0 < kk <= 16:
+        s = digits[:kk] + "." + digits[kk:]
+    elif -5 < kk <= 0:
+        s = "0." + "0" * (-kk) + digits
+    elif n == 1:
+        s = digits + "e" + str(kk - 1)
+    else:
+        s = digits[0] + "." + digits[1:] + "e" + str(kk - 1)
+    return sign + s
+
+
+def rust_json(v, indent=0):
+    """v as serde_json::to_string_pretty writes it (two-space indent, every list entry on its line)."""
+    pad, inner = "  " * indent, "  " * (indent + 1)
+    if isinstance(v, dict):
+        if not v:
+            return "{}"
+        items = [inner + json.dumps(k, ensure_ascii=False) + ": " + rust_json(x, indent + 1) for k, x in v.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(v, list):
+        if not v:
+            return "[]"
+        return "[\n" + ",\n".join(inner + rust_json(x, indent + 1) for x in v) + "\n" + pad + "]"
+    if v is None:
+        return "null"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return rust_float(v)
+    if isinstance(v, int):
+        return str(v)
+    return json.dumps(v, ensure_ascii=False)
+
+
+def carry_over_length_scales(model, path):
+    """Copies each muscle's `length_scale` from the model file at `path` (when it exists): the
+    scales are fitted to this geometry by `armstiff model --fit-lengths`, not generated here."""
+    if not os.path.exists(path):
+        return
+    with open(path, encoding="utf-8") as f:
+        old = {m["name"]: m.get("length_scale", 1.0) for m in json.load(f).get("muscles", [])}
+    for m in model["muscles"]:
+        s = old.get(m["name"], 1.0)
+        if s != 1.0:
+            m["length_scale"] = s
 
 
 def main():
@@ -1052,10 +1182,11 @@ def main():
     a = ap.parse_args()
     das = Das4(a.osim)
     model, _ = build(das)
+    carry_over_length_scales(model, a.out)
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
-    with open(a.out, "w") as f:
-        json.dump(model, f, indent=1)
-        f.write("\n")
+    text = rust_json(canonical(model)) + "\n"
+    with open(a.out, "w", encoding="utf-8") as f:
+        f.write(text)
     print("wrote", a.out, file=sys.stderr)
     if a.check:
         for name, notes in NOTES.items():

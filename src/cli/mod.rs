@@ -1,6 +1,7 @@
 //! Subcommands of the `armstiff` binary: one module per subcommand, each with
 //! its clap args struct and `run()`.
 pub mod estimate;
+pub mod fit_lengths;
 pub mod import_osim;
 pub mod lump;
 pub mod model;

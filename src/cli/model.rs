@@ -18,6 +18,12 @@ pub struct ModelArgs {
     /// Print one JSON object (SI units) instead of a readable summary.
     #[arg(long)]
     pub json: bool,
+    /// Fit every muscle's `length_scale` to the model's path lengths (over
+    /// per-coordinate sweeps of the whole ranges, the default pose and, when
+    /// the model can run it, the default reaching trial), write the model with
+    /// them to FILE (JSON) and print a table; `--pose`/`--json` do not apply.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["pose", "json"])]
+    pub fit_lengths: Option<PathBuf>,
 }
 
 pub fn run(args: &ModelArgs) -> Result<(), String> {
@@ -25,6 +31,9 @@ pub fn run(args: &ModelArgs) -> Result<(), String> {
         Some(p) => Model::from_path(p).map_err(|e| e.to_string())?,
         None => default_model(),
     };
+    if let Some(out) = &args.fit_lengths {
+        return super::fit_lengths::run(&model, out);
+    }
     let q = parse_pose(&model, args.pose.as_deref().unwrap_or(""))?;
     let mut ws = model.workspace();
     model.evaluate(&q, &mut ws).map_err(|e| e.to_string())?;

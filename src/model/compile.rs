@@ -196,6 +196,10 @@ pub struct PathWrap {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Muscle {
     pub name: String,
+    /// The parameters every computation uses: the file's `params` with its
+    /// lengths multiplied by the muscle's `length_scale`
+    /// ([`MuscleSpec::scaled_params`]); `spec.muscles[m].params` keeps the
+    /// unscaled source values.
     pub params: MuscleParams,
     pub path: Vec<PathPoint>,
     /// Elementary motions that can change the length: ancestors of some path
@@ -525,7 +529,7 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
             let mut coordinates: Vec<usize> = elems_m.iter().filter_map(|&k| elems[k].coordinate).collect();
             coordinates.sort_unstable();
             coordinates.dedup();
-            Muscle { name: m.name.clone(), params: m.params.clone(), path, elems: elems_m, simple: false, point_moves, slot_rotation, wraps, wrap_moves, envelope_b, coordinates }
+            Muscle { name: m.name.clone(), params: m.scaled_params(), path, elems: elems_m, simple: false, point_moves, slot_rotation, wraps, wrap_moves, envelope_b, coordinates }
         })
         .collect();
 

@@ -304,6 +304,51 @@ pub struct MuscleSpec {
     /// segment of its point range that must wrap or lengthens least).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub wraps: Vec<PathWrapSpec>,
+    /// Dimensionless factor s on the muscle's lengths (default 1, omitted from
+    /// the file when 1): compiling multiplies `params.tendon_length_m`,
+    /// `params.optimal_fascicle_length_m` and `params.x_path_m` by s, so that a
+    /// file keeps its source's parameters (seed 001 Table C) verbatim while the
+    /// compiled muscle matches the path geometry. This is OpenSim's scale-tool
+    /// convention: tendon slack and optimal fibre lengths scale with the
+    /// path-length ratio, keeping their ratio (`x_max_rel`, relative to x₀,
+    /// does not change). Valid range [`LENGTH_SCALE_RANGE`]; fitted by
+    /// [`crate::model::length_fit::fit_length_scales`].
+    #[serde(default = "unit_length_scale", skip_serializing_if = "is_unit_length_scale")]
+    pub length_scale: f64,
+}
+
+/// Plausible range of [`MuscleSpec::length_scale`]: a path a quarter or four
+/// times as long as the muscle's source anatomy is a wrong path, not a
+/// different subject (DAS4 against Table C spans 0.7–1.9 over the default arm).
+pub const LENGTH_SCALE_RANGE: (f64, f64) = (0.25, 4.0);
+
+fn unit_length_scale() -> f64 {
+    1.0
+}
+
+// serde's skip_serializing_if passes a reference.
+#[allow(clippy::trivially_copy_pass_by_ref)]
+fn is_unit_length_scale(s: &f64) -> bool {
+    *s == 1.0
+}
+
+impl MuscleSpec {
+    /// The parameters the compiled muscle uses: `params` with tendon length,
+    /// optimal fascicle length and x_path (m) multiplied by `length_scale`.
+    pub fn scaled_params(&self) -> MuscleParams {
+        scale_muscle_lengths(&self.params, self.length_scale)
+    }
+}
+
+/// `p` with its three absolute lengths (m) multiplied by `s` (see
+/// [`MuscleSpec::length_scale`]); everything else unchanged.
+pub fn scale_muscle_lengths(p: &MuscleParams, s: f64) -> MuscleParams {
+    MuscleParams {
+        tendon_length_m: p.tendon_length_m * s,
+        optimal_fascicle_length_m: p.optimal_fascicle_length_m * s,
+        x_path_m: p.x_path_m * s,
+        ..p.clone()
+    }
 }
 
 /// A path point on a body. With `conditional`, the point is part of the path

@@ -6,6 +6,7 @@ pub mod error;
 pub mod evaluate;
 pub mod format;
 pub mod function;
+pub mod length_fit;
 pub mod parse;
 pub mod scale;
 pub mod validate;

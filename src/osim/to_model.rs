@@ -241,6 +241,7 @@ impl Mapper<'_> {
                 params: muscle_params(mu.max_isometric_force_n, mu.optimal_fiber_length_m, mu.tendon_slack_length_m, mu.pennation_angle_rad),
                 path,
                 wraps,
+                length_scale: 1.0,
             });
         }
         if !self.problems.is_empty() {
