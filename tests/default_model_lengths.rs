@@ -1,66 +1,21 @@
 //! Muscle–tendon lengths of the default model against seed 001 Table C's
-//! x_path, the longest path length at the most extreme anatomical posture.
+//! x_path, the longest path length at the most extreme anatomical posture,
+//! scaled by each muscle's fitted `length_scale` (src/model/length_fit.rs).
 //!
 //! Postures: each coordinate swept over its whole range with the others at the
 //! default pose (a "most extreme posture" of one joint at a time; sweeping all 15
 //! at once reaches girdle combinations no shoulder can take), and every frame
 //! of the default reaching trial.
-//!
-//! Where the DAS4 geometry this model is built from is longer than Table C's
-//! x_path (Table C is a survey of cadaver data, Yamaguchi et al. 1990; DAS4 is
-//! scaled to a different, larger arm), the geometry is kept and the muscle is
-//! listed in [`LONGER_THAN_X_PATH`], as the brief asks: report, do not bend the
-//! geometry. The test fails if that list is not exactly the set of muscles
-//! whose length exceeds x_path, and if any muscle exceeds x_path by more than
-//! twice x_path (DAS4 itself reaches 1.8 × for palmaris longus; a path through
-//! the wrong body would be far longer).
-use armstiff::model::default::default_model;
+use armstiff::model::default::{default_model, DEFAULT_MODEL_JSON};
+use armstiff::model::length_fit::fit_length_scales;
+use armstiff::model::Model;
 use armstiff::trial::default_trial;
 
-/// Muscles whose path is longer than Table C's x_path somewhere over the ranges.
-///
-/// (a) DAS4's own path (the element this model uses, with its wrapping) is longer
-/// than x_path already at DAS4's reference poses (max over the 5 poses of
-/// ../shared/reference/das4_lengths.csv, m, vs x_path): Table C and the DAS4
-/// geometry disagree. biceps_short_head 0.359/0.343, biceps_long_head 0.397/0.339,
-/// brachioradialis 0.318/0.308, deltoid_clavicular 0.167/0.150, ECRB 0.307/0.300,
-/// ECRL 0.364/0.310, FCR 0.324/0.280, FCU 0.385/0.280, levator_scapulae
-/// 0.181/0.120, palmaris_longus 0.482/0.270, pronator_teres 0.153/0.140,
-/// rhomboid_major 0.182/0.170, rhomboid_minor 0.150/0.130.
-///
-/// (b) Longer only at range ends that DAS4's reference poses do not visit (no
-/// DAS4 figure either way): coracobrachialis (0.201/0.185, full abduction),
-/// teres_major (0.181/0.180, full flexion), pectoralis_major_abdominal
-/// (0.288/0.285, full abduction), supraspinatus (0.144/0.120, full external
-/// rotation; the via point over the humeral head lengthens it there),
-/// triceps_long_head (0.396/0.363, full shoulder flexion with the elbow at its
-/// default 97°), triceps_lateral_head (0.285/0.271, full elbow flexion: the
-/// 2.3 cm via-point radius about the elbow gives it the long head's excursion).
-const LONGER_THAN_X_PATH: [&str; 19] = [
-    "biceps_short_head",
-    "biceps_long_head",
-    "brachioradialis",
-    "coracobrachialis",
-    "deltoid_clavicular",
-    "extensor_carpi_radialis_brevis",
-    "extensor_carpi_radialis_longus",
-    "flexor_carpi_radialis",
-    "flexor_carpi_ulnaris",
-    "teres_major",
-    "levator_scapulae",
-    "palmaris_longus",
-    "pectoralis_major_abdominal",
-    "pronator_teres",
-    "rhomboid_major",
-    "rhomboid_minor",
-    "supraspinatus",
-    "triceps_lateral_head",
-    "triceps_long_head",
-];
+const REGENERATE: &str = "regenerate with `cargo run --release -- model --model resources/default_arm.json --fit-lengths resources/default_arm.json` (README, \"Default model\")";
 
-#[test]
-fn lengths_stay_below_x_path_except_the_listed_muscles() {
-    let model = default_model();
+/// Shortest and longest length (m) of every muscle over the sweeps (201 points
+/// per coordinate) and every trial frame, with where the longest occurs.
+fn length_ranges(model: &Model) -> (Vec<f64>, Vec<f64>, Vec<String>) {
     let mut ws = model.workspace();
     let q0 = model.default_q();
     let mut max_len = vec![0.0_f64; model.nm()];
@@ -68,7 +23,7 @@ fn lengths_stay_below_x_path_except_the_listed_muscles() {
     let mut at = vec![String::new(); model.nm()];
     let mut record = |lengths: &[f64], what: &dyn Fn() -> String| {
         for (m, &l) in lengths.iter().enumerate() {
-            assert!(l.is_finite() && l > 0.0);
+            assert!(l.is_finite() && l > 0.0, "{} length {l} at {}", model.muscles[m].name, what());
             min_len[m] = min_len[m].min(l);
             if l > max_len[m] {
                 max_len[m] = l;
@@ -77,32 +32,135 @@ fn lengths_stay_below_x_path_except_the_listed_muscles() {
         }
     };
     for (c, coord) in model.coordinates.iter().enumerate() {
-        for k in 0..=40 {
+        for k in 0..=200 {
             let mut q = q0.clone();
-            q[c] = coord.min + (coord.max - coord.min) * k as f64 / 40.0;
+            q[c] = coord.min + (coord.max - coord.min) * k as f64 / 200.0;
             model.evaluate_lengths(&q, &mut ws).unwrap();
             record(ws.lengths.as_slice(), &|| format!("{} = {:.3}", coord.name, q[c]));
         }
     }
-    let trial = default_trial();
-    for (k, q) in trial.q.iter().enumerate().step_by(10) {
+    for (k, q) in default_trial().q.iter().enumerate() {
         model.evaluate_lengths(q, &mut ws).unwrap();
         record(ws.lengths.as_slice(), &|| format!("trial frame {k}"));
     }
+    (min_len, max_len, at)
+}
+
+#[test]
+fn every_length_over_the_sweeps_and_the_trial_is_within_the_scaled_x_path() {
+    let model = default_model();
+    let (min_len, max_len, at) = length_ranges(&model);
     let mut longer = Vec::new();
     for (m, muscle) in model.muscles.iter().enumerate() {
+        let file = &model.spec.muscles[m];
+        // The compiled x_path is the file's (Table C's) times the scale, exactly.
+        assert_eq!(muscle.params.x_path_m, file.params.x_path_m * file.length_scale, "{}", muscle.name);
         let x_path = muscle.params.x_path_m;
-        let flag = if max_len[m] > x_path { "  > x_path" } else { "" };
         eprintln!(
-            "{:32} length {:.3}..{:.3} m (max at {}), x_path {:.3} m{flag}",
-            muscle.name, min_len[m], max_len[m], at[m], x_path
+            "{:32} length {:.4}..{:.4} m (max at {}), x_path {:.4} m = {:.3} × {:.4}",
+            muscle.name, min_len[m], max_len[m], at[m], x_path, file.params.x_path_m, file.length_scale
         );
         if max_len[m] > x_path {
-            longer.push(muscle.name.as_str());
+            longer.push(format!("{} {:.5} > {:.5} at {}", muscle.name, max_len[m], x_path, at[m]));
         }
     }
-    assert_eq!(longer, LONGER_THAN_X_PATH.to_vec(), "muscles longer than Table C's x_path");
-    for (m, muscle) in model.muscles.iter().enumerate() {
-        assert!(max_len[m] < 2.0 * muscle.params.x_path_m, "{} is {:.3} m long", muscle.name, max_len[m]);
+    assert!(longer.is_empty(), "muscles longer than their scaled x_path: {longer:#?}; {REGENERATE}");
+}
+
+/// Muscles whose length scale lies outside [0.75, 1.35]: where the DAS4
+/// geometry this model is built from and Table C (Yamaguchi et al. 1990, a
+/// survey of cadaver data for a whole muscle) disagree most. DAS4 splits a
+/// muscle into elements and the model uses one (tools/make_default_model.py,
+/// ELEMENT); that element's longest length over DAS4's own five reference
+/// poses (../shared/reference/das4_lengths.csv) against x_path shows the
+/// disagreement is DAS4's, not this model's:
+/// - deltoid_spinal (delt_scap_3: 0.148 m vs 0.240 m), infraspinatus (infra_4:
+///   0.141 vs 0.210), latissimus_dorsi_sacral (lat_dorsi_6: 0.279 vs 0.519), trapezius_lower (trap_scap_9: 0.094 vs
+///   0.240), triceps_medial_head (tric_med_3: 0.077 vs 0.170; the model's
+///   via points about the elbow lengthen it to 0.122): one DAS4 element is
+///   much shorter than the whole muscle Table C describes.
+/// - levator_scapulae (lev_scap_2: 0.181 vs 0.120) and rhomboid_minor
+///   (rhomboid_1: 0.150 vs 0.130, and the model's scapular ranges add to it):
+///   DAS4's cervical and thoracic origins lie further from the scapula.
+/// - pronator_quadratus (pron_quad_2: 0.040 vs 0.060): in addition, the
+///   forearm is one body here (seed 001: prono-supination is the elbow's Rx),
+///   so this ulna-to-radius path has one constant length, 0.026 m.
+const FAR_FROM_ONE: [&str; 8] = [
+    "deltoid_spinal",
+    "infraspinatus",
+    "latissimus_dorsi_sacral",
+    "levator_scapulae",
+    "pronator_quadratus",
+    "rhomboid_minor",
+    "trapezius_lower",
+    "triceps_medial_head",
+];
+
+#[test]
+fn length_scales_lie_in_a_plausible_band_and_the_far_ones_are_the_listed_muscles() {
+    let model = default_model();
+    let mut far = Vec::new();
+    for mu in &model.spec.muscles {
+        let s = mu.length_scale;
+        // A path under 0.4 or over 2 times Table C's would be a path through
+        // the wrong bodies, not a different anatomy.
+        assert!((0.4..=2.0).contains(&s), "{} has length scale {s}", mu.name);
+        if !(0.75..=1.35).contains(&s) {
+            far.push(mu.name.as_str());
+        }
+    }
+    far.sort_unstable();
+    assert_eq!(far, FAR_FROM_ONE.to_vec(), "muscles with a length scale outside [0.75, 1.35]");
+}
+
+#[test]
+fn the_length_scales_in_the_file_are_the_fit_of_its_geometry() {
+    let model = default_model();
+    let fits = fit_length_scales(&model, &default_trial().q).unwrap();
+    let mut drift = Vec::new();
+    for (mu, fit) in model.spec.muscles.iter().zip(&fits) {
+        assert_eq!(mu.name, fit.name);
+        // Both are multiples of 1e-4 computed the same way: equal to the rounding.
+        if (mu.length_scale - fit.length_scale).abs() > 1e-12 {
+            drift.push(format!("{}: file {} fit {}", mu.name, mu.length_scale, fit.length_scale));
+        }
+    }
+    assert!(drift.is_empty(), "resources/default_arm.json length_scale differs from the fit: {drift:#?}; {REGENERATE}");
+}
+
+#[test]
+fn the_committed_file_is_what_the_fit_command_writes() {
+    // `--fit-lengths` writes Model::to_json; tools/make_default_model.py
+    // writes the same format, so both reproduce the committed bytes.
+    let model = default_model();
+    assert!(model.to_json() + "\n" == DEFAULT_MODEL_JSON, "resources/default_arm.json is not in the format the model serialises to; {REGENERATE}");
+}
+
+#[test]
+fn fitted_fascicles_reach_table_c_s_extreme_and_never_go_slack() {
+    // With s = L_max / x_path, (L_max − s·L_T)/(s·L₀) = (x_path − L_T)/L₀,
+    // which Table C makes a little below x_max (x_path is 0.2–3.5 % below
+    // L_T + x_max·L₀; in fascicle lengths up to 18 % below x_max for the
+    // long-tendon wrist muscles, ECRB: (30.0 − 25.0)/5.3 = 0.94 against 1.15).
+    let model = default_model();
+    let fits = fit_length_scales(&model, &default_trial().q).unwrap();
+    for (fit, mu) in fits.iter().zip(&model.spec.muscles) {
+        let p = &mu.params;
+        let table = (p.x_path_m - p.tendon_length_m) / p.optimal_fascicle_length_m;
+        // s is rounded up by δ < 1e-4: the fascicle is then shorter by ≈ δ·x_path/(s·L₀).
+        let tol = 1.01e-4 * p.x_path_m / (fit.length_scale * p.optimal_fascicle_length_m);
+        assert!((fit.fascicle_range_rel[1] - table).abs() <= tol, "{}: {} vs {table}", fit.name, fit.fascicle_range_rel[1]);
+        assert!(table <= p.x_max_rel && table > 0.8 * p.x_max_rel, "{}: (x_path − L_T)/L₀ = {table}, x_max {}", fit.name, p.x_max_rel);
+        // Slack: path shorter than the scaled tendon (fascicle ≤ 0 with the
+        // tendon at s·L_T). teres_major comes closest, 0.09 L₀ with the
+        // humerus fully adducted (gh_rx at its minimum, −35.5°).
+        assert!(
+            fit.fascicle_range_rel[0] > 0.0 && !fit.slack_somewhere(),
+            "{} is slack: shortest path {:.4} m at {}, scaled tendon {:.4} m",
+            fit.name,
+            fit.min_length_m,
+            fit.min_at,
+            fit.tendon_length_m
+        );
     }
 }

@@ -1,6 +1,6 @@
 //! `armstiff model --fit-lengths FILE`: fits the muscles' `length_scale`
 //! (armstiff::model::length_fit) and writes the model file with them.
-use armstiff::model::length_fit::{fit_length_scales, with_length_scales, LengthFit};
+use armstiff::model::length_fit::{fit_length_scales, with_length_scales, LengthFit, Posture, SWEEP_POINTS};
 use armstiff::model::Model;
 use armstiff::trial::{generate_trial, TrialSpec};
 use std::path::Path;
@@ -26,18 +26,34 @@ pub fn run(model: &Model, out: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The fit as a text table (lengths in m, fascicle lengths in scaled L₀).
+/// The fit as a text table (lengths in m, fascicle lengths in scaled L₀ with
+/// the tendon at s·L_T; extra poses are the trial's frames).
 pub fn table(fits: &[LengthFit], trial_frames: usize) -> String {
     use std::fmt::Write;
+    let at = |p: &Posture| match p {
+        Posture::Extra { index } => format!("trial frame {index}"),
+        other => other.to_string(),
+    };
     let mut s = String::new();
-    let _ = writeln!(s, "length scales s = L_max / x_path (rounded up to 1e-4); postures: per-coordinate sweeps, default pose, {trial_frames} trial frames");
-    let _ = writeln!(s, "{:32} {:>15} {:>8} {:>7} {:>13}  {}", "muscle", "L_min..L_max m", "x_path m", "s", "fascicle/L0", "L_max at");
+    let _ = writeln!(
+        s,
+        "length scales s = L_max / x_path, rounded up to 1e-4; postures: per-coordinate sweeps ({SWEEP_POINTS} points), default pose, {trial_frames} trial frames"
+    );
+    let _ = writeln!(s, "{:32} {:>15} {:>8} {:>7} {:>12}  {:24} {}", "muscle", "L_min..L_max m", "x_path m", "s", "fascicle/L0", "L_min at", "L_max at");
     for f in fits {
-        let slack = if f.slack_somewhere() { "  slack at L_min" } else { "" };
+        let slack = if f.slack_somewhere() { "  (slack at L_min)" } else { "" };
         let _ = writeln!(
             s,
-            "{:32} {:.4}..{:.4} {:8.4} {:7.4} {:6.2}..{:5.2}  {}{slack}",
-            f.name, f.min_length_m, f.max_length_m, f.x_path_m, f.length_scale, f.fascicle_range_rel[0], f.fascicle_range_rel[1], f.max_at
+            "{:32} {:.4}..{:.4} {:8.4} {:7.4} {:5.2}..{:5.2}  {:24} {}{slack}",
+            f.name,
+            f.min_length_m,
+            f.max_length_m,
+            f.x_path_m,
+            f.length_scale,
+            f.fascicle_range_rel[0],
+            f.fascicle_range_rel[1],
+            at(&f.min_at),
+            at(&f.max_at)
         );
     }
     s
