@@ -55,6 +55,21 @@ fn model_file_is_read() {
     let out = armstiff(&["muscle", "--model", p, "--muscle", "anconeus", "--mtu-length", "0.1", "--excitation", "1", "--duration", "0.1"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("strong"), "lists the model's muscles");
+
+    // length_scale multiplies L_T, L0 and x_path: twice every length, twice
+    // the path, the same normalised state: the same force and twice the
+    // fascicle length (to 1e-3, not round-off: the fascicle mass, kg, does not
+    // scale, so the transient from rest differs a little).
+    std::fs::write(&path, model.replace("\"path\": []", "\"path\": [], \"length_scale\": 2.0")).unwrap();
+    let w = json(&["muscle", "--model", p, "--muscle", "strong", "--mtu-length", "0.632", "--excitation", "1", "--duration", "0.6", "--json"]);
+    let (f1, f2) = (v["force"].as_f64().unwrap(), w["force"].as_f64().unwrap());
+    assert!((f1 - f2).abs() < 1e-3 * f1, "{f1} vs {f2}");
+    let (l1, l2) = (v["fascicle_length"].as_f64().unwrap(), w["fascicle_length"].as_f64().unwrap());
+    assert!((l2 / l1 - 2.0).abs() < 1e-3, "{l1} vs {l2}");
+    std::fs::write(&path, model.replace("\"path\": []", "\"path\": [], \"length_scale\": 0.0")).unwrap();
+    let out = armstiff(&["muscle", "--model", p, "--muscle", "strong", "--mtu-length", "0.3", "--excitation", "1", "--duration", "0.1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("muscles[0].length_scale"), "{}", String::from_utf8_lossy(&out.stderr));
     std::fs::write(&path, "{\"muscles\": [{\"name\": \"x\"}]}").unwrap();
     let out = armstiff(&["muscle", "--model", p, "--muscle", "x", "--mtu-length", "0.1", "--excitation", "1", "--duration", "0.1"]);
     assert!(!out.status.success());

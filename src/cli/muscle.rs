@@ -3,6 +3,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+use armstiff::model::format::{scale_muscle_lengths, LENGTH_SCALE_RANGE};
 use armstiff::muscle::table_c::table_c;
 use armstiff::muscle::{simulate_unit, CoefficientSet, MuscleError, MuscleOptions, MuscleParams, UnitResult};
 use clap::{Args, ValueEnum};
@@ -13,7 +14,8 @@ pub struct MuscleArgs {
     /// Muscle name (snake_case, e.g. biceps_long_head).
     #[arg(long)]
     pub muscle: String,
-    /// JSON model file with a top-level "muscles": [{"name": …, "params": {…}}]; default: seed 001 Table C.
+    /// JSON model file with a top-level "muscles": [{"name": …, "params": {…}, "length_scale": …}]
+    /// (e.g. resources/default_arm.json; lengths are multiplied by length_scale); default: seed 001 Table C.
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Muscle–tendon path length at t = 0, m.
@@ -85,13 +87,33 @@ struct ModelFile {
 struct ModelMuscle {
     name: String,
     params: MuscleParams,
+    /// The model format's per-muscle length scale (armstiff::model::format::MuscleSpec).
+    #[serde(default = "unit")]
+    length_scale: f64,
 }
 
+fn unit() -> f64 {
+    1.0
+}
+
+/// The muscles of a model file with their compiled parameters (lengths
+/// multiplied by `length_scale`, as compiling a model does).
 fn read_model(path: &Path) -> Result<Vec<(String, MuscleParams)>, MuscleCliError> {
     let err = |message: String| MuscleCliError::ReadModel { path: path.to_path_buf(), message };
     let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
     let model: ModelFile = serde_json::from_str(&text).map_err(|e| err(e.to_string()))?;
-    Ok(model.muscles.into_iter().map(|m| (m.name, m.params)).collect())
+    let (lo, hi) = LENGTH_SCALE_RANGE;
+    model
+        .muscles
+        .into_iter()
+        .enumerate()
+        .map(|(i, m)| {
+            if !(m.length_scale.is_finite() && (lo..=hi).contains(&m.length_scale)) {
+                return Err(err(format!("muscles[{i}].length_scale: must be a finite number in [{lo}, {hi}], got {}", m.length_scale)));
+            }
+            Ok((m.name, scale_muscle_lengths(&m.params, m.length_scale)))
+        })
+        .collect()
 }
 
 fn check(name: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), MuscleCliError> {
