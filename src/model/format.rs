@@ -319,7 +319,7 @@ pub struct MuscleSpec {
 
 /// Plausible range of [`MuscleSpec::length_scale`]: a path a quarter or four
 /// times as long as the muscle's source anatomy is a wrong path, not a
-/// different subject (DAS4 against Table C spans 0.7–1.9 over the default arm).
+/// different subject (the default arm's DAS4 paths against Table C need 0.43–1.83).
 pub const LENGTH_SCALE_RANGE: (f64, f64) = (0.25, 4.0);
 
 fn unit_length_scale() -> f64 {
