@@ -164,3 +164,25 @@ fn fitted_fascicles_reach_table_c_s_extreme_and_never_go_slack() {
         );
     }
 }
+
+#[test]
+fn the_file_keeps_table_c_verbatim_and_the_compiled_muscles_scale_it() {
+    let model = default_model();
+    let table = armstiff::muscle::table_c::table_c();
+    assert_eq!(table.len(), model.nm());
+    for ((name, p), (file, compiled)) in table.iter().zip(model.spec.muscles.iter().zip(&model.muscles)) {
+        assert_eq!(*name, file.name);
+        // Both convert Table C's units to SI (the generator in Python, table_c.rs
+        // in Rust): equal to the last bits.
+        let (a, b) = (serde_json::to_value(&file.params).unwrap(), serde_json::to_value(p).unwrap());
+        for (key, va) in a.as_object().unwrap() {
+            let (va, vb) = (va.as_f64().unwrap(), b[key].as_f64().unwrap());
+            assert!((va - vb).abs() <= 1e-12 * vb.abs(), "{name}: file {key} = {va}, Table C {vb}");
+        }
+        let (s, f, c) = (file.length_scale, &file.params, &compiled.params);
+        assert_eq!(c.tendon_length_m, f.tendon_length_m * s, "{name}");
+        assert_eq!(c.optimal_fascicle_length_m, f.optimal_fascicle_length_m * s, "{name}");
+        assert_eq!(c.x_path_m, f.x_path_m * s, "{name}");
+        assert_eq!((c.x_max_rel, c.phi0_n, c.mass_kg, c.pcsa_m2), (f.x_max_rel, f.phi0_n, f.mass_kg, f.pcsa_m2), "{name}");
+    }
+}
