@@ -1109,7 +1109,7 @@ def canonical(v, path=""):
 
 def rust_float(x):
     """x as serde_json (ryu) writes an f64: the shortest round-trip digits (as Python's repr),
-    positional for decimal exponents -5 < k <= 16, else d.ddde-N without a plus sign or padding."""
+    positional for decimal exponents -5 < k <= 16, else d.ddde-N or d.ddde+N (no zero padding)."""
     if not math.isfinite(x):
         raise ValueError("JSON has no %r" % x)
     r = repr(abs(x))
@@ -1129,10 +1129,9 @@ def rust_float(x):
         s = digits[:kk] + "." + digits[kk:]
     elif -5 < kk <= 0:
         s = "0." + "0" * (-kk) + digits
-    elif n == 1:
-        s = digits + "e" + str(kk - 1)
     else:
-        s = digits[0] + "." + digits[1:] + "e" + str(kk - 1)
+        e = ("e+%d" if kk > 0 else "e%d") % (kk - 1)
+        s = (digits if n == 1 else digits[0] + "." + digits[1:]) + e
     return sign + s
 
 
