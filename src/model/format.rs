@@ -327,7 +327,6 @@ fn unit_length_scale() -> f64 {
 }
 
 // serde's skip_serializing_if passes a reference.
-#[allow(clippy::trivially_copy_pass_by_ref)]
 fn is_unit_length_scale(s: &f64) -> bool {
     *s == 1.0
 }
