@@ -384,6 +384,7 @@ fn joint_contact_balances_the_slides_the_muscles_pull_one_way() {
     let slides: Vec<usize> = ["wrist_pz", "elbow_px", "ac_pz"].iter().map(|n| coord(&model, n)).collect();
     let h = trial.time[1] - trial.time[0];
     let mut worst_off = 0.0f64;
+    let mut balanced = 0;
     for contact in [true, false] {
         let mut est = Estimator::new(model.clone(), EstimatorOptions { joint_contact: contact, ..EstimatorOptions::default() }).unwrap();
         let mut ws = est.model().workspace();
@@ -405,9 +406,18 @@ fn joint_contact_balances_the_slides_the_muscles_pull_one_way() {
                 // joint frames at the default pose; the surfaces push the other way.
                 let muscles_pull: f64 = (0..model.nm()).map(|i| -ws.b[(i, j)] * est.model().muscles[i].params.phi0_n).sum();
                 assert!(c * muscles_pull <= 0.0, "frame {f}, {}: contact {c} with the muscles' pull {muscles_pull}", model.coordinates[j].name);
-                assert!((produced + c - o.tau[j]).abs() < 1e-6 * (1.0 + o.tau[j].abs() + produced.abs()), "frame {f}, {}: {produced} + {c} vs {}", model.coordinates[j].name, o.tau[j]);
+                // Balanced, or (a penalised frame) short of the pull the joint needs, with the
+                // surfaces idle: never balanced by the surfaces pulling.
+                let err = produced + c - o.tau[j];
+                let tol = 1e-6 * (1.0 + o.tau[j].abs() + produced.abs());
+                if err.abs() > tol {
+                    assert!(c == 0.0 && err * muscles_pull < 0.0, "frame {f}, {}: {produced} + {c} vs {}", model.coordinates[j].name, o.tau[j]);
+                } else {
+                    balanced += 1;
+                }
             }
         }
     }
     assert!(worst_off > 1.0, "without contact the slides stay balanced ({worst_off} N): the test lost its point");
+    assert!(balanced >= 2 * slides.len(), "contact balanced only {balanced} slide rows");
 }

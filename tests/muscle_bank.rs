@@ -365,3 +365,29 @@ proptest! {
         prop_assert!(worst < 0.005, "raw crossing {worst} φ₀");
     }
 }
+
+/// A path shorter than the fascicle with no force in it (teres major of Table C at 6.6 cm,
+/// against 4 cm of tendon and 12.2 cm of optimal fascicle: the default arm at its start pose)
+/// starts slack with no tension in any case, and takes up the slack as the path lengthens.
+#[test]
+fn a_path_too_short_for_the_relaxed_fascicle_starts_slack_and_tightens_later() {
+    let t = armstiff::muscle::table_c::table_c();
+    let (name, p) = t.iter().find(|(n, _)| *n == "teres_major").unwrap();
+    let mut bank = armstiff::muscle::MuscleBank::new_named(&[(*name, p)], armstiff::muscle::MuscleOptions::default()).unwrap();
+    bank.initialise(&[0.066], &[0.0], &[0.5]).unwrap();
+    for f in [bank.force()[0], bank.force_min()[0], bank.force_max()[0]] {
+        assert!(f.abs() < 1e-6 * p.phi0_n, "slack start gives {f} N");
+    }
+    // Lengthen to L_T + L0 (16.2 cm) in 0.5 s, then hold 0.3 s at full excitation.
+    let h = 4e-4;
+    let (x0, x1) = (0.066, p.tendon_length_m + p.optimal_fascicle_length_m);
+    let v = (x1 - x0) / 0.5;
+    for k in 1..=2000 {
+        let t = k as f64 * h;
+        let (x, xd) = if t < 0.5 { (x0 + v * t, v) } else { (x1, 0.0) };
+        bank.step(&[x], &[xd], &[1.0], h).unwrap();
+        assert!(bank.force_min()[0] <= bank.force()[0] + 1e-9 && bank.force()[0] <= bank.force_max()[0] + 1e-9);
+    }
+    let f = bank.force()[0];
+    assert!(f > 0.5 * p.phi0_n, "taut at L_T + L0 with u = 1: {f} N of phi0 {} N", p.phi0_n);
+}

@@ -846,8 +846,17 @@ mod tests {
 
     #[test]
     fn a_small_model_initialises_and_steps_at_its_default_pose() {
-        let text = include_str!("../../tests/model_fixtures/test_arm.json");
-        let mut m = ArmStiffnessModel::from_json(text).unwrap();
+        // The fixture's Table-C-like lengths do not fit its paths: "mono" is shorter than its
+        // tendon at the default pose, and starting is refused by name. With its lengths fitted
+        // (`armstiff model --fit-lengths`) it starts and steps.
+        let raw = include_str!("../../tests/model_fixtures/test_arm.json");
+        let mut m = ArmStiffnessModel::from_json(raw).unwrap();
+        let e = m.initialize(0.0).unwrap_err().to_string();
+        assert!(e.contains("mono") && e.contains("too short for its tendon"), "{e}");
+        let unfitted = Model::from_json_str(raw).unwrap();
+        let fits = crate::model::length_fit::fit_length_scales::<Vec<f64>>(&unfitted, &[]).unwrap();
+        let text = serde_json::to_string(&crate::model::length_fit::with_length_scales(&unfitted.spec, &fits)).unwrap();
+        let mut m = ArmStiffnessModel::from_json(&text).unwrap();
         m.initialize(0.0).unwrap();
         let i = *m.idx();
         for k in 0..3 {

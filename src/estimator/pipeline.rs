@@ -17,7 +17,6 @@
 mod contacts;
 mod error;
 mod excitations;
-mod fit_lengths;
 mod linsolve;
 mod state;
 
@@ -56,10 +55,6 @@ pub struct EstimatorOptions {
     pub ik: IkOptions,
     /// Muscle-model settings (`gamma` is overridden by [`EstimatorOptions::gamma`]).
     pub muscle: MuscleOptions,
-    /// Scale each muscle's tendon and optimal fascicle lengths to the model's path
-    /// geometry (see `fit_lengths`; needed by the default model, whose paths do not
-    /// match the Table C lengths). The factors: [`Estimator::muscle_length_scales`].
-    pub fit_muscle_lengths: bool,
     /// Joint contact on the sliding coordinates that the muscles pull one way (see
     /// `contacts` and `estimator::qp`): their surfaces carry what the muscles cannot push.
     /// Off: every row of rᵀΦ = T is an equality, as printed in seed 001.
@@ -76,7 +71,6 @@ impl Default for EstimatorOptions {
             mass_kg: None,
             ik: IkOptions::default(),
             muscle: MuscleOptions::default(),
-            fit_muscle_lengths: true,
             joint_contact: true,
         }
     }
@@ -233,7 +227,6 @@ pub struct Estimator {
     inertia: Vec<f64>,
     x0: Vec<f64>,
     snapshot: Vec<f64>,
-    length_scales: Vec<f64>,
     out: StepOutput,
 }
 
@@ -265,14 +258,13 @@ impl Estimator {
         if let Some(m) = options.mass_kg {
             opt("mass_kg", m, m > 0.0, "> 0 kg")?;
         }
-        let mut model = if options.height_m.is_some() || options.mass_kg.is_some() {
+        let model = if options.height_m.is_some() || options.mass_kg.is_some() {
             let h = options.height_m.unwrap_or(model.subject.height_m);
             let m = options.mass_kg.unwrap_or(model.subject.mass_kg);
             model.scaled(h, m).map_err(EstimatorError::Scaling)?
         } else {
             model
         };
-        let length_scales = if options.fit_muscle_lengths { fit_lengths::fit_muscle_lengths(&mut model) } else { vec![1.0; model.nm()] };
         let (nq, ny, nm) = (model.nq(), model.ny(), model.nm());
         let mut muscle_options = options.muscle.clone();
         muscle_options.gamma = options.gamma;
@@ -325,7 +317,6 @@ impl Estimator {
             inertia: vec![0.0; nq],
             x0,
             snapshot: Vec::new(),
-            length_scales,
             out,
             model,
             options,
@@ -352,11 +343,6 @@ impl Estimator {
     /// The muscle bank (its per-muscle linearisation, fascicle lengths, …) after the last step.
     pub fn muscles(&self) -> &MuscleBank {
         &self.bank
-    }
-    /// Factor applied to each muscle's tendon and optimal fascicle lengths (1 without
-    /// `fit_muscle_lengths`); `model()` holds the scaled parameters.
-    pub fn muscle_length_scales(&self) -> &[f64] {
-        &self.length_scales
     }
     /// Whether a first step has been taken since `new` or `reset`.
     pub fn started(&self) -> bool {

@@ -198,8 +198,17 @@ impl CaseState {
         // F_SE falls and F_M grows with L over the bracket, so bisection finds the root.
         let mut hi = x / (k.x0_m * c);
         let mut lo = 0.05_f64.min(hi * 0.5);
-        if residual(lo, &mut st, shared) <= 0.0 || residual(hi, &mut st, shared) >= 0.0 {
+        if residual(lo, &mut st, shared) <= 0.0 {
             return Err(MuscleError::NoEquilibrium { muscle: name.to_string(), path_length_m: x });
+        }
+        if residual(hi, &mut st, shared) >= 0.0 {
+            // The path is shorter than the fascicle with no force in it and a tendon chord of
+            // zero: the unit is slack (it buckles; Virtual Muscle's curves give it no tension).
+            // Start it there, fascicle spanning the path, so that it takes up the slack as the
+            // path lengthens.
+            residual(hi, &mut st, shared);
+            st.set_tendon(k, x);
+            return Ok(st);
         }
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
