@@ -82,6 +82,7 @@ fn default_trial_properties() {
     forces_lie_within_their_bounds_every_frame();
     elbow_flexion_stiffness_is_in_seed_001_envelope();
     shoulder_stiffness_is_of_seed_001_order();
+    wrist_stiffness_is_of_seed_001_order();
     stiffness_bounds_enclose_the_estimate_on_the_diagonal();
 }
 
@@ -124,8 +125,9 @@ fn forces_lie_within_their_bounds_every_frame() {
 }
 
 #[test]
-#[ignore = "known: on the default model no frame solves (qp_status 1): the passive forces along the three \
-prismatic slides (hundreds of N against |T| ~ 1 N) and about the scapular coordinates cannot be balanced; see the README"]
+#[ignore = "known: on the default model no frame solves (qp_status 1): with fitted lengths and joint contact \
+on the slides, the shoulder-girdle rows (sc_ry, sc_rx, ac_rx/ry/rz) stay 1-4 N·m out of reach each: the model has no \
+scapulothoracic contact; see the README"]
 fn most_frames_solve_the_torque_equality() {
     let run = full_run();
     let solved = run.frames.iter().filter(|f| f.qp_status == 0).count();
@@ -188,16 +190,25 @@ fn shoulder_stiffness_is_of_seed_001_order() {
     assert!((19.97 / 10.0..=19.97 * 10.0).contains(&x_hi), "gh_rz R_max max {x_hi} N·m/rad");
 }
 
-#[test]
-#[ignore = "known: the default model's wrist muscles are passively stretched at the default pose (Φ_min = Φ of \
-25–83 N per wrist flexor/extensor), giving wrist R of 26–65 N·m/rad against seed 001's ≤ 1.65; see the README"]
 fn wrist_stiffness_is_of_seed_001_order() {
-    // Seed 001: wrist up to 1.65 (estimate) / 2.49 (bound) N·m/rad; the maximum within a factor 10.
+    // Seed 001: wrist up to 1.65 N·m/rad (estimate); the trial maximum within a factor 10.
     let run = full_run();
     for name in ["wrist_ry", "wrist_rz"] {
         let j = coord(&run.model, name);
-        let ((_, r_hi), (_, x_hi)) = ranges(run, j);
+        let ((_, r_hi), _) = ranges(run, j);
         assert!((1.65 / 10.0..=1.65 * 10.0).contains(&r_hi), "{name} R max {r_hi} N·m/rad");
+    }
+}
+
+#[test]
+#[ignore = "known: at full activation the wrist's Table C muscles give R_max up to 35 N·m/rad (γφ₀r²/x₀ ≈ 10 \
+N·m/rad each for ECRB, ECRL, FCR, FCU) against seed 001's 2.49 bound; see the README"]
+fn wrist_stiffness_bound_is_of_seed_001_order() {
+    // Seed 001: wrist bound up to 2.49 N·m/rad; the trial maximum of R_max within a factor 10.
+    let run = full_run();
+    for name in ["wrist_ry", "wrist_rz"] {
+        let j = coord(&run.model, name);
+        let (_, (_, x_hi)) = ranges(run, j);
         assert!((2.49 / 10.0..=2.49 * 10.0).contains(&x_hi), "{name} R_max max {x_hi} N·m/rad");
     }
 }

@@ -208,11 +208,10 @@ def test_forces_lie_within_their_bounds_for_every_muscle_and_frame(run):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known failure (issue 6 open): the QP is penalised in all 3000 frames of the default trial. "
-    "Muscles crossing the slides wrist_pz/elbow_px/ac_pz all pull one way (passive forces 246 N against 1.35 N "
-    "needed at wrist_pz) and several default-model paths are 6-30 % longer than Table C's tendon + fibre "
-    "lengths (levator scapulae 179 N at u = 0), so rᵀΦ = T has no solution within the bounds; see the README's "
-    "estimator section",
+    reason="known failure (issue 6 open): the QP is penalised in all 3000 frames of the default trial. With "
+    "the fitted muscle lengths and joint contact on the slides, the residual left is about the shoulder girdle "
+    "(sc_ry, sc_rx, ac_rx, ac_ry, ac_rz: 1-4 N·m, 3-9 N·m in all): the model has no scapulothoracic contact, "
+    "so the girdle torques must come from muscles alone; see the README's estimator section",
 )
 def test_torque_residual_is_below_one_percent_of_the_torque_where_solved(run):
     solved = run["qp_status"] == 0
@@ -237,12 +236,6 @@ def test_elbow_flexion_stiffness_lies_in_the_seeds_envelope(run):
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known failure (issue 6 open): wrist R is 26-65 N·m/rad (wrist_ry) and 30-74 (wrist_rz) against "
-    "seed 001's peaks 1.65 / 2.49: the wrist muscles sit on their passive forces at u = 0 (R = R_min), the "
-    "same default-model path lengths that make the QP infeasible",
-)
 def test_shoulder_and_wrist_stiffness_are_of_the_seeds_order(run):
     j = column("gh_rz")
     for what, v, (a, b) in [("R", run["R"][:, j], SEED_GH_R), ("R_max", run["R_max"][:, j], SEED_GH_R_MAX)]:
