@@ -34,7 +34,8 @@
 //! semi-implicit Euler step: stable for any dt, and increasing in both x and
 //! the target, so the discrete map keeps the ordering too.
 use super::coefficients::FibreCoefficients;
-use super::curves::activation_frequency;
+use super::fastmath;
+use super::curves::{activation_frequency, activation_frequency_scaled, n_f};
 
 /// Recruitment range of one fibre type's pool, in excitation units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -156,12 +157,39 @@ impl SharedState {
         let s = if c.sag.is_some() { self.sag } else { 1.0 };
         activation_frequency(c, f_eff, y, s, self.l_eff)
     }
+
+    /// The parts of A_f that depend on these states only, for both fibre types:
+    /// the three cases of a muscle share them within a sub-step.
+    #[inline]
+    pub fn a_f_terms(&self, fibres: &[FibreCoefficients; 2]) -> [AfTerms; 2] {
+        fibres.map(|c| {
+            let y = if c.yield_.is_some() { self.yield_ } else { 1.0 };
+            let s = if c.sag.is_some() { self.sag } else { 1.0 };
+            let n = n_f(&c, self.l_eff);
+            AfTerms { n, scale: y * s / (c.a_f * n) }
+        })
+    }
+}
+
+/// n_f and Y·S/(a_f·n_f) of one fibre type at the shared states: A_f = 1 − e^{−(scale·f_eff)^n}.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AfTerms {
+    pub n: f64,
+    pub scale: f64,
+}
+
+impl AfTerms {
+    /// A_f at f_eff (f₀.₅).
+    #[inline]
+    pub fn a_f(&self, f_eff: f64) -> f64 {
+        activation_frequency_scaled(self.n, self.scale, f_eff)
+    }
 }
 
 /// Steady yield 1 − c_Y(1 − e^{−|V|/V_Y}) at fascicle velocity v (L₀/s); 1 without yield.
 fn yield_target(c: &FibreCoefficients, v: f64) -> f64 {
     match c.yield_ {
-        Some(y) => 1.0 + y.c_y * (-v.abs() / y.v_y).exp_m1(),
+        Some(y) => 1.0 + y.c_y * fastmath::exp_m1(-v.abs() / y.v_y),
         None => 1.0,
     }
 }

@@ -293,9 +293,10 @@ impl MuscleBank {
                 + (t3 - 2.0 * t2 + t) * h * v0
                 + (3.0 * t2 - 2.0 * t3) * x1
                 + (t3 - t2) * h * v1;
+            let af = shared.a_f_terms(&k.fibres);
             for (c, case) in cases.iter_mut().enumerate() {
                 let u_c = if c == CASE_EMG { u } else { BOUND_EXCITATION[c] };
-                case.substep(k, name, x_end, u_c, shared, dt)?;
+                case.substep(k, name, x_end, u_c, shared, &af, dt)?;
             }
             let emg = &cases[CASE_EMG];
             shared.advance(&k.fibres, k.general.t_l_s, emg.l, emg.v, emg.fibres[1].f_eff, dt);

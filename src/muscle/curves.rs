@@ -5,8 +5,12 @@
 //!
 //! Every function returns the value and the partials the semi-implicit
 //! integrator and the PT linearisation need, computed from the same
-//! transcendental calls (one `exp`/`powf` serves value and slope).
+//! transcendental calls (one `exp`/`powf` serves value and slope). The
+//! transcendentals are the inlinable ones of `fastmath` (within a few ulp of
+//! libm); `tests::textbook` keeps the formulas as written above, with libm's
+//! `powf`/`exp`/`ln_1p`, and the tests pin these evaluations to them.
 use super::coefficients::{FibreCoefficients, GeneralCoefficients};
+use super::fastmath;
 
 /// A value with its partials with respect to length and velocity.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,23 +25,34 @@ pub struct Curve {
 /// ln(1 + eᶻ) and its slope, without overflow for large |z|.
 #[inline]
 fn softplus(z: f64) -> (f64, f64) {
-    let e = (-z.abs()).exp();
-    let value = z.max(0.0) + e.ln_1p();
-    let sigmoid = if z >= 0.0 { 1.0 / (1.0 + e) } else { e / (1.0 + e) };
+    let e = fastmath::exp(-z.abs());
+    let value = z.max(0.0) + fastmath::ln_1p(e);
+    let inv = 1.0 / (1.0 + e);
+    let sigmoid = if z >= 0.0 { inv } else { e * inv };
     (value, sigmoid)
 }
 
 /// Force–length FL(L) = exp(−|(L^β − 1)/ω|^ρ); L > 0.
 #[inline]
 pub fn force_length(c: &FibreCoefficients, l: f64) -> Curve {
-    let l_beta = l.powf(c.beta);
-    let z = (l_beta - 1.0) / c.omega;
-    let az = z.abs();
-    let az_rho = az.powf(c.rho);
-    let value = (-az_rho).exp();
-    // d|z|^ρ/dL = ρ|z|^ρ/z · dz/dL, with |z|^ρ/z → 0 at z = 0 because ρ > 1.
-    let dz_dl = c.beta * l_beta / (l * c.omega);
-    let d_length = if az > 0.0 { -value * c.rho * az_rho / z * dz_dl } else { 0.0 };
+    force_length_ln(c, l, fastmath::ln(l))
+}
+
+/// FL from L and `ln_l` = ln L (shared by the fibre types): L^β = e^{β ln L},
+/// |z|^ρ = e^{ρ ln|z|}.
+#[inline(always)]
+pub fn force_length_ln(c: &FibreCoefficients, l: f64, ln_l: f64) -> Curve {
+    let l_beta = fastmath::exp(c.beta * ln_l);
+    let zw = l_beta - 1.0;
+    let az = zw.abs() / c.omega;
+    if az == 0.0 {
+        // |z|^ρ and its slope vanish at z = 0 because ρ > 1.
+        return Curve { value: 1.0, d_length: 0.0, d_velocity: 0.0 };
+    }
+    let az_rho = fastmath::pow_pos(az, c.rho);
+    let value = fastmath::exp(-az_rho);
+    // d|z|^ρ/dL = ρ|z|^ρ/z · dz/dL with dz/dL = βL^β/(Lω) and z·ω = L^β − 1.
+    let d_length = -value * c.rho * c.beta * az_rho * l_beta / (zw * l);
     Curve { value, d_length, d_velocity: 0.0 }
 }
 
@@ -46,20 +61,22 @@ pub fn force_length(c: &FibreCoefficients, l: f64) -> Curve {
 pub fn force_velocity(c: &FibreCoefficients, l: f64, v: f64) -> Curve {
     if v <= 0.0 {
         // FV = (V_max − V)/(V_max + (c_V0 + c_V1 L)V)
+        let cv = c.c_v0 + c.c_v1 * l;
         let num = c.v_max - v;
-        let den = c.v_max + (c.c_v0 + c.c_v1 * l) * v;
-        let value = num / den;
-        let d_velocity = (-den - num * (c.c_v0 + c.c_v1 * l)) / (den * den);
-        let d_length = -num * c.c_v1 * v / (den * den);
+        let inv = 1.0 / (c.v_max + cv * v);
+        let value = num * inv;
+        let inv2 = inv * inv;
+        let d_velocity = -inv - num * cv * inv2;
+        let d_length = -num * c.c_v1 * v * inv2;
         Curve { value, d_length, d_velocity }
     } else {
         // FV = (b_V − (a_V0 + a_V1 L + a_V2 L²)V)/(b_V + V)
         let a = c.a_v0 + c.a_v1 * l + c.a_v2 * l * l;
         let num = c.b_v - a * v;
-        let den = c.b_v + v;
-        let value = num / den;
-        let d_velocity = (-a * den - num) / (den * den);
-        let d_length = -(c.a_v1 + 2.0 * c.a_v2 * l) * v / den;
+        let inv = 1.0 / (c.b_v + v);
+        let value = num * inv;
+        let d_velocity = (-a - value) * inv;
+        let d_length = -(c.a_v1 + 2.0 * c.a_v2 * l) * v * inv;
         Curve { value, d_length, d_velocity }
     }
 }
@@ -79,7 +96,7 @@ pub fn pe2(g: &GeneralCoefficients, l: f64) -> Curve {
     if g.c2 < 0.0 && g.k2 < 0.0 && l >= g.l_r2 {
         return Curve { value: 0.0, d_length: 0.0, d_velocity: 0.0 };
     }
-    let e = (g.k2 * (l - g.l_r2)).exp();
+    let e = fastmath::exp(g.k2 * (l - g.l_r2));
     let value = g.c2 * (e - 1.0);
     if value < 0.0 {
         Curve { value, d_length: g.c2 * g.k2 * e, d_velocity: 0.0 }
@@ -118,14 +135,149 @@ pub fn activation_frequency(c: &FibreCoefficients, f_eff: f64, yield_: f64, sag:
         return 0.0;
     }
     let n = n_f(c, l_eff);
-    let x = yield_ * sag * f_eff / (c.a_f * n);
-    -(-x.powf(n)).exp_m1()
+    activation_frequency_scaled(n, yield_ * sag / (c.a_f * n), f_eff)
+}
+
+/// A_f = 1 − exp(−(scale·f_eff)^n) with n = n_f and scale = Y·S/(a_f·n_f), the parts
+/// shared by a muscle's three cases within a sub-step; 0 for f_eff ≤ 0.
+#[inline]
+pub fn activation_frequency_scaled(n: f64, scale: f64, f_eff: f64) -> f64 {
+    if f_eff <= 0.0 {
+        return 0.0;
+    }
+    let x = scale * f_eff;
+    -fastmath::exp_m1(-fastmath::pow_pos(x, n))
+}
+
+#[cfg(test)]
+pub(crate) mod textbook {
+    //! The curves written as the formulas read, with libm's transcendentals: the
+    //! reference the optimised evaluation above is pinned to.
+    use super::Curve;
+    use crate::muscle::coefficients::{FibreCoefficients, GeneralCoefficients};
+
+    fn softplus(z: f64) -> (f64, f64) {
+        let e = (-z.abs()).exp();
+        let value = z.max(0.0) + e.ln_1p();
+        let sigmoid = if z >= 0.0 { 1.0 / (1.0 + e) } else { e / (1.0 + e) };
+        (value, sigmoid)
+    }
+
+    pub fn force_length(c: &FibreCoefficients, l: f64) -> Curve {
+        let l_beta = l.powf(c.beta);
+        let z = (l_beta - 1.0) / c.omega;
+        let az = z.abs();
+        let az_rho = az.powf(c.rho);
+        let value = (-az_rho).exp();
+        let dz_dl = c.beta * l_beta / (l * c.omega);
+        let d_length = if az > 0.0 { -value * c.rho * az_rho / z * dz_dl } else { 0.0 };
+        Curve { value, d_length, d_velocity: 0.0 }
+    }
+
+    pub fn force_velocity(c: &FibreCoefficients, l: f64, v: f64) -> Curve {
+        if v <= 0.0 {
+            let num = c.v_max - v;
+            let den = c.v_max + (c.c_v0 + c.c_v1 * l) * v;
+            let d_velocity = (-den - num * (c.c_v0 + c.c_v1 * l)) / (den * den);
+            Curve { value: num / den, d_length: -num * c.c_v1 * v / (den * den), d_velocity }
+        } else {
+            let a = c.a_v0 + c.a_v1 * l + c.a_v2 * l * l;
+            let num = c.b_v - a * v;
+            let den = c.b_v + v;
+            let d_velocity = (-a * den - num) / (den * den);
+            Curve { value: num / den, d_length: -(c.a_v1 + 2.0 * c.a_v2 * l) * v / den, d_velocity }
+        }
+    }
+
+    pub fn pe1(g: &GeneralCoefficients, l: f64, v: f64, l_max: f64) -> Curve {
+        let (sp, sig) = softplus((l / l_max - g.l_r1) / g.k1);
+        Curve { value: g.c1 * g.k1 * sp + g.eta * v, d_length: g.c1 * sig / l_max, d_velocity: g.eta }
+    }
+
+    pub fn pe2(g: &GeneralCoefficients, l: f64) -> Curve {
+        let e = (g.k2 * (l - g.l_r2)).exp();
+        let value = g.c2 * (e - 1.0);
+        if value < 0.0 {
+            Curve { value, d_length: g.c2 * g.k2 * e, d_velocity: 0.0 }
+        } else {
+            Curve { value: 0.0, d_length: 0.0, d_velocity: 0.0 }
+        }
+    }
+
+    pub fn series_elastic(g: &GeneralCoefficients, l_t: f64) -> Curve {
+        let (sp, sig) = softplus((l_t - g.l_rt) / g.k_t);
+        Curve { value: g.c_t * g.k_t * sp, d_length: g.c_t * sig, d_velocity: 0.0 }
+    }
+
+    pub fn activation_frequency(c: &FibreCoefficients, f_eff: f64, yield_: f64, sag: f64, l_eff: f64) -> f64 {
+        if f_eff <= 0.0 {
+            return 0.0;
+        }
+        let n = c.n_f0 + c.n_f1 * (1.0 / l_eff - 1.0);
+        let x = yield_ * sag * f_eff / (c.a_f * n);
+        -(-x.powf(n)).exp_m1()
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::muscle::coefficients::{BROWN_1999, VIRTUAL_MUSCLE};
+
+    /// |a − b| within `rel` of the larger magnitude, or both below `floor`.
+    fn near(a: f64, b: f64, rel: f64, floor: f64, what: &str) {
+        let tol = rel * a.abs().max(b.abs()) + floor;
+        assert!((a - b).abs() <= tol, "{what}: optimised {a:e} vs textbook {b:e}");
+    }
+
+    fn curve_near(a: Curve, b: Curve, what: &str) {
+        // Relative 1e-12; the absolute floor covers slopes that cancel to ~0.
+        near(a.value, b.value, 1e-12, 1e-300, what);
+        near(a.d_length, b.d_length, 1e-12, 1e-12 * (1.0 + b.value.abs()), what);
+        near(a.d_velocity, b.d_velocity, 1e-12, 1e-12 * (1.0 + b.value.abs()), what);
+    }
+
+    /// Deterministic low-discrepancy points in [lo, hi].
+    fn points(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
+        (0..n).map(move |i| lo + (hi - lo) * ((i as f64 * 0.618_033_988_749_894_9) % 1.0))
+    }
+
+    #[test]
+    fn optimised_curves_match_the_textbook_formulas() {
+        for set in [VIRTUAL_MUSCLE, BROWN_1999] {
+            let g = set.general;
+            let fibres = [set.slow, set.fast];
+            for l in points(0.3, 2.0, 4000).chain([1.0, 1.0 + 1e-12, 1.0 - 1e-9]) {
+                for c in &fibres {
+                    let t = textbook::force_length(c, l);
+                    curve_near(force_length(c, l), t, &format!("FL({l})"));
+                    curve_near(force_length_ln(c, l, l.ln()), t, &format!("FL with ln L ({l})"));
+                    for v in points(-9.0, 9.0, 25).chain([0.0, -1e-9, 1e-9]) {
+                        let fv = force_velocity(c, l, v);
+                        if fv.value.is_finite() {
+                            curve_near(fv, textbook::force_velocity(c, l, v), &format!("FV({l}, {v})"));
+                        }
+                    }
+                }
+                curve_near(pe1(&g, l, 0.3, 1.2), textbook::pe1(&g, l, 0.3, 1.2), &format!("PE1({l})"));
+                curve_near(pe2(&g, l), textbook::pe2(&g, l), &format!("PE2({l})"));
+            }
+            for lt in points(0.8, 1.2, 4000).chain([0.964, 2.0, 0.5]) {
+                curve_near(series_elastic(&g, lt), textbook::series_elastic(&g, lt), &format!("SE({lt})"));
+            }
+            for c in &fibres {
+                for f in points(0.0, 2.5, 400).chain([1e-12, 1e-6, 2.0]) {
+                    for l_eff in [0.6, 0.9, 1.0, 1.2, 1.5] {
+                        for (y, s) in [(1.0, 1.0), (0.65, 1.0), (1.0, 1.76), (1.0, 0.96)] {
+                            let a = activation_frequency(c, f, y, s, l_eff);
+                            let t = textbook::activation_frequency(c, f, y, s, l_eff);
+                            near(a, t, 1e-12, 1e-300, &format!("A_f({f}, Y={y}, S={s}, L_eff={l_eff})"));
+                        }
+                    }
+                }
+            }
+        }
+    }
 
     const TOL: f64 = 5e-5;
 

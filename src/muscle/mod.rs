@@ -8,6 +8,7 @@ pub mod bank;
 pub mod coefficients;
 pub mod curves;
 pub mod error;
+mod fastmath;
 pub mod linearise;
 pub mod params;
 pub mod single;

@@ -13,10 +13,11 @@
 //! linearly implicit Euler step (the path length entering as a linearised
 //! input), L-stable, so any step is stable; activation enters explicitly (its
 //! time constants are ≥ 14 ms).
-use super::activation::{FibreActivation, Recruitment, SharedState};
+use super::activation::{AfTerms, FibreActivation, Recruitment, SharedState};
 use super::coefficients::{Coefficients, FibreCoefficients, GeneralCoefficients};
-use super::curves::{force_length, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
+use super::curves::{force_length_ln, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
 use super::error::MuscleError;
+use super::fastmath;
 use super::params::MuscleParams;
 
 /// Per-muscle constants, computed once from `MuscleParams` and the coefficient set.
@@ -146,9 +147,11 @@ pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> Fibre
     let mut out = FibreForce { value: p1.value, d_length: p1.d_length, d_velocity: p1.d_velocity };
     if drive[0] > 0.0 || drive[1] > 0.0 {
         let p2 = pe2(&k.general, l);
+        // One ln L serves both fibre types' L^β.
+        let ln_l = fastmath::ln(l);
         for (c, &d) in k.fibres.iter().zip(drive) {
             if d > 0.0 {
-                let fl = force_length(c, l);
+                let fl = force_length_ln(c, l, ln_l);
                 let fv = force_velocity(c, l, v);
                 out.value += d * (fl.value * fv.value + p2.value);
                 out.d_length += d * (fl.d_length * fv.value + fl.value * fv.d_length + p2.d_length);
@@ -160,9 +163,9 @@ pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> Fibre
 }
 
 impl CaseState {
-    fn refresh_drive(&mut self, k: &UnitConstants, shared: &SharedState) {
+    fn refresh_drive(&mut self, k: &UnitConstants, af: &[AfTerms; 2]) {
         for i in 0..2 {
-            self.a_f[i] = shared.a_f(&k.fibres[i], self.fibres[i].f_eff);
+            self.a_f[i] = af[i].a_f(self.fibres[i].f_eff);
             self.drive[i] = k.fractions[i] * self.fibres[i].recruited * self.a_f[i];
         }
         self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
@@ -192,7 +195,7 @@ impl CaseState {
             if own_l_eff {
                 shared.l_eff = l.min(k.l_eff_limit * 0.999);
             }
-            st.refresh_drive(k, shared);
+            st.refresh_drive(k, &shared.a_f_terms(&k.fibres));
             series_elastic(&k.general, k.tendon_length(x, l)).value - c * st.fibre_force.value
         };
         // F_SE falls and F_M grows with L over the bracket, so bisection finds the root.
@@ -229,14 +232,16 @@ impl CaseState {
     }
 
     /// One sub-step of length dt (s): mechanics to path length `x_end` (m), then
-    /// activation at excitation `u` (already in [0, 1]) with the shared states.
+    /// activation at excitation `u` (already in [0, 1]) with the shared states
+    /// (`af` = `shared.a_f_terms(&k.fibres)`).
     #[inline]
-    pub fn substep(&mut self, k: &UnitConstants, name: &str, x_end: f64, u: f64, shared: &SharedState, dt: f64) -> Result<(), MuscleError> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn substep(&mut self, k: &UnitConstants, name: &str, x_end: f64, u: f64, shared: &SharedState, af: &[AfTerms; 2], dt: f64) -> Result<(), MuscleError> {
         self.mechanics(k, name, x_end, dt)?;
         for i in 0..2 {
             self.fibres[i].advance(&k.fibres[i], &k.recruitment[i], u, self.a_f[i], shared.l_eff, dt);
         }
-        self.refresh_drive(k, shared);
+        self.refresh_drive(k, af);
         let f = self.fibre_force;
         if !(f.value.is_finite() && f.d_length.is_finite() && f.d_velocity.is_finite()) {
             return Err(MuscleError::StateOutOfRange {
