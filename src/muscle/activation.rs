@@ -105,6 +105,11 @@ impl FibreActivation {
     #[inline]
     pub fn advance(&mut self, c: &FibreCoefficients, rec: &Recruitment, u: f64, a_f: f64, l_eff: f64, dt: f64) {
         let f_env = rec.f_env(c, u);
+        if f_env == 0.0 && self.f_int == 0.0 && self.f_eff == 0.0 {
+            // A silent pool stays exactly as it is (every lag below maps 0 → 0 and r → r):
+            // the u = 0 case always, the others while a pool is off.
+            return;
+        }
         let rise_base = c.t_f1_s * l_eff * l_eff;
         let fall = (c.t_f3_s + c.t_f4_s * a_f) / l_eff;
         let t_int = if f_env >= self.f_int { rise_base + c.t_f2_s * f_env } else { fall };
@@ -340,6 +345,43 @@ mod tests {
         let moving = sh.a_f(&slow, 1.0);
         let still = SharedState { yield_: 1.0, ..sh }.a_f(&slow, 1.0);
         assert!(moving < still);
+    }
+
+    #[test]
+    fn shared_a_f_terms_match_the_textbook_curve() {
+        let fibres = [VIRTUAL_MUSCLE.slow, VIRTUAL_MUSCLE.fast];
+        for sh in [SharedState { yield_: 0.7, sag: 1.3, l_eff: 0.85 }, SharedState { yield_: 1.0, sag: 0.96, l_eff: 1.2 }] {
+            let terms = sh.a_f_terms(&fibres);
+            for (c, t) in fibres.iter().zip(terms) {
+                let (y, s) = if c.yield_.is_some() { (sh.yield_, 1.0) } else { (1.0, sh.sag) };
+                for f in [0.0, 1e-9, 0.3, 1.0, 2.0] {
+                    let want = crate::muscle::curves::textbook::activation_frequency(c, f, y, s, sh.l_eff);
+                    let got = t.a_f(f);
+                    assert!((got - want).abs() <= 1e-12 * want, "f = {f}: {got} vs {want}");
+                    let direct = sh.a_f(c, f);
+                    assert!((got - direct).abs() <= 4.0 * f64::EPSILON * direct, "f = {f}: {got} vs {direct}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_silent_pool_advances_exactly_as_the_lags_give() {
+        // The early return for f_env = f_int = f_eff = 0 must equal the three lags it skips.
+        let c = VIRTUAL_MUSCLE.fast;
+        let rec = Recruitment { u_start: 0.3, u_end: 0.8 };
+        for r in [0.0, 0.4, 1.0] {
+            let mut st = FibreActivation { f_int: 0.0, f_eff: 0.0, recruited: r };
+            st.advance(&c, &rec, 0.2, 0.0, 0.9, 4e-4);
+            let fall = (c.t_f3_s + c.t_f4_s * 0.0) / 0.9;
+            let rise = c.t_f1_s * 0.81;
+            let want = FibreActivation {
+                f_int: lag(0.0, 0.0, rise, 4e-4),
+                f_eff: lag(0.0, 0.0, rise, 4e-4),
+                recruited: lag(r, r, 2.0 * fall, 4e-4),
+            };
+            assert_eq!(st, want);
+        }
     }
 
     #[test]

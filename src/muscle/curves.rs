@@ -85,8 +85,57 @@ pub fn force_velocity(c: &FibreCoefficients, l: f64, v: f64) -> Curve {
 /// `l_max` = Table C x_max (in L₀).
 #[inline]
 pub fn pe1(g: &GeneralCoefficients, l: f64, v: f64, l_max: f64) -> Curve {
-    let (sp, sig) = softplus((l / l_max - g.l_r1) / g.k1);
-    Curve { value: g.c1 * g.k1 * sp + g.eta * v, d_length: g.c1 * sig / l_max, d_velocity: g.eta }
+    Passive::new(g, l_max).pe1(l, v)
+}
+
+/// PE1 and the tendon (SE) of one muscle with their constant divisions done
+/// once, at construction: the step's evaluations multiply by reciprocals.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Passive {
+    /// 1/L_max (per L₀), L_r1, 1/k1, c1·k1, c1/L_max, η: PE1.
+    inv_l_max: f64,
+    l_r1: f64,
+    inv_k1: f64,
+    pe1_scale: f64,
+    pe1_slope: f64,
+    eta: f64,
+    /// L_rT, 1/k_T, c_T·k_T, c_T: SE.
+    l_rt: f64,
+    inv_k_t: f64,
+    se_scale: f64,
+    c_t: f64,
+}
+
+impl Passive {
+    /// `l_max` = Table C x_max (in L₀), PE1's L_max.
+    pub fn new(g: &GeneralCoefficients, l_max: f64) -> Self {
+        Passive {
+            inv_l_max: 1.0 / l_max,
+            l_r1: g.l_r1,
+            inv_k1: 1.0 / g.k1,
+            pe1_scale: g.c1 * g.k1,
+            pe1_slope: g.c1 / l_max,
+            eta: g.eta,
+            l_rt: g.l_rt,
+            inv_k_t: 1.0 / g.k_t,
+            se_scale: g.c_t * g.k_t,
+            c_t: g.c_t,
+        }
+    }
+
+    /// PE1 at fascicle length `l` (L₀) and velocity `v` (L₀/s), see [`pe1`].
+    #[inline]
+    pub fn pe1(&self, l: f64, v: f64) -> Curve {
+        let (sp, sig) = softplus((l * self.inv_l_max - self.l_r1) * self.inv_k1);
+        Curve { value: self.pe1_scale * sp + self.eta * v, d_length: self.pe1_slope * sig, d_velocity: self.eta }
+    }
+
+    /// F_SE at tendon length `l_t` (L₀ᵀ), see [`series_elastic`].
+    #[inline]
+    pub fn series_elastic(&self, l_t: f64) -> Curve {
+        let (sp, sig) = softplus((l_t - self.l_rt) * self.inv_k_t);
+        Curve { value: self.se_scale * sp, d_length: self.c_t * sig, d_velocity: 0.0 }
+    }
 }
 
 /// PE2 (thick-filament compression): c2·(exp(k2(L − L_r2)) − 1), only where negative.
@@ -109,8 +158,7 @@ pub fn pe2(g: &GeneralCoefficients, l: f64) -> Curve {
 /// `d_length` is per L₀ᵀ.
 #[inline]
 pub fn series_elastic(g: &GeneralCoefficients, l_t: f64) -> Curve {
-    let (sp, sig) = softplus((l_t - g.l_rt) / g.k_t);
-    Curve { value: g.c_t * g.k_t * sp, d_length: g.c_t * sig, d_velocity: 0.0 }
+    Passive::new(g, 1.0).series_elastic(l_t)
 }
 
 /// Exponent n_f = n_f0 + n_f1(1/L_eff − 1) of the activation–frequency curve.

@@ -15,7 +15,7 @@
 //! time constants are ≥ 14 ms).
 use super::activation::{AfTerms, FibreActivation, Recruitment, SharedState};
 use super::coefficients::{Coefficients, FibreCoefficients, GeneralCoefficients};
-use super::curves::{force_length_ln, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
+use super::curves::{force_length_ln, force_velocity, l_eff_limit, pe2, Curve, Passive};
 use super::error::MuscleError;
 use super::fastmath;
 use super::params::MuscleParams;
@@ -45,6 +45,11 @@ pub struct UnitConstants {
     pub l_eff_limit: f64,
     /// φ₀/(m·x₀·cos α), converts a force in φ₀ into dV/dt in L₀/s².
     accel_per_force: f64,
+    /// PE1 and SE with their constant divisions done.
+    passive: Passive,
+    /// 1/x₀ᵀ (1/m) and x₀·cos α/x₀ᵀ (L₀ᵀ per L₀): the tendon length's divisions done.
+    inv_x0t_m: f64,
+    fibre_to_tendon: f64,
 }
 
 fn check(name: &str, parameter: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), MuscleError> {
@@ -98,13 +103,22 @@ impl UnitConstants {
             general: set.general,
             l_eff_limit: l_eff_limit(&fibres[0]).min(l_eff_limit(&fibres[1])),
             accel_per_force: p.phi0_n / (p.mass_kg * x0 * cos_pennation),
+            passive: Passive::new(&set.general, p.x_max_rel),
+            inv_x0t_m: 1.0 / p.tendon_length_m,
+            fibre_to_tendon: x0 * cos_pennation / p.tendon_length_m,
         })
     }
 
     /// Tendon length (L₀ᵀ) at path length `x` (m) and fascicle length `l` (L₀).
     #[inline]
     pub fn tendon_length(&self, x: f64, l: f64) -> f64 {
-        (x - l * self.x0_m * self.cos_pennation) / self.x0t_m
+        x * self.inv_x0t_m - l * self.fibre_to_tendon
+    }
+
+    /// F_SE (φ₀) and its slope (φ₀ per L₀ᵀ) at tendon length `l_t` (L₀ᵀ).
+    #[inline]
+    pub fn series_elastic(&self, l_t: f64) -> Curve {
+        self.passive.series_elastic(l_t)
     }
 }
 
@@ -143,7 +157,7 @@ pub struct CaseState {
 /// F_M(L, V) with partials for the given drives w_k·r_k·A_f,k.
 #[inline]
 pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> FibreForce {
-    let p1 = pe1(&k.general, l, v, k.l_max);
+    let p1 = k.passive.pe1(l, v);
     let mut out = FibreForce { value: p1.value, d_length: p1.d_length, d_velocity: p1.d_velocity };
     if drive[0] > 0.0 || drive[1] > 0.0 {
         let p2 = pe2(&k.general, l);
@@ -196,7 +210,7 @@ impl CaseState {
                 shared.l_eff = l.min(k.l_eff_limit * 0.999);
             }
             st.refresh_drive(k, &shared.a_f_terms(&k.fibres));
-            series_elastic(&k.general, k.tendon_length(x, l)).value - c * st.fibre_force.value
+            k.series_elastic(k.tendon_length(x, l)).value - c * st.fibre_force.value
         };
         // F_SE falls and F_M grows with L over the bracket, so bisection finds the root.
         let mut hi = x / (k.x0_m * c);
@@ -264,9 +278,9 @@ impl CaseState {
         let c = k.cos_pennation;
         let fm = self.fibre_force;
         let a = k.accel_per_force * (self.tendon_force - c * fm.value);
-        let a_l = -k.accel_per_force * (self.tendon_slope * k.x0_m * c / k.x0t_m + c * fm.d_length);
+        let a_l = -k.accel_per_force * (self.tendon_slope * k.fibre_to_tendon + c * fm.d_length);
         let a_v = -k.accel_per_force * c * fm.d_velocity;
-        let a_x = k.accel_per_force * self.tendon_slope / k.x0t_m;
+        let a_x = k.accel_per_force * self.tendon_slope * k.inv_x0t_m;
         let den = 1.0 - dt * a_v - dt * dt * a_l;
         if den < 0.5 {
             if dt < 1e-9 {
@@ -289,7 +303,7 @@ impl CaseState {
 
     #[inline]
     fn set_tendon(&mut self, k: &UnitConstants, x: f64) {
-        let se = series_elastic(&k.general, k.tendon_length(x, self.l));
+        let se = k.series_elastic(k.tendon_length(x, self.l));
         self.path_m = x;
         self.tendon_force = se.value;
         self.tendon_slope = se.d_length;
