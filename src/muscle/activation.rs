@@ -105,9 +105,10 @@ impl FibreActivation {
     #[inline]
     pub fn advance(&mut self, c: &FibreCoefficients, rec: &Recruitment, u: f64, a_f: f64, l_eff: f64, dt: f64) {
         let f_env = rec.f_env(c, u);
-        if f_env == 0.0 && self.f_int == 0.0 && self.f_eff == 0.0 {
-            // A silent pool stays exactly as it is (every lag below maps 0 → 0 and r → r):
-            // the u = 0 case always, the others while a pool is off.
+        if f_env == self.f_int && self.f_int == self.f_eff && (f_env == 0.0 || rec.recruited(u) == self.recruited) {
+            // Every lag below has its target equal to its state, and x + dt·0/(T + dt) = x
+            // exactly: a silent pool (the u = 0 case always) or one at its steady state
+            // (the u = 1 case from a steady start) stays exactly as it is.
             return;
         }
         let rise_base = c.t_f1_s * l_eff * l_eff;
@@ -363,6 +364,23 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_steady_pool_advances_exactly_as_the_lags_give() {
+        let c = VIRTUAL_MUSCLE.slow;
+        let rec = Recruitment { u_start: 0.0, u_end: 0.4 };
+        let mut st = FibreActivation::steady(&c, &rec, 1.0);
+        let before = st;
+        st.advance(&c, &rec, 1.0, 0.95, 1.1, 4e-4);
+        let rise = c.t_f1_s * 1.21 + c.t_f2_s * before.f_int;
+        let want = FibreActivation {
+            f_int: lag(before.f_int, before.f_int, rise, 4e-4),
+            f_eff: lag(before.f_eff, before.f_int, rise, 4e-4),
+            recruited: lag(before.recruited, 1.0, c.t_f1_s * 1.21 + c.t_f2_s * c.f_min, 4e-4),
+        };
+        assert_eq!(st, want);
+        assert_eq!(st, before);
     }
 
     #[test]
