@@ -74,7 +74,7 @@ pub fn ln(x: f64) -> f64 {
 /// ln(1 + x) for x ≥ 0 (the softplus of the passive elements and the tendon).
 #[inline(always)]
 pub fn ln_1p(x: f64) -> f64 {
-    if x < 1.0 / 128.0 && x >= 0.0 {
+    if (0.0..1.0 / 128.0).contains(&x) {
         // Σ (−1)ᵏ⁺¹ xᵏ/k to x⁹: truncation x⁹/10 < 1.1e-20 relative to x.
         const C: [f64; 8] = [-1.0 / 2.0, 1.0 / 3.0, -1.0 / 4.0, 1.0 / 5.0, -1.0 / 6.0, 1.0 / 7.0, -1.0 / 8.0, 1.0 / 9.0];
         let x2 = x * x;

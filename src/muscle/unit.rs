@@ -178,8 +178,8 @@ pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> Fibre
 
 impl CaseState {
     fn refresh_drive(&mut self, k: &UnitConstants, af: &[AfTerms; 2]) {
-        for i in 0..2 {
-            self.a_f[i] = af[i].a_f(self.fibres[i].f_eff);
+        for (i, terms) in af.iter().enumerate() {
+            self.a_f[i] = terms.a_f(self.fibres[i].f_eff);
             self.drive[i] = k.fractions[i] * self.fibres[i].recruited * self.a_f[i];
         }
         self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
