@@ -34,7 +34,8 @@
 //! semi-implicit Euler step: stable for any dt, and increasing in both x and
 //! the target, so the discrete map keeps the ordering too.
 use super::coefficients::FibreCoefficients;
-use super::curves::activation_frequency;
+use super::fastmath;
+use super::curves::{activation_frequency, activation_frequency_scaled, n_f};
 
 /// Recruitment range of one fibre type's pool, in excitation units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,6 +105,12 @@ impl FibreActivation {
     #[inline]
     pub fn advance(&mut self, c: &FibreCoefficients, rec: &Recruitment, u: f64, a_f: f64, l_eff: f64, dt: f64) {
         let f_env = rec.f_env(c, u);
+        if f_env == self.f_int && self.f_int == self.f_eff && (f_env == 0.0 || rec.recruited(u) == self.recruited) {
+            // Every lag below has its target equal to its state, and x + dt·0/(T + dt) = x
+            // exactly: a silent pool (the u = 0 case always) or one at its steady state
+            // (the u = 1 case from a steady start) stays exactly as it is.
+            return;
+        }
         let rise_base = c.t_f1_s * l_eff * l_eff;
         let fall = (c.t_f3_s + c.t_f4_s * a_f) / l_eff;
         let t_int = if f_env >= self.f_int { rise_base + c.t_f2_s * f_env } else { fall };
@@ -156,12 +163,39 @@ impl SharedState {
         let s = if c.sag.is_some() { self.sag } else { 1.0 };
         activation_frequency(c, f_eff, y, s, self.l_eff)
     }
+
+    /// The parts of A_f that depend on these states only, for both fibre types:
+    /// the three cases of a muscle share them within a sub-step.
+    #[inline]
+    pub fn a_f_terms(&self, fibres: &[FibreCoefficients; 2]) -> [AfTerms; 2] {
+        fibres.map(|c| {
+            let y = if c.yield_.is_some() { self.yield_ } else { 1.0 };
+            let s = if c.sag.is_some() { self.sag } else { 1.0 };
+            let n = n_f(&c, self.l_eff);
+            AfTerms { n, scale: y * s / (c.a_f * n) }
+        })
+    }
+}
+
+/// n_f and Y·S/(a_f·n_f) of one fibre type at the shared states: A_f = 1 − e^{−(scale·f_eff)^n}.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AfTerms {
+    pub n: f64,
+    pub scale: f64,
+}
+
+impl AfTerms {
+    /// A_f at f_eff (f₀.₅).
+    #[inline]
+    pub fn a_f(&self, f_eff: f64) -> f64 {
+        activation_frequency_scaled(self.n, self.scale, f_eff)
+    }
 }
 
 /// Steady yield 1 − c_Y(1 − e^{−|V|/V_Y}) at fascicle velocity v (L₀/s); 1 without yield.
 fn yield_target(c: &FibreCoefficients, v: f64) -> f64 {
     match c.yield_ {
-        Some(y) => 1.0 + y.c_y * (-v.abs() / y.v_y).exp_m1(),
+        Some(y) => 1.0 + y.c_y * fastmath::exp_m1(-v.abs() / y.v_y),
         None => 1.0,
     }
 }
@@ -312,6 +346,60 @@ mod tests {
         let moving = sh.a_f(&slow, 1.0);
         let still = SharedState { yield_: 1.0, ..sh }.a_f(&slow, 1.0);
         assert!(moving < still);
+    }
+
+    #[test]
+    fn shared_a_f_terms_match_the_textbook_curve() {
+        let fibres = [VIRTUAL_MUSCLE.slow, VIRTUAL_MUSCLE.fast];
+        for sh in [SharedState { yield_: 0.7, sag: 1.3, l_eff: 0.85 }, SharedState { yield_: 1.0, sag: 0.96, l_eff: 1.2 }] {
+            let terms = sh.a_f_terms(&fibres);
+            for (c, t) in fibres.iter().zip(terms) {
+                let (y, s) = if c.yield_.is_some() { (sh.yield_, 1.0) } else { (1.0, sh.sag) };
+                for f in [0.0, 1e-9, 0.3, 1.0, 2.0] {
+                    let want = crate::muscle::curves::textbook::activation_frequency(c, f, y, s, sh.l_eff);
+                    let got = t.a_f(f);
+                    assert!((got - want).abs() <= 1e-12 * want, "f = {f}: {got} vs {want}");
+                    let direct = sh.a_f(c, f);
+                    assert!((got - direct).abs() <= 4.0 * f64::EPSILON * direct, "f = {f}: {got} vs {direct}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_steady_pool_advances_exactly_as_the_lags_give() {
+        let c = VIRTUAL_MUSCLE.slow;
+        let rec = Recruitment { u_start: 0.0, u_end: 0.4 };
+        let mut st = FibreActivation::steady(&c, &rec, 1.0);
+        let before = st;
+        st.advance(&c, &rec, 1.0, 0.95, 1.1, 4e-4);
+        let rise = c.t_f1_s * 1.21 + c.t_f2_s * before.f_int;
+        let want = FibreActivation {
+            f_int: lag(before.f_int, before.f_int, rise, 4e-4),
+            f_eff: lag(before.f_eff, before.f_int, rise, 4e-4),
+            recruited: lag(before.recruited, 1.0, c.t_f1_s * 1.21 + c.t_f2_s * c.f_min, 4e-4),
+        };
+        assert_eq!(st, want);
+        assert_eq!(st, before);
+    }
+
+    #[test]
+    fn a_silent_pool_advances_exactly_as_the_lags_give() {
+        // The early return for f_env = f_int = f_eff = 0 must equal the three lags it skips.
+        let c = VIRTUAL_MUSCLE.fast;
+        let rec = Recruitment { u_start: 0.3, u_end: 0.8 };
+        for r in [0.0, 0.4, 1.0] {
+            let mut st = FibreActivation { f_int: 0.0, f_eff: 0.0, recruited: r };
+            st.advance(&c, &rec, 0.2, 0.0, 0.9, 4e-4);
+            let fall = (c.t_f3_s + c.t_f4_s * 0.0) / 0.9;
+            let rise = c.t_f1_s * 0.81;
+            let want = FibreActivation {
+                f_int: lag(0.0, 0.0, rise, 4e-4),
+                f_eff: lag(0.0, 0.0, rise, 4e-4),
+                recruited: lag(r, r, 2.0 * fall, 4e-4),
+            };
+            assert_eq!(st, want);
+        }
     }
 
     #[test]

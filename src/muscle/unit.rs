@@ -13,10 +13,11 @@
 //! linearly implicit Euler step (the path length entering as a linearised
 //! input), L-stable, so any step is stable; activation enters explicitly (its
 //! time constants are ≥ 14 ms).
-use super::activation::{FibreActivation, Recruitment, SharedState};
+use super::activation::{AfTerms, FibreActivation, Recruitment, SharedState};
 use super::coefficients::{Coefficients, FibreCoefficients, GeneralCoefficients};
-use super::curves::{force_length, force_velocity, l_eff_limit, pe1, pe2, series_elastic};
+use super::curves::{force_length_ln, force_velocity, l_eff_limit, pe2, Curve, Passive};
 use super::error::MuscleError;
+use super::fastmath;
 use super::params::MuscleParams;
 
 /// Per-muscle constants, computed once from `MuscleParams` and the coefficient set.
@@ -44,6 +45,11 @@ pub struct UnitConstants {
     pub l_eff_limit: f64,
     /// φ₀/(m·x₀·cos α), converts a force in φ₀ into dV/dt in L₀/s².
     accel_per_force: f64,
+    /// PE1 and SE with their constant divisions done.
+    passive: Passive,
+    /// 1/x₀ᵀ (1/m) and x₀·cos α/x₀ᵀ (L₀ᵀ per L₀): the tendon length's divisions done.
+    inv_x0t_m: f64,
+    fibre_to_tendon: f64,
 }
 
 fn check(name: &str, parameter: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), MuscleError> {
@@ -97,13 +103,22 @@ impl UnitConstants {
             general: set.general,
             l_eff_limit: l_eff_limit(&fibres[0]).min(l_eff_limit(&fibres[1])),
             accel_per_force: p.phi0_n / (p.mass_kg * x0 * cos_pennation),
+            passive: Passive::new(&set.general, p.x_max_rel),
+            inv_x0t_m: 1.0 / p.tendon_length_m,
+            fibre_to_tendon: x0 * cos_pennation / p.tendon_length_m,
         })
     }
 
     /// Tendon length (L₀ᵀ) at path length `x` (m) and fascicle length `l` (L₀).
     #[inline]
     pub fn tendon_length(&self, x: f64, l: f64) -> f64 {
-        (x - l * self.x0_m * self.cos_pennation) / self.x0t_m
+        x * self.inv_x0t_m - l * self.fibre_to_tendon
+    }
+
+    /// F_SE (φ₀) and its slope (φ₀ per L₀ᵀ) at tendon length `l_t` (L₀ᵀ).
+    #[inline]
+    pub fn series_elastic(&self, l_t: f64) -> Curve {
+        self.passive.series_elastic(l_t)
     }
 }
 
@@ -142,13 +157,15 @@ pub struct CaseState {
 /// F_M(L, V) with partials for the given drives w_k·r_k·A_f,k.
 #[inline]
 pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> FibreForce {
-    let p1 = pe1(&k.general, l, v, k.l_max);
+    let p1 = k.passive.pe1(l, v);
     let mut out = FibreForce { value: p1.value, d_length: p1.d_length, d_velocity: p1.d_velocity };
     if drive[0] > 0.0 || drive[1] > 0.0 {
         let p2 = pe2(&k.general, l);
+        // One ln L serves both fibre types' L^β.
+        let ln_l = fastmath::ln(l);
         for (c, &d) in k.fibres.iter().zip(drive) {
             if d > 0.0 {
-                let fl = force_length(c, l);
+                let fl = force_length_ln(c, l, ln_l);
                 let fv = force_velocity(c, l, v);
                 out.value += d * (fl.value * fv.value + p2.value);
                 out.d_length += d * (fl.d_length * fv.value + fl.value * fv.d_length + p2.d_length);
@@ -160,9 +177,9 @@ pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> Fibre
 }
 
 impl CaseState {
-    fn refresh_drive(&mut self, k: &UnitConstants, shared: &SharedState) {
-        for i in 0..2 {
-            self.a_f[i] = shared.a_f(&k.fibres[i], self.fibres[i].f_eff);
+    fn refresh_drive(&mut self, k: &UnitConstants, af: &[AfTerms; 2]) {
+        for (i, terms) in af.iter().enumerate() {
+            self.a_f[i] = terms.a_f(self.fibres[i].f_eff);
             self.drive[i] = k.fractions[i] * self.fibres[i].recruited * self.a_f[i];
         }
         self.fibre_force = fibre_force(k, self.l, self.v, &self.drive);
@@ -192,8 +209,8 @@ impl CaseState {
             if own_l_eff {
                 shared.l_eff = l.min(k.l_eff_limit * 0.999);
             }
-            st.refresh_drive(k, shared);
-            series_elastic(&k.general, k.tendon_length(x, l)).value - c * st.fibre_force.value
+            st.refresh_drive(k, &shared.a_f_terms(&k.fibres));
+            k.series_elastic(k.tendon_length(x, l)).value - c * st.fibre_force.value
         };
         // F_SE falls and F_M grows with L over the bracket, so bisection finds the root.
         let mut hi = x / (k.x0_m * c);
@@ -238,14 +255,16 @@ impl CaseState {
     }
 
     /// One sub-step of length dt (s): mechanics to path length `x_end` (m), then
-    /// activation at excitation `u` (already in [0, 1]) with the shared states.
+    /// activation at excitation `u` (already in [0, 1]) with the shared states
+    /// (`af` = `shared.a_f_terms(&k.fibres)`).
     #[inline]
-    pub fn substep(&mut self, k: &UnitConstants, name: &str, x_end: f64, u: f64, shared: &SharedState, dt: f64) -> Result<(), MuscleError> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn substep(&mut self, k: &UnitConstants, name: &str, x_end: f64, u: f64, shared: &SharedState, af: &[AfTerms; 2], dt: f64) -> Result<(), MuscleError> {
         self.mechanics(k, name, x_end, dt)?;
         for i in 0..2 {
             self.fibres[i].advance(&k.fibres[i], &k.recruitment[i], u, self.a_f[i], shared.l_eff, dt);
         }
-        self.refresh_drive(k, shared);
+        self.refresh_drive(k, af);
         let f = self.fibre_force;
         if !(f.value.is_finite() && f.d_length.is_finite() && f.d_velocity.is_finite()) {
             return Err(MuscleError::StateOutOfRange {
@@ -268,9 +287,9 @@ impl CaseState {
         let c = k.cos_pennation;
         let fm = self.fibre_force;
         let a = k.accel_per_force * (self.tendon_force - c * fm.value);
-        let a_l = -k.accel_per_force * (self.tendon_slope * k.x0_m * c / k.x0t_m + c * fm.d_length);
+        let a_l = -k.accel_per_force * (self.tendon_slope * k.fibre_to_tendon + c * fm.d_length);
         let a_v = -k.accel_per_force * c * fm.d_velocity;
-        let a_x = k.accel_per_force * self.tendon_slope / k.x0t_m;
+        let a_x = k.accel_per_force * self.tendon_slope * k.inv_x0t_m;
         let den = 1.0 - dt * a_v - dt * dt * a_l;
         if den < 0.5 {
             if dt < 1e-9 {
@@ -293,7 +312,7 @@ impl CaseState {
 
     #[inline]
     fn set_tendon(&mut self, k: &UnitConstants, x: f64) {
-        let se = series_elastic(&k.general, k.tendon_length(x, self.l));
+        let se = k.series_elastic(k.tendon_length(x, self.l));
         self.path_m = x;
         self.tendon_force = se.value;
         self.tendon_slope = se.d_length;
