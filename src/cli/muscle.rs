@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use armstiff::model::format::{scale_muscle_lengths, LENGTH_SCALE_RANGE};
+use armstiff::model::format::{length_scale_problem, scale_muscle_lengths};
 use armstiff::muscle::table_c::table_c;
 use armstiff::muscle::{simulate_unit, CoefficientSet, MuscleError, MuscleOptions, MuscleParams, UnitResult};
 use clap::{Args, ValueEnum};
@@ -102,14 +102,13 @@ fn read_model(path: &Path) -> Result<Vec<(String, MuscleParams)>, MuscleCliError
     let err = |message: String| MuscleCliError::ReadModel { path: path.to_path_buf(), message };
     let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
     let model: ModelFile = serde_json::from_str(&text).map_err(|e| err(e.to_string()))?;
-    let (lo, hi) = LENGTH_SCALE_RANGE;
     model
         .muscles
         .into_iter()
         .enumerate()
         .map(|(i, m)| {
-            if !(m.length_scale.is_finite() && (lo..=hi).contains(&m.length_scale)) {
-                return Err(err(format!("muscles[{i}].length_scale: must be a finite number in [{lo}, {hi}], got {}", m.length_scale)));
+            if let Some(why) = length_scale_problem(m.length_scale) {
+                return Err(err(format!("muscles[{i}].length_scale: {why}")));
             }
             Ok((m.name, scale_muscle_lengths(&m.params, m.length_scale)))
         })

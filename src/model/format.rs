@@ -322,6 +322,13 @@ pub struct MuscleSpec {
 /// different subject (the default arm's DAS4 paths against Table C need 0.43–1.83).
 pub const LENGTH_SCALE_RANGE: (f64, f64) = (0.25, 4.0);
 
+/// Why `s` is not a valid [`MuscleSpec::length_scale`], or None when it is (one rule for the
+/// model validation and the muscle CLI, which reads the muscles without compiling the model).
+pub fn length_scale_problem(s: f64) -> Option<String> {
+    let (lo, hi) = LENGTH_SCALE_RANGE;
+    (!(s.is_finite() && (lo..=hi).contains(&s))).then(|| format!("must be a finite number in [{lo}, {hi}], got {s}"))
+}
+
 fn unit_length_scale() -> f64 {
     1.0
 }

@@ -244,9 +244,8 @@ pub fn validate(m: &ModelFile) -> Vec<Problem> {
     for (i, mu) in m.muscles.iter().enumerate() {
         let p = format!("muscles[{i}]");
         check_params(&mut c, &format!("{p}.params"), &mu.params);
-        let (lo, hi) = LENGTH_SCALE_RANGE;
-        if !(mu.length_scale.is_finite() && (lo..=hi).contains(&mu.length_scale)) {
-            c.push(format!("{p}.length_scale"), format!("must be a finite number in [{lo}, {hi}], got {}", mu.length_scale));
+        if let Some(why) = length_scale_problem(mu.length_scale) {
+            c.push(format!("{p}.length_scale"), why);
         }
         if mu.path.len() < 2 {
             c.push(format!("{p}.path"), format!("needs at least 2 points, has {}", mu.path.len()));

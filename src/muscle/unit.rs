@@ -222,8 +222,7 @@ impl CaseState {
             // The path is shorter than the fascicle with no force in it and a tendon chord of
             // zero: the unit is slack (it buckles; Virtual Muscle's curves give it no tension).
             // Start it there, fascicle spanning the path, so that it takes up the slack as the
-            // path lengthens.
-            residual(hi, &mut st, shared);
+            // path lengthens (the check above left `st` at L = hi).
             st.set_tendon(k, x);
             return Ok(st);
         }

@@ -74,7 +74,7 @@ impl fmt::Display for QpStatus {
 pub struct QpReport {
     /// [`QpStatus::Solved`] or [`QpStatus::Penalised`].
     pub status: QpStatus,
-    /// ‖rᵀΦ − T‖₂ (N·m; prismatic rows contribute N).
+    /// ‖rᵀΦ + λd − T‖₂ with the contact force λd of contact rows (N·m; prismatic rows contribute N).
     pub torque_residual: f64,
     /// Clarabel iterations over both forms.
     pub iterations: u32,
