@@ -338,6 +338,132 @@ mod tests {
         }
     }
 
+    /// The sub-step written plainly: libm's `powf`/`exp`/`ln_1p` through `curves::textbook`,
+    /// every division as in the equations, every lag evaluated (no skips).
+    mod straightforward {
+        use super::super::*;
+        use crate::muscle::activation::lag;
+        use crate::muscle::curves::textbook;
+
+        pub fn fibre_force(k: &UnitConstants, l: f64, v: f64, drive: &[f64; 2]) -> FibreForce {
+            let p1 = textbook::pe1(&k.general, l, v, k.l_max);
+            let p2 = textbook::pe2(&k.general, l);
+            let mut out = FibreForce { value: p1.value, d_length: p1.d_length, d_velocity: p1.d_velocity };
+            for (c, &d) in k.fibres.iter().zip(drive) {
+                if d > 0.0 {
+                    let fl = textbook::force_length(c, l);
+                    let fv = textbook::force_velocity(c, l, v);
+                    out.value += d * (fl.value * fv.value + p2.value);
+                    out.d_length += d * (fl.d_length * fv.value + fl.value * fv.d_length + p2.d_length);
+                    out.d_velocity += d * fl.value * fv.d_velocity;
+                }
+            }
+            out
+        }
+
+        pub fn tendon(k: &UnitConstants, x: f64, l: f64) -> (f64, f64) {
+            let se = textbook::series_elastic(&k.general, (x - l * k.x0_m * k.cos_pennation) / k.x0t_m);
+            (se.value, se.d_length)
+        }
+
+        pub fn substep(st: &mut CaseState, k: &UnitConstants, x_end: f64, u: f64, sh: &SharedState, dt: f64) {
+            // Mechanics (the test's steps never need the halving).
+            let c = k.cos_pennation;
+            let g = k.phi0_n / (k.mass_kg * k.x0_m * c);
+            let fm = st.fibre_force;
+            let a = g * (st.tendon_force - c * fm.value);
+            let a_l = -g * (st.tendon_slope * k.x0_m * c / k.x0t_m + c * fm.d_length);
+            let a_v = -g * c * fm.d_velocity;
+            let a_x = g * st.tendon_slope / k.x0t_m;
+            let den = 1.0 - dt * a_v - dt * dt * a_l;
+            assert!(den >= 0.5, "the reference does not halve steps");
+            st.v += dt * (a + a_x * (x_end - st.path_m) + dt * a_l * st.v) / den;
+            st.l += dt * st.v;
+            (st.tendon_force, st.tendon_slope) = tendon(k, x_end, st.l);
+            st.path_m = x_end;
+            // Activation: all three lags of each pool.
+            for i in 0..2 {
+                let (cf, rec, f) = (&k.fibres[i], &k.recruitment[i], &mut st.fibres[i]);
+                let f_env = rec.f_env(cf, u);
+                let rise = cf.t_f1_s * sh.l_eff * sh.l_eff;
+                let fall = (cf.t_f3_s + cf.t_f4_s * st.a_f[i]) / sh.l_eff;
+                let t_int = if f_env >= f.f_int { rise + cf.t_f2_s * f_env } else { fall };
+                f.f_int = lag(f.f_int, f_env, t_int, dt);
+                let t_eff = if f.f_int >= f.f_eff { rise + cf.t_f2_s * f.f_int } else { fall };
+                f.f_eff = lag(f.f_eff, f.f_int, t_eff, dt);
+                let target = if f_env > 0.0 { rec.recruited(u) } else { f.recruited };
+                let t_rec = if target >= f.recruited { rise + cf.t_f2_s * cf.f_min } else { 2.0 * fall };
+                f.recruited = lag(f.recruited, target, t_rec, dt);
+            }
+            for i in 0..2 {
+                let cf = &k.fibres[i];
+                let y = if cf.yield_.is_some() { sh.yield_ } else { 1.0 };
+                let s = if cf.sag.is_some() { sh.sag } else { 1.0 };
+                st.a_f[i] = textbook::activation_frequency(cf, st.fibres[i].f_eff, y, s, sh.l_eff);
+                st.drive[i] = k.fractions[i] * st.fibres[i].recruited * st.a_f[i];
+            }
+            st.fibre_force = fibre_force(k, st.l, st.v, &st.drive);
+        }
+
+        pub fn advance_shared(sh: &mut SharedState, k: &UnitConstants, l: f64, v: f64, fast_f_eff: f64, dt: f64) {
+            let y = k.fibres[0].yield_.unwrap();
+            sh.yield_ = lag(sh.yield_, 1.0 + y.c_y * (-v.abs() / y.v_y).exp_m1(), y.t_y_s, dt);
+            let s = k.fibres[1].sag.unwrap();
+            sh.sag = lag(sh.sag, if fast_f_eff < 0.1 { s.a_s1 } else { s.a_s2 }, s.t_s_s, dt);
+            sh.l_eff = lag(sh.l_eff, l, k.general.t_l_s, dt);
+        }
+    }
+
+    #[test]
+    fn optimised_substeps_follow_the_straightforward_evaluation() {
+        // Biceps, the three cases (u, 0, 1) from equilibrium for 1.2 s of 0.4 ms sub-steps: a
+        // ±4 mm path oscillation at 1.5 Hz and an excitation with bursts, rests (u = 0, the
+        // fast pool derecruited and decaying) and a hold at 1.
+        let k = UnitConstants::new("b", &biceps(), &VIRTUAL_MUSCLE, None).unwrap();
+        let x0 = 0.136 + 0.18;
+        let mut sh = SharedState::steady(&k.fibres[0], &k.fibres[1], 1.0, 0.0, 0.0);
+        let mut fast = [0.3, 0.0, 1.0].map(|u| {
+            let mut s = sh;
+            CaseState::equilibrium(&k, "b", x0, 0.0, Some(u), &mut s, false).unwrap()
+        });
+        let mut slow = fast;
+        let mut sh_slow = sh;
+        let dt = 4e-4;
+        let mut worst: f64 = 0.0;
+        for step in 1..=3000 {
+            let t = step as f64 * dt;
+            let x = x0 + 0.004 * (2.0 * std::f64::consts::PI * 1.5 * t).sin();
+            let u = match step / 500 {
+                0 | 3 => 0.3 + 0.3 * (7.0 * t).sin(),
+                1 | 4 => 0.0,
+                _ => 1.0,
+            };
+            let us = [u, 0.0, 1.0];
+            let af = sh.a_f_terms(&k.fibres);
+            for c in 0..3 {
+                fast[c].substep(&k, "b", x, us[c], &sh, &af, dt).unwrap();
+                straightforward::substep(&mut slow[c], &k, x, us[c], &sh_slow, dt);
+            }
+            sh.advance(&k.fibres, k.general.t_l_s, fast[0].l, fast[0].v, fast[0].fibres[1].f_eff, dt);
+            straightforward::advance_shared(&mut sh_slow, &k, slow[0].l, slow[0].v, slow[0].fibres[1].f_eff, dt);
+            for c in 0..3 {
+                for (a, b) in [
+                    (fast[c].tendon_force, slow[c].tendon_force),
+                    (fast[c].l, slow[c].l),
+                    (fast[c].fibre_force.value, slow[c].fibre_force.value),
+                    (fast[c].fibre_force.d_velocity, slow[c].fibre_force.d_velocity),
+                    (fast[c].a_f[0], slow[c].a_f[0]),
+                    (fast[c].a_f[1], slow[c].a_f[1]),
+                ] {
+                    let rel = (a - b).abs() / a.abs().max(b.abs()).max(1e-6);
+                    assert!(rel < 1e-9, "step {step}, case {c}: {a} vs straightforward {b}");
+                    worst = worst.max(rel);
+                }
+            }
+        }
+        eprintln!("worst relative difference {worst:e}");
+    }
+
     #[test]
     fn equilibrium_balances_tendon_and_fibres() {
         let k = UnitConstants::new("b", &biceps(), &VIRTUAL_MUSCLE, None).unwrap();
