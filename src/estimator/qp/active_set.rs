@@ -16,6 +16,9 @@
 //! complements: free variables with p_i > 0 are eliminated (P is diagonal), leaving
 //! M = G₊ P₊⁻¹ G₊ᵀ + δI (k×k, Cholesky), and free zero-cost variables x₀ give
 //! N = G₀ᵀ M⁻¹ G₀ (Cholesky). Two steps of iterative refinement on the whole KKT residual follow.
+//! In equality form M is singular when fewer costed variables are free than there are rows (an
+//! optimum at a vertex of the box, the rest of the rows held by free zero-cost variables); then
+//! the whole KKT system of the free variables is solved by dense LU with partial pivoting.
 //! Then free variables outside their bounds are fixed there and fixed variables whose
 //! multiplier has the wrong sign are freed. Without changes the iterate is optimal. The full
 //! exchange converges in a few iterations from a good warm start (the previous frame's working
@@ -205,6 +208,11 @@ pub struct ActiveSetSolver {
     s: Vec<f64>,
     certified_r: Vec<f64>,
     row_size: Vec<f64>,
+    // Full KKT system of the free variables and rows (row-major), when M is singular.
+    kkt: Vec<f64>,
+    kkt_perm: Vec<usize>,
+    kkt_rhs: Vec<f64>,
+    kkt_sol: Vec<f64>,
 }
 
 impl ActiveSetSolver {
@@ -233,6 +241,10 @@ impl ActiveSetSolver {
             s: vec![0.0; n],
             certified_r: vec![0.0; k],
             row_size: vec![0.0; k],
+            kkt: vec![0.0; (n + k) * (n + k)],
+            kkt_perm: vec![0; n + k],
+            kkt_rhs: vec![0.0; n + k],
+            kkt_sol: vec![0.0; n + k],
         }
     }
 
@@ -472,12 +484,18 @@ impl ActiveSetSolver {
         }
         let largest = self.fill_schur(qp, delta);
         if !cholesky(&mut self.m_fac, k, largest) {
-            // Too few free columns for the rows (equality form): solve a slightly regularised
-            // system instead, whose iterate only steers the exchange; the certificate of the
-            // final iterate is what counts.
             if delta > 0.0 {
                 return false;
             }
+            // Fewer free costed columns than rows (equality form): M is singular although the
+            // KKT system with the free zero-cost columns may not be. A feasible optimum at a
+            // vertex of the box is like that (13 free muscles and 5 free contact forces for 15
+            // rows on the default trial), so solve the whole system by LU.
+            if self.solve_full_kkt(qp) {
+                return true;
+            }
+            // Singular as a whole: a slightly regularised system, whose iterate only steers
+            // the exchange; the certificate of the final iterate is what counts.
             self.fill_schur(qp, REGULARISATION * largest.max(1.0));
             if !cholesky(&mut self.m_fac, k, largest.max(1.0)) {
                 return false;
@@ -609,6 +627,54 @@ impl ActiveSetSolver {
         for v in self.y.iter_mut() {
             *v *= weight;
         }
+    }
+
+    /// Equality form: [P_F G_Fᵀ; G_F 0] [x_F; y] = [−c_F; b − G_B x_B] by dense LU with two
+    /// steps of iterative refinement, free variables in `free_pos` then `free_zero` order.
+    /// False when the matrix is singular to working precision.
+    fn solve_full_kkt(&mut self, qp: &BoxQp<'_>) -> bool {
+        let k = self.k;
+        let nf = self.free_pos.len() + self.free_zero.len();
+        let dim = nf + k;
+        let a = &mut self.kkt[..dim * dim];
+        a.fill(0.0);
+        for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
+            a[r * dim + r] = qp.p[i];
+            for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
+                a[r * dim + nf + j] = qp.g[(j, i)];
+                a[(nf + j) * dim + r] = qp.g[(j, i)];
+            }
+        }
+        if !super::dense_lu::factor(a, dim, &mut self.kkt_perm[..dim]) {
+            return false;
+        }
+        for v in self.kkt_sol[..dim].iter_mut() {
+            *v = 0.0;
+        }
+        for i in 0..self.n {
+            if self.state[i] == Bound::Free {
+                self.x[i] = 0.0;
+            }
+        }
+        self.y.fill(0.0);
+        // From x_F = 0, y = 0 the first residual is the right-hand side itself.
+        for _ in 0..=REFINEMENT_STEPS {
+            for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
+                self.kkt_rhs[r] = -(qp.p[i] * self.x[i] + qp.c[i] + self.col_dot(qp, i, &self.y));
+            }
+            residual(qp, &self.x, &mut self.tmp[..k]);
+            for j in 0..k {
+                self.kkt_rhs[nf + j] = -self.tmp[j];
+            }
+            super::dense_lu::solve(&self.kkt[..dim * dim], dim, &self.kkt_perm[..dim], &self.kkt_rhs[..dim], &mut self.kkt_sol[..dim]);
+            for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
+                self.x[i] += self.kkt_sol[r];
+            }
+            for j in 0..k {
+                self.y[j] += self.kkt_sol[nf + j];
+            }
+        }
+        self.x.iter().all(|v| v.is_finite()) && self.y.iter().all(|v| v.is_finite())
     }
 
     /// M = Σ_{free, p>0} g_i g_iᵀ / p_i + δI into the lower triangle of `m_fac` (column-major

@@ -77,6 +77,7 @@ use nalgebra::DMatrix;
 use std::fmt;
 
 pub mod active_set;
+mod dense_lu;
 mod fast_path;
 mod status;
 pub use status::{FailReason, PenaltyCause, QpError, QpReport, QpSolver, QpStatus};

@@ -243,6 +243,31 @@ fn a_zero_cost_variable_takes_what_the_others_cannot() {
 }
 
 #[test]
+fn an_optimum_with_fewer_free_costed_variables_than_rows_is_certified() {
+    // The default trial's feasible frames end like this: 13 free muscles for 15 rows, the rest
+    // taken by free zero-cost contact forces, so M = G₊P₊⁻¹G₊ᵀ is singular and the whole KKT
+    // system is solved instead. Here: min ½(x₀² + x₁²) s.t. x₀ + x₂ = 3, x₀ + x₃ = 2,
+    // x₁ − x₀ + x₄ = 1, x₀, x₁ in [−5, 5], x₂, x₃, x₄ ≥ 0 without cost. Optimum
+    // x = (0, 0, 3, 2, 1): two costed variables free for three rows. (With the regularised
+    // Schur complement alone this was not certified.)
+    let d = Data {
+        p: vec![1.0, 1.0, 0.0, 0.0, 0.0],
+        c: vec![0.0; 5],
+        lower: vec![-5.0, -5.0, 0.0, 0.0, 0.0],
+        upper: vec![5.0, 5.0, f64::INFINITY, f64::INFINITY, f64::INFINITY],
+        g: DMatrix::from_row_slice(3, 5, &[1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, -1.0, 1.0, 0.0, 0.0, 1.0]),
+        b: vec![3.0, 2.0, 1.0],
+    };
+    let mut solver = ActiveSetSolver::new(5, 3, ActiveSetSettings::default());
+    let cert = solver.solve(&d.qp(Form::Equality)).expect("solve");
+    assert_eq!(cert.verdict, Verdict::Optimal, "{cert:?}");
+    for (i, want) in [0.0, 0.0, 3.0, 2.0, 1.0].iter().enumerate() {
+        assert!((solver.x()[i] - want).abs() < 1e-12, "x = {:?}", solver.x());
+    }
+    assert!(cert.stationarity <= 1.0 && cert.equality_residual < 1e-12, "{cert:?}");
+}
+
+#[test]
 fn bad_inputs_are_typed_errors() {
     let g = DMatrix::from_row_slice(1, 2, &[1.0, 1.0]);
     let ok = |p: [f64; 2], lower: [f64; 2], upper: [f64; 2], form: Form| {
