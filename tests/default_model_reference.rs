@@ -74,7 +74,7 @@ const SHOULDER: [(&str, &str); 23] = [
     ("supraspinatus", "supra_3"),
     ("subscapularis", "subscap_6"),
     ("trapezius_upper", "trap_clav_2"),
-    ("trapezius_lower", "trap_scap_9"),
+    ("trapezius_lower", "trap_scap11"),
     ("trapezius_middle", "trap_scap_4"),
 ];
 

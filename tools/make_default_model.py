@@ -613,7 +613,13 @@ ELEMENT = {
     # DAS4 holds the pronators twice (DAS3 elements and hand-model PQ/PT): the DAS3 set is used.
     "pronator_quadratus": "pron_quad_2", "pronator_teres": "pron_teres_1",
     "rhomboid_major": "rhomboid_4", "rhomboid_minor": "rhomboid_1", "supraspinatus": "supra_3",
-    "subscapularis": "subscap_6", "trapezius_upper": "trap_clav_2", "trapezius_lower": "trap_scap_9",
+    "subscapularis": "subscap_6", "trapezius_upper": "trap_clav_2",
+    # The lowest element, not the middle one: Table C's x_path (24.0 cm, the longest path at the
+    # most extreme posture in Virtual Muscle's construction, Cheng, Brown & Loeb 2000) is met by
+    # trap_scap11 (fitted length_scale 0.956), while the middle trap_scap_9 (s = 0.659) left the
+    # muscle at 0.54-0.55 of its optimal fibre length over the whole reaching trial, with almost
+    # no force (README, "Muscle lengths vs Table C").
+    "trapezius_lower": "trap_scap11",
     "trapezius_middle": "trap_scap_4", "triceps_lateral_head": "tric_lat_3",
     "triceps_long_head": "tric_long_3", "triceps_medial_head": "tric_med_3",
 }
