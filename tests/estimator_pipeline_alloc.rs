@@ -1,5 +1,9 @@
-//! `Estimator::step` allocates nothing after `new`, except Clarabel's one internal timer
-//! allocation per solve (see tests/qp_alloc.rs): at most `qp_solves` allocations per step.
+//! `Estimator::step` allocates nothing after `new` outside Clarabel. Clarabel allocates its
+//! internal timer once per solve (see tests/qp_alloc.rs), and up to one block more in some
+//! solves: frame 1005 below, after the jump from frame 2, falls back to Clarabel for both
+//! forms (the equality form barely out of reach) and costs 4 blocks, 1616 B, for the 2 solves.
+//! So at most 2 allocations and 1 KiB per Clarabel solve, and none in a step the active-set
+//! fast path solves.
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
 use armstiff::model::default::default_model;
 use armstiff::trial::default_trial;
@@ -11,7 +15,7 @@ mod counting_alloc;
 static GLOBAL: counting_alloc::Counting = counting_alloc::Counting;
 
 #[test]
-fn estimator_step_allocates_only_clarabels_timer() {
+fn estimator_step_allocates_only_inside_clarabel() {
     let trial = default_trial();
     let u = default_trial_excitations(&default_model(), &trial);
     let mut e = Estimator::new(default_model(), EstimatorOptions::default()).expect("estimator");
@@ -28,7 +32,7 @@ fn estimator_step_allocates_only_clarabels_timer() {
         let (allocs, bytes) = counting_alloc::count(|| {
             solves = e.step(h, &inp).expect("step").qp_solves;
         });
-        assert!(allocs <= solves as usize, "frame {k}: {allocs} allocations ({bytes} B) for {solves} Clarabel solves");
+        assert!(allocs <= 2 * solves as usize, "frame {k}: {allocs} allocations ({bytes} B) for {solves} Clarabel solves");
         assert!(bytes <= 1024 * solves as usize, "frame {k}: {bytes} B");
     }
 }

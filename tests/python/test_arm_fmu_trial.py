@@ -206,17 +206,12 @@ def test_forces_lie_within_their_bounds_for_every_muscle_and_frame(run):
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known failure (issue 6 open): the QP is penalised in all 3000 frames of the default trial. With "
-    "the fitted muscle lengths, joint contact on the slides and the scapulothoracic contact (TS, AI on the thorax), "
-    "the residual left is about the shoulder girdle (sc_ry, sc_rx, ac_rx, ac_ry, ac_rz: 1-4 N·m, median 4.7 N·m in "
-    "all): the lower trapezius works at 0.55 of its optimal fibre length (almost no force) and in the trial's second "
-    "half even full force of every muscle leaves ac_rz short; see the README's estimator section",
-)
 def test_torque_residual_is_below_one_percent_of_the_torque_where_solved(run):
     solved = run["qp_status"] == 0
-    assert solved.sum() > 0, "the QP is solved in some frames"
+    # 1153 of 3000 frames on the default model (the reach until t ≈ 0.46 s; later the raised
+    # arm asks more of the shoulder than its muscles give at full activation: README). At least
+    # a third, so that the residual check below cannot pass on no frame at all.
+    assert 3 * solved.sum() >= len(solved), f"only {solved.sum()} of {len(solved)} frames solved"
     norm = np.linalg.norm(run["tau"], axis=1)
     rel = run["torque_residual"][solved] / norm[solved]
     k = int(np.argmax(rel))
