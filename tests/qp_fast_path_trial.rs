@@ -51,11 +51,23 @@ fn fast_path_matches_clarabel_along_the_default_trial() {
 
 #[test]
 fn every_frame_near_the_reach_boundary_is_certified_by_the_fast_path() {
-    // Frames 860–979, every frame (t ≈ 0.34–0.39 s): the penalised girdle rows are barely out
-    // of reach, the penalised residual's Farkas direction has (Gᵀr) ≈ 0 at rounding level on
-    // the free dense contact columns (TS, AI), and before the projection in `farkas_margin`
-    // 46 of these frames fell back to Clarabel.
+    // Frames 860–979, every frame (t ≈ 0.34–0.39 s), from fresh estimators. With the lower
+    // trapezius on trap_scap_9 the girdle rows were barely out of reach here and the Farkas
+    // direction of the penalised residual had (Gᵀr) ≈ 0 at rounding level on the free dense
+    // contact columns (TS, AI): before the projection in `farkas_margin` 46 of these frames fell
+    // back to Clarabel. Now they are solved, at optima with 13 free muscles for 15 rows (the
+    // contact forces hold the rest), and before the full-KKT solve all 120 fell back.
     let frames: Vec<usize> = (860..980).collect();
+    let (by_clarabel, total) = compare(&frames);
+    assert!(by_clarabel.is_empty(), "{} of {total} frames fell back to Clarabel: {by_clarabel:?}", by_clarabel.len());
+}
+
+#[test]
+fn frames_across_the_solved_to_penalised_boundary_are_certified_by_the_fast_path() {
+    // Frames 1100–1219, every frame, from fresh estimators: the QP is solved up to frame 1152
+    // and penalised from 1153 on (t = 0.461 s). Each side must be certified by the fast path,
+    // the penalised side by a proof of infeasibility.
+    let frames: Vec<usize> = (1100..1220).collect();
     let (by_clarabel, total) = compare(&frames);
     assert!(by_clarabel.is_empty(), "{} of {total} frames fell back to Clarabel: {by_clarabel:?}", by_clarabel.len());
 }

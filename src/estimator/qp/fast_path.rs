@@ -116,6 +116,9 @@ pub(super) struct FastPath {
     unit: Vec<f64>,
     equality: ActiveSetSolver,
     penalised: ActiveSetSolver,
+    // The penalised form at FARKAS_WEIGHT times the weight: its residual tends to the least
+    // residual over the box, whose Farkas margin is ‖r‖² > 0 exactly (see `residual_proves_infeasible`).
+    steep: ActiveSetSolver,
     last_penalised: bool,
     iterations: u32,
 }
@@ -140,6 +143,7 @@ impl FastPath {
             unit: vec![1.0; nc],
             equality: ActiveSetSolver::new(n, k, settings),
             penalised: ActiveSetSolver::new(n, k, settings),
+            steep: ActiveSetSolver::new(n, k, settings),
             last_penalised: false,
             iterations: 0,
         }
@@ -174,7 +178,7 @@ impl FastPath {
         } else if self.last_penalised {
             // Probably still out of reach: the penalised answer may carry its own proof.
             let pen = self.run_penalised(d.weight);
-            if pen && self.residual_proves_infeasible() {
+            if pen && self.residual_proves_infeasible(d.weight) {
                 FastOutcome::Penalised
             } else {
                 match self.run_equality() {
@@ -194,7 +198,7 @@ impl FastPath {
                     }
                 }
                 Verdict::NotCertified(_) => {
-                    if self.run_penalised(d.weight) && self.residual_proves_infeasible() {
+                    if self.run_penalised(d.weight) && self.residual_proves_infeasible(d.weight) {
                         FastOutcome::Penalised
                     } else {
                         FastOutcome::NotCertified
@@ -261,9 +265,36 @@ impl FastPath {
         }
     }
 
-    /// Farkas test of the penalised answer's residual r = G x − b against the equality form.
-    fn residual_proves_infeasible(&mut self) -> bool {
-        let x = self.penalised.x();
+    /// Farkas test of the penalised answer's residual r = G x − b against the equality form;
+    /// failing that, of the residual of the same problem at `FARKAS_WEIGHT` times the weight.
+    /// Why the second: as w → ∞ the residual tends to r* = G x̂ − b of the least-residual box
+    /// point x̂, and x̂ minimises r*ᵀG x over the box (the optimality condition of
+    /// min ½‖G x − b‖²), so min over the box of r*ᵀ(G x − b) = ‖r*‖² > 0 whenever the
+    /// equality is out of reach. At the penalty's own w the objective's pull can leave the
+    /// margin slightly negative when T is barely out of reach (frame 1117 of the default trial:
+    /// −7e-7 with ‖r‖ ≈ 6e-4).
+    fn residual_proves_infeasible(&mut self, weight: f64) -> bool {
+        if self.farkas_of(false) {
+            return true;
+        }
+        let state = self.penalised.active_set();
+        // Same n: the solvers are built alike, so this cannot fail.
+        let _ = self.steep.set_active_set(state);
+        let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Penalised { weight: weight * FARKAS_WEIGHT } };
+        match self.steep.solve(&qp) {
+            Ok(cert) => {
+                self.iterations += cert.iterations;
+                // Any box point's residual is a valid candidate direction: optimality of the
+                // steep solve only makes the test likely to succeed, not sound.
+                self.farkas_of(true)
+            }
+            Err(_) => false,
+        }
+    }
+
+    /// Farkas margin > 0 for the residual of the penalised (or the steep) solve's x.
+    fn farkas_of(&mut self, steep: bool) -> bool {
+        let x = if steep { self.steep.x() } else { self.penalised.x() };
         for (j, r) in self.residual.iter_mut().enumerate() {
             *r = -self.b[j];
         }
@@ -276,3 +307,6 @@ impl FastPath {
         farkas_margin(&qp, &self.residual, &mut self.repaired).is_some_and(|m| m > 0.0)
     }
 }
+
+/// Weight factor of the steep penalised solve behind the second Farkas test.
+const FARKAS_WEIGHT: f64 = 1e4;
