@@ -6,22 +6,38 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_armstiff"))
 }
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("armstiff_cli_estimate_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir.join(name)
+/// A scratch directory per test, removed when the test ends (passing or not).
+struct Scratch(std::path::PathBuf);
+
+impl Scratch {
+    fn new(test: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("armstiff_cli_estimate_{test}_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        Scratch(dir)
+    }
+
+    fn file(&self, name: &str) -> std::path::PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
 }
 
 #[test]
 fn estimate_writes_a_csv_per_frame_from_a_trial_file() {
     // A 60-frame cut of the trial (with its excitation columns) keeps the debug run short.
-    let trial = tmp("trial.csv");
+    let dir = Scratch::new("csv");
+    let trial = dir.file("trial.csv");
     let st = bin().args(["trial", "--with-excitations", "--out"]).arg(&trial).status().expect("run trial");
     assert!(st.success());
     let text = std::fs::read_to_string(&trial).expect("trial csv");
     let cut: String = text.lines().take(61).map(|l| format!("{l}\n")).collect();
     std::fs::write(&trial, cut).expect("write cut");
-    let out = tmp("est.csv");
+    let out = dir.file("est.csv");
     let o = bin().args(["estimate", "--mode", "hybrid", "--markers"]).arg(&trial).arg("--out").arg(&out).output().expect("run estimate");
     assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("frame 60/60"), "progress line: {}", String::from_utf8_lossy(&o.stderr));
@@ -48,7 +64,8 @@ fn estimate_reports_bad_input_on_stderr() {
     let o = bin().args(["estimate", "--markers", "/nonexistent/markers.csv"]).output().expect("run");
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read /nonexistent/markers.csv"));
-    let bad = tmp("bad.csv");
+    let dir = Scratch::new("bad");
+    let bad = dir.file("bad.csv");
     std::fs::write(&bad, "time,y[1]\n0,0.1\n").expect("write");
     let o = bin().args(["estimate", "--markers"]).arg(&bad).output().expect("run");
     assert!(!o.status.success());
