@@ -21,6 +21,8 @@ pub struct CartesianStiffness {
     lu: DMatrix<f64>,
     perm: Vec<usize>,
     w_inv: DMatrix<f64>,
+    /// (W⁻¹)ᵀ, for the second product of the congruence.
+    w_inv_t: DMatrix<f64>,
     reduced: DMatrix<f64>,
     tmp: DMatrix<f64>,
     k_y: DMatrix<f64>,
@@ -55,6 +57,7 @@ impl CartesianStiffness {
             lu: z(),
             perm: (0..k).collect(),
             w_inv: z(),
+            w_inv_t: z(),
             reduced: z(),
             tmp: z(),
             k_y: z(),
@@ -108,12 +111,25 @@ impl CartesianStiffness {
                 }
             }
         }
+        // K_y[a, c] = Σ_b W⁻¹[b, a] tmp[b, c], as a sum of columns of W⁻ᵀ (contiguous axpys over
+        // a that vectorise, instead of k² serial dot products), each entry from −0.0 and over b
+        // ascending: bit for bit the `Iterator::sum` of the products.
+        let inv_t = self.w_inv_t.as_mut_slice();
+        for a in 0..k {
+            for b in 0..k {
+                inv_t[b * k + a] = inv[a * k + b];
+            }
+        }
         let tmp = self.tmp.as_slice();
         let ky = self.k_y.as_mut_slice();
+        ky.fill(-0.0);
         for c in 0..k {
-            for a in 0..k {
-                // K_y[a, c] = W⁻¹[:, a] · tmp[:, c]
-                ky[c * k + a] = inv[a * k..(a + 1) * k].iter().zip(&tmp[c * k..(c + 1) * k]).map(|(x, y)| x * y).sum();
+            let out = &mut ky[c * k..(c + 1) * k];
+            for b in 0..k {
+                let f = tmp[c * k + b];
+                for (o, x) in out.iter_mut().zip(&inv_t[b * k..(b + 1) * k]) {
+                    *o += x * f;
+                }
             }
         }
         Ok(&self.k_y)

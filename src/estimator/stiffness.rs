@@ -116,6 +116,8 @@ pub struct StiffnessAssembler {
 struct Crossings {
     coords: Vec<usize>,
     start: Vec<usize>,
+    /// The same pattern as an m×k mask, column-major like the moment arms.
+    inside: Vec<bool>,
 }
 
 /// Whether every entry is finite: x·0 is 0 for finite x and NaN otherwise, and eight
@@ -212,8 +214,14 @@ impl StiffnessAssembler {
             coords.extend_from_slice(&sorted);
         }
         start.push(coords.len());
+        let mut inside = vec![false; m * k];
+        for i in 0..m {
+            for &j in &coords[start[i]..start[i + 1]] {
+                inside[j * m + i] = true;
+            }
+        }
         let mut asm = Self::new(m, k);
-        asm.crossings = Some(Crossings { coords, start });
+        asm.crossings = Some(Crossings { coords, start, inside });
         Ok(asm)
     }
 
@@ -242,7 +250,10 @@ impl StiffnessAssembler {
             return Err(StiffnessError::BadGamma(inp.gamma));
         }
         let r = inp.moment_arms;
-        if let Some(c) = &self.crossings {
+        // A branch-free scan of the mask first (it vectorises); muscle by muscle only to name
+        // the first offender.
+        let outside = |c: &Crossings| r.as_slice().iter().zip(&c.inside).fold(false, |bad, (&v, &ok)| bad | ((v != 0.0) & !ok));
+        if let Some(c) = self.crossings.as_ref().filter(|c| outside(c)) {
             for i in 0..m {
                 let cols = &c.coords[c.start[i]..c.start[i + 1]];
                 let mut next = cols.iter().peekable();
@@ -326,15 +337,18 @@ impl StiffnessAssembler {
             for (x, &c) in arms.iter_mut().zip(cols) {
                 *x = rs[c * m + i];
             }
-            for (s, joint) in self.joint.iter_mut().enumerate() {
-                let km = self.k_m[s][i];
-                let js = joint.as_mut_slice();
-                for (&c, &rc) in cols.iter().zip(arms.iter()) {
-                    let kc = km * rc;
-                    let col = &mut js[c * k..(c + 1) * k];
-                    for (&a, &ra) in cols.iter().zip(arms.iter()) {
-                        col[a] += ra * kc;
-                    }
+            // The three force sets in one pass (each entry gets the same single term per muscle).
+            let (km0, km1, km2) = (self.k_m[EST][i], self.k_m[MIN][i], self.k_m[MAX][i]);
+            let [j0, j1, j2] = &mut self.joint;
+            let (j0, j1, j2) = (j0.as_mut_slice(), j1.as_mut_slice(), j2.as_mut_slice());
+            for (&c, &rc) in cols.iter().zip(arms.iter()) {
+                let (kc0, kc1, kc2) = (km0 * rc, km1 * rc, km2 * rc);
+                let range = c * k..(c + 1) * k;
+                let (c0, c1, c2) = (&mut j0[range.clone()], &mut j1[range.clone()], &mut j2[range]);
+                for (&a, &ra) in cols.iter().zip(arms.iter()) {
+                    c0[a] += ra * kc0;
+                    c1[a] += ra * kc1;
+                    c2[a] += ra * kc2;
                 }
             }
         }

@@ -917,8 +917,16 @@ fn certify_into(
     residual(qp, x, r);
     let mut feasible = y_in.iter().all(|v| v.is_finite());
     let mut equality_residual = 0.0f64;
+    // Σ_i |G_ji x_i| of every row at once, over contiguous columns of G, each row's sum from
+    // −0.0 over i ascending (bit for bit `Iterator::sum`).
+    row_size.fill(-0.0);
+    for (column, &xi) in qp.g.as_slice().chunks_exact(k.max(1)).zip(x) {
+        for (size, &g) in row_size.iter_mut().zip(column) {
+            *size += (g * xi).abs();
+        }
+    }
     for j in 0..k {
-        row_size[j] = qp.b[j].abs() + (0..n).map(|i| (qp.g[(j, i)] * x[i]).abs()).sum::<f64>();
+        row_size[j] = qp.b[j].abs() + row_size[j];
         equality_residual = equality_residual.max(r[j].abs());
         if weight.is_none() && !(r[j].abs() <= settings.tol_feasibility * (1.0 + row_size[j])) {
             feasible = false;

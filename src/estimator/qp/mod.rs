@@ -73,6 +73,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
+use super::stiffness::all_finite;
 use nalgebra::DMatrix;
 use std::fmt;
 
@@ -192,7 +193,7 @@ pub struct ForceSolver {
     push_up: Vec<bool>,
     push_down: Vec<bool>,
     // Sparsity of the moment-arm block: coordinates per muscle, the same as an m×k mask
-    // (row-major), and where each muscle's column starts in the CSC values.
+    // (column-major, like r), and where each muscle's column starts in the CSC values.
     cross: Vec<Vec<usize>>,
     crosses: Vec<bool>,
     col_start: Vec<usize>,
@@ -363,7 +364,7 @@ impl ForceSolver {
         let mut start = 0;
         for (i, row) in cross.iter().enumerate() {
             for &j in row {
-                crosses[i * k + j] = true;
+                crosses[j * m + i] = true;
             }
             col_start.push(start);
             start += row.len() + 2;
@@ -509,14 +510,17 @@ impl ForceSolver {
         check_vec("torque", p.torque, k)?;
         check_vec("phi_min", p.phi_min, m)?;
         check_vec("phi_max", p.phi_max, m)?;
-        if let Some((index, &value)) = r.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(QpError::NonFinite { what: "moment_arms (column-major)", index, value });
+        // Branch-free scans first (they vectorise); the first offender only when there is one.
+        let rs = r.as_slice();
+        if !all_finite(rs) {
+            if let Some((index, &value)) = rs.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(QpError::NonFinite { what: "moment_arms (column-major)", index, value });
+            }
         }
-        for j in 0..k {
-            for i in 0..m {
-                if r[(i, j)] != 0.0 && !self.crosses[i * k + j] {
-                    return Err(QpError::OutsideCrossings { muscle: i, coordinate: j, value: r[(i, j)] });
-                }
+        let outside = rs.iter().zip(&self.crosses).fold(false, |bad, (&v, &crosses)| bad | ((v != 0.0) & !crosses));
+        if outside {
+            if let Some(n) = rs.iter().zip(&self.crosses).position(|(&v, &crosses)| v != 0.0 && !crosses) {
+                return Err(QpError::OutsideCrossings { muscle: n % m, coordinate: n / m, value: rs[n] });
             }
         }
         for i in 0..m {
@@ -559,12 +563,16 @@ impl ForceSolver {
         let nl = nf + self.dynamic;
         let r = p.moment_arms;
 
-        let mut largest = 0.0f64;
-        for j in 0..k {
-            let s: f64 = (0..m).map(|i| r[(i, j)].abs() * self.phi0[i]).sum();
-            self.row_scale[j] = s;
-            largest = largest.max(s);
+        // s_j = Σ_i |r_ij| φ₀_i from −0.0 over i ascending (bit for bit `Iterator::sum`), all
+        // rows at once: k independent chains instead of one serial sum per row.
+        self.row_scale.fill(-0.0);
+        let rs = r.as_slice();
+        for (i, &phi0) in self.phi0.iter().enumerate() {
+            for (s, column) in self.row_scale.iter_mut().zip(rs.chunks_exact(m)) {
+                *s += column[i].abs() * phi0;
+            }
         }
+        let largest = self.row_scale.iter().fold(0.0f64, |a, &s| a.max(s));
         for s in self.row_scale.iter_mut() {
             if *s <= EMPTY_ROW_RATIO * largest || *s == 0.0 {
                 *s = 1.0;
@@ -729,10 +737,16 @@ impl ForceSolver {
                 }
             }
         }
+        // rᵀΦ row by row from −0.0 over i ascending (as `Iterator::sum`), all rows at once.
+        self.torque_error.fill(-0.0);
+        for (i, &phi) in self.phi.iter().enumerate() {
+            for (t, column) in self.torque_error.iter_mut().zip(rs.chunks_exact(m)) {
+                *t += column[i] * phi;
+            }
+        }
         let mut sq = 0.0;
         for j in 0..k {
-            let t: f64 = (0..m).map(|i| r[(i, j)] * self.phi[i]).sum();
-            self.torque_error[j] = t + self.contact[j] - p.torque[j];
+            self.torque_error[j] = self.torque_error[j] + self.contact[j] - p.torque[j];
             sq += self.torque_error[j] * self.torque_error[j];
         }
         self.last_status = status;
