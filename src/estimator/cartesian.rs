@@ -187,25 +187,31 @@ impl CartesianStiffness {
             }
         }
         // Column e of W⁻¹ solves L U x = P e, by column-oriented substitution: each step is an
-        // axpy with a contiguous column of L or U (column-major), not a strided row dot.
+        // axpy with a contiguous column of L or U (column-major), not a strided row dot. Step j
+        // is taken for every column e before step j + 1: the k substitutions (each with its
+        // divisions by U_jj on its dependency chain) then overlap instead of running one after
+        // another, with each column's operations unchanged.
         let lu_s = self.lu.as_slice();
         let inv = self.w_inv.as_mut_slice();
-        for e in 0..k {
-            let x = &mut inv[e * k..(e + 1) * k];
+        for (e, x) in inv.chunks_exact_mut(k.max(1)).enumerate() {
             for (i, xi) in x.iter_mut().enumerate() {
                 *xi = if self.perm[i] == e { 1.0 } else { 0.0 };
             }
-            for j in 0..k {
+        }
+        for j in 0..k {
+            let col = &lu_s[j * k..(j + 1) * k];
+            for x in inv.chunks_exact_mut(k.max(1)) {
                 let xj = x[j];
                 if xj != 0.0 {
-                    let col = &lu_s[j * k..(j + 1) * k];
                     for (xi, l) in x[j + 1..].iter_mut().zip(&col[j + 1..]) {
                         *xi -= l * xj;
                     }
                 }
             }
-            for j in (0..k).rev() {
-                let col = &lu_s[j * k..(j + 1) * k];
+        }
+        for j in (0..k).rev() {
+            let col = &lu_s[j * k..(j + 1) * k];
+            for x in inv.chunks_exact_mut(k.max(1)) {
                 x[j] /= col[j];
                 let xj = x[j];
                 for (xi, u) in x[..j].iter_mut().zip(&col[..j]) {
