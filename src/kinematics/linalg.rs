@@ -84,6 +84,9 @@ pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
 /// only): about 4n³/3 flops, several times cheaper than cyclic Jacobi at n = 15; both leave
 /// errors of order ε‖a‖ in every eigenvalue. Plain √(f² + g²) instead of `hypot` (a library
 /// call, a third of the time): it overflows only for entries beyond 1e154, far from a WᵀW.
+/// (The estimator needs only the extreme two, see [`condition_number`]; this is their reference
+/// in the tests.)
+#[cfg(test)]
 pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) {
     let n = a.nrows();
     if n == 0 {
@@ -91,6 +94,14 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: 
     }
     let d = &mut eig.as_mut_slice()[..n];
     let e = &mut off[..n];
+    tridiagonalise(a, d, e);
+    tridiagonal_ql(d, e);
+}
+
+/// Householder reduction of the symmetric `a` (destroyed) to the tridiagonal (d, e): diagonal d
+/// and e[i] coupling i−1 and i (e[0] = 0); n ≥ 1.
+fn tridiagonalise(a: &mut DMatrix<f64>, d: &mut [f64], e: &mut [f64]) {
+    let n = a.nrows();
     // `at(i, k)` = a[(k, i)] in column-major storage: the reduction's row i (k ≤ i) is then a
     // contiguous column. a is symmetric, so this triangle holds the whole matrix.
     let s = a.as_mut_slice();
@@ -143,6 +154,12 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: 
     for i in 0..n {
         d[i] = s[at(i, i)];
     }
+    e[0] = 0.0;
+}
+
+/// Eigenvalues (into d) of the tridiagonal (d, e) from [`tridiagonalise`] (e destroyed).
+fn tridiagonal_ql(d: &mut [f64], e: &mut [f64]) {
+    let n = d.len();
     // QL on the tridiagonal (d, e): e[i] couples i−1 and i; shift it so e[i] couples i and i+1.
     for i in 1..n {
         e[i - 1] = e[i];
@@ -199,18 +216,110 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: 
     }
 }
 
-/// 2-norm condition number σ_max/σ_min of W (ny × nq, ny ≥ nq) from the
+/// Laguerre iterations allowed per extreme eigenvalue before falling back to QL.
+const LAGUERRE_ITERATIONS: usize = 40;
+
+/// Pivots of the LDLᵀ of T − xI for the tridiagonal (d, e) (e[i] couples i−1 and i), with
+/// G = p′/p and H = −(ln p)″ of p(x) = det(T − xI) = Π (λ_j − x): G = Σ 1/(x − λ_j),
+/// H = Σ 1/(x − λ_j)². Returns (G, H, number of negative pivots = eigenvalues below x).
+/// Pivot recurrence q_i = d_i − x − e_i²/q_{i−1} with u_i = q_i′/q_i, v_i = q_i″/q_i:
+/// q_i′ = −1 + t u_{i−1}, q_i″ = t (v_{i−1} − 2u_{i−1}²), t = e_i²/q_{i−1}; G = Σ u_i,
+/// H = Σ (u_i² − v_i). A zero pivot is replaced by a tiny one (`tiny`), as in Sturm counts.
+fn ldl_pivots(d: &[f64], e: &[f64], x: f64, tiny: f64) -> (f64, f64, usize) {
+    let (mut g, mut h, mut negative) = (0.0, 0.0, 0);
+    let (mut inv_prev, mut u_prev, mut v_prev) = (0.0, 0.0, 0.0);
+    for i in 0..d.len() {
+        let t = e[i] * e[i] * inv_prev;
+        let mut q = d[i] - x - t;
+        if q == 0.0 {
+            q = tiny;
+        }
+        let inv = 1.0 / q;
+        let u = (-1.0 + t * u_prev) * inv;
+        let v = t * (v_prev - 2.0 * u_prev * u_prev) * inv;
+        g += u;
+        h += u * u - v;
+        negative += (q < 0.0) as usize;
+        (inv_prev, u_prev, v_prev) = (inv, u, v);
+    }
+    (g, h, negative)
+}
+
+/// The eigenvalue of the tridiagonal (d, e) nearest `x` on its side, by Laguerre's method from
+/// x outside the spectrum: for a polynomial with real roots it moves monotonically to the
+/// nearest root and converges cubically to a simple one. `towards_max` says which end. None
+/// when it does not settle (a multiple extreme eigenvalue converges only linearly) or a
+/// Sturm count of the result does not confirm it as the extreme one.
+fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max: bool) -> Option<f64> {
+    let n = d.len() as f64;
+    let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
+    for _ in 0..LAGUERRE_ITERATIONS {
+        let (g, h, _) = ldl_pivots(d, e, x, tiny);
+        let root = ((n - 1.0) * (n * h - g * g)).max(0.0).sqrt();
+        let denominator = if g >= 0.0 { g + root } else { g - root };
+        if !(denominator.is_finite() && denominator != 0.0) {
+            return None;
+        }
+        let step = n / denominator;
+        x -= step;
+        // The pivots, hence the steps near the root, carry rounding of order ε‖T‖ (the accuracy
+        // of any eigenvalue, as from QL): below it the iterate cannot improve.
+        if !(step.abs() > 4.0 * f64::EPSILON * (x.abs() + scale)) {
+            // Converged: no eigenvalue more than rounding beyond x on the outer side.
+            let margin = 64.0 * f64::EPSILON * scale;
+            let (_, _, below) = ldl_pivots(d, e, if towards_max { x + margin } else { x - margin }, tiny);
+            let extreme = if towards_max { below == d.len() } else { below == 0 };
+            return extreme.then_some(x);
+        }
+    }
+    None
+}
+
+/// Smallest and largest eigenvalue of a symmetric `a` (destroyed; n ≥ 1; `positive_semidefinite`
+/// when it is a Gram matrix, which only chooses a better start): Householder
+/// tridiagonalisation, then Laguerre's method on det(T − xI) from the Gershgorin bounds, with
+/// the tridiagonal QL of [`symmetric_eigenvalues`] as the fallback. Both ends come with an
+/// error of order ε‖a‖, as from QL (tests compare the two), for ≈ 2 n-term recurrences per
+/// iteration instead of QL's n²-ish rotations with a square root and divisions each.
+fn extreme_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64], positive_semidefinite: bool) -> (f64, f64) {
+    let n = a.nrows();
+    let d = &mut eig.as_mut_slice()[..n];
+    let e = &mut off[..n];
+    tridiagonalise(a, d, e);
+    let (mut lo, mut hi, mut scale) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for i in 0..n {
+        let radius = e[i].abs() + if i + 1 < n { e[i + 1].abs() } else { 0.0 };
+        lo = lo.min(d[i] - radius);
+        hi = hi.max(d[i] + radius);
+        scale = scale.max(d[i].abs() + radius);
+    }
+    if scale == 0.0 {
+        return (0.0, 0.0);
+    }
+    // Start strictly outside the spectrum (a Gershgorin bound can be an eigenvalue itself). A
+    // Gram matrix has no eigenvalue below 0 (short of rounding, which the Sturm check catches),
+    // and from 0 the small λ_min of a well-conditioned W is reached in a few steps, where from
+    // the Gershgorin bound Laguerre's steps only halve the distance while far from every root.
+    let pad = 4.0 * f64::EPSILON * scale;
+    let start_min = if positive_semidefinite { lo.max(0.0) } else { lo } - pad;
+    if let (Some(min), Some(max)) =
+        (extreme_eigenvalue(d, e, start_min, scale, false), extreme_eigenvalue(d, e, hi + pad, scale, true))
+    {
+        return (min, max);
+    }
+    tridiagonal_ql(d, e);
+    d.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)))
+}
+
+/// 2-norm condition number σ_max/σ_min of W (ny × nq, ny ≥ nq) from the extreme
 /// eigenvalues of WᵀW; `wtw` (nq × nq), `eig` and `off` (nq each) are scratch. Infinite
 /// when W is rank-deficient.
 pub fn condition_number(w: &DMatrix<f64>, wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> f64 {
-    let n = w.ncols();
-    gram(w, wtw);
-    symmetric_eigenvalues(wtw, eig, off);
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for i in 0..n {
-        lo = lo.min(eig[i]);
-        hi = hi.max(eig[i]);
+    if w.ncols() == 0 {
+        return 0.0;
     }
+    gram(w, wtw);
+    let (lo, hi) = extreme_eigenvalues(wtw, eig, off, true);
     if lo <= hi * 1e-300 || lo <= 0.0 {
         f64::INFINITY
     } else {
@@ -335,6 +444,59 @@ mod tests {
             for (g, r) in sorted(&eig).iter().zip(sorted(&reference)) {
                 assert!((g - r).abs() <= 1e-13 * scale, "{g} vs {r} (scale {scale})");
             }
+        }
+    }
+
+    /// The Laguerre extremes equal the ends of the QL spectrum to rounding (ε‖a‖) on the graded,
+    /// repeated, diagonal and zero matrices above, without falling back to QL where the extreme
+    /// eigenvalue is simple, and cond(W) matches nalgebra's SVD.
+    #[test]
+    fn laguerre_extreme_eigenvalues_equal_the_ql_spectrum_ends() {
+        let n = 15;
+        let mut seed = 777u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut ws = Vec::new();
+        for trial in 0..30 {
+            let spread = 4.0 * trial as f64 / 29.0;
+            let grade = DVector::from_fn(n, |i, _| 10f64.powf(-spread * i as f64 / (n as f64 - 1.0)));
+            ws.push(DMatrix::from_fn(n, n, |_, _| rnd()) * DMatrix::from_diagonal(&grade));
+        }
+        let mut cases: Vec<(DMatrix<f64>, bool)> = ws.iter().map(|w| (w.transpose() * w, true)).collect();
+        cases.push((DMatrix::identity(n, n) * 2.5, true));
+        cases.push((DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| (i as f64 - 7.0) * 0.3)), false));
+        cases.push((DMatrix::zeros(n, n), true));
+        let (mut eig, mut off) = (DVector::zeros(n), vec![0.0; n]);
+        for (a, psd) in &cases {
+            let scale = a.amax().max(1e-300);
+            let mut w1 = a.clone();
+            symmetric_eigenvalues(&mut w1, &mut eig, &mut off);
+            let all = sorted(&eig);
+            let mut w2 = a.clone();
+            let (lo, hi) = extreme_eigenvalues(&mut w2, &mut eig, &mut off, *psd);
+            assert!((lo - all[0]).abs() <= 1e-13 * scale, "min {lo} vs {}", all[0]);
+            assert!((hi - all[n - 1]).abs() <= 1e-13 * scale, "max {hi} vs {}", all[n - 1]);
+            // Simple extremes are found by Laguerre itself (the Sturm-checked path).
+            if all[1] - all[0] > 1e-6 * scale && all[n - 1] - all[n - 2] > 1e-6 * scale {
+                let mut w3 = a.clone();
+                let (d, e) = (eig.as_mut_slice(), &mut off[..]);
+                tridiagonalise(&mut w3, d, e);
+                let (d, e) = (d.to_vec(), e.to_vec());
+                let got = extreme_eigenvalue(&d, &e, if *psd { -1e-300 } else { lo - 1.0 }, scale * 2.0, false);
+                assert!(got.is_some_and(|v| (v - all[0]).abs() <= 1e-13 * scale), "{got:?} vs {}", all[0]);
+            }
+        }
+        let (mut wtw, mut work) = (DMatrix::zeros(n, n), DVector::zeros(n));
+        for w in &ws {
+            let c = condition_number(w, &mut wtw, &mut work, &mut off);
+            let sv = w.clone().singular_values();
+            let want = sv.max() / sv.min();
+            // Through WᵀW, λ_min carries ε‖WᵀW‖, i.e. ε·cond² relative (as with QL): 1e-9 for
+            // the arm's cond ≈ 3e2, more for the most graded cases here.
+            let tol = 1e-9 + 4.0 * f64::EPSILON * want * want;
+            assert!((c - want).abs() <= tol * want, "cond {c} vs SVD {want}");
         }
     }
 }
