@@ -192,6 +192,8 @@ pub struct ActiveSetSolver {
     // Non-zero rows of each column of G (flat, `nz_start[i]..nz_start[i + 1]`).
     nz_row: Vec<usize>,
     nz_start: Vec<usize>,
+    // The same pattern as a mask of G (column-major).
+    nz_mask: Vec<bool>,
     free_pos: Vec<usize>,
     free_zero: Vec<usize>,
     m_fac: Vec<f64>,
@@ -220,6 +222,7 @@ impl ActiveSetSolver {
             y: vec![0.0; k],
             nz_row: Vec::with_capacity(n * k),
             nz_start: Vec::with_capacity(n + 1),
+            nz_mask: vec![false; n * k],
             free_pos: Vec::with_capacity(n),
             free_zero: Vec::with_capacity(n),
             m_fac: vec![0.0; k * k],
@@ -270,17 +273,24 @@ impl ActiveSetSolver {
             Form::Equality => 0.0,
             Form::Penalised { weight } => 1.0 / weight,
         };
-        self.nz_row.clear();
-        self.nz_start.clear();
-        for i in 0..n {
-            self.nz_start.push(self.nz_row.len());
-            for j in 0..k {
-                if qp.g[(j, i)] != 0.0 {
-                    self.nz_row.push(j);
+        // G's pattern is usually the last call's (the muscles' crossings): a branch-free compare
+        // of the masks, and the row lists rebuilt only when it changed.
+        let changed = qp.g.as_slice().iter().zip(&self.nz_mask).fold(false, |c, (&v, &nz)| c | ((v != 0.0) != nz));
+        if changed || self.nz_start.len() != n + 1 {
+            self.nz_row.clear();
+            self.nz_start.clear();
+            for i in 0..n {
+                self.nz_start.push(self.nz_row.len());
+                for j in 0..k {
+                    let nz = qp.g[(j, i)] != 0.0;
+                    self.nz_mask[i * k + j] = nz;
+                    if nz {
+                        self.nz_row.push(j);
+                    }
                 }
             }
+            self.nz_start.push(self.nz_row.len());
         }
-        self.nz_start.push(self.nz_row.len());
         for i in 0..n {
             if qp.lower[i] == qp.upper[i] {
                 self.state[i] = Bound::Lower;
@@ -735,7 +745,9 @@ fn validate(qp: &BoxQp<'_>, n: usize, k: usize) -> Result<(), ActiveSetError> {
     finite("c", qp.c)?;
     finite("lower", qp.lower)?;
     finite("b", qp.b)?;
-    finite("G (column-major)", qp.g.as_slice())?;
+    if !crate::estimator::stiffness::all_finite(qp.g.as_slice()) {
+        finite("G (column-major)", qp.g.as_slice())?;
+    }
     for i in 0..n {
         if qp.p[i] < 0.0 {
             return Err(ActiveSetError::NegativeCost { index: i, value: qp.p[i] });

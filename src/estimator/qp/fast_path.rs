@@ -212,9 +212,14 @@ impl FastPath {
 
     fn load(&mut self, d: &FastInput<'_>) {
         let (m, k) = (self.m, d.row_scale.len());
+        let arms = d.moment_arms.as_slice();
         for i in 0..m {
-            for j in 0..k {
-                self.g[(j, i)] = d.moment_arms[(i, j)] * d.phi0[i] / d.row_scale[j];
+            let column = &mut self.g.as_mut_slice()[i * k..(i + 1) * k];
+            for (j, g) in column.iter_mut().enumerate() {
+                // Most moment arms are ±0 (muscles cross few coordinates), and ±0·φ₀/s is that
+                // same zero (φ₀ > 0, s > 0): the division only where it can change anything.
+                let v = arms[j * m + i];
+                *g = if v == 0.0 { v } else { v * d.phi0[i] / d.row_scale[j] };
             }
             self.p[i] = d.p[i];
             self.c[i] = d.c[i];
