@@ -249,8 +249,9 @@ impl JointPtAnalyser {
             self.pairs.clear();
             let mut c_p = 0.0;
             let mut slack = 0;
-            for i in 0..m {
-                let arm = r[(i, j)];
+            // Column j of r, contiguous (column-major).
+            let arms = &r.as_slice()[j * m..(j + 1) * m];
+            for (i, &arm) in arms.iter().enumerate() {
                 if arm.abs() > self.thresholds[j] {
                     if inp.k_s[i] == 0.0 || inp.k_p[i] == 0.0 {
                         slack += 1;
@@ -299,7 +300,8 @@ impl JointPtAnalyser {
             Ok(p) => p,
             Err(e) => return JointPt { status: pt_failure(&e), ..out },
         };
-        let a = pt::analyse(&params);
+        // Only the free response: the critical-damping interval is computed above.
+        let a = pt::analyse_response(&params);
         out.status = JointPtStatus::Analysed;
         out.oscillatory = a.oscillatory;
         out.stable = a.stable;

@@ -2,7 +2,7 @@
 //! and the critical-damping interval (seed 000 Eqs. 13–27).
 use super::critical::omega_roots;
 use super::params::{CharPoly, PtParams};
-use super::roots::{solve_cubic, RootKind};
+use super::roots::{solve_cubic, CubicRoots, RootKind};
 use nalgebra::Complex;
 
 /// Result of [`analyse`]. Units: 1/s for roots and rates, rad/s for
@@ -43,11 +43,23 @@ pub struct PtAnalysis {
     pub omega_roots: Option<(f64, f64)>,
 }
 
-/// Analyses validated parameters (build them with [`PtParams::new`]).
-pub fn analyse(p: &PtParams) -> PtAnalysis {
-    let poly = p.char_poly();
-    let (q, r) = poly.cardano_q_r();
-    let cubic = solve_cubic(&poly);
+/// The free-response part of [`analyse`] alone (the same values): what a per-step caller
+/// that computes the critical-damping interval itself needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PtResponse {
+    /// Roots and their kind (see [`PtAnalysis::roots`]).
+    pub cubic: CubicRoots,
+    /// See [`PtAnalysis`].
+    pub oscillatory: bool,
+    pub stable: bool,
+    pub damping_ratio: f64,
+    /// rad/s.
+    pub natural_frequency: f64,
+}
+
+/// Roots, regime, ξ, ω_n and stability of validated parameters, as in [`analyse`].
+pub fn analyse_response(p: &PtParams) -> PtResponse {
+    let cubic = solve_cubic(&p.char_poly());
     let [_, r2, r3] = cubic.roots;
     let oscillatory = cubic.kind == RootKind::RealAndComplexPair;
     // Quadratic factor of Eq. 24: 2ξω_n = −(r2 + r3), ω_n² = r2·r3. From the
@@ -57,6 +69,15 @@ pub fn analyse(p: &PtParams) -> PtAnalysis {
     let two_xi_wn = -(r2 + r3).re;
     let damping_ratio = if natural_frequency > 0.0 { two_xi_wn / (2.0 * natural_frequency) } else { 0.0 };
     let stable = cubic.roots.iter().all(|z| z.re <= 0.0);
+    PtResponse { cubic, oscillatory, stable, damping_ratio, natural_frequency }
+}
+
+/// Analyses validated parameters (build them with [`PtParams::new`]).
+pub fn analyse(p: &PtParams) -> PtAnalysis {
+    let poly = p.char_poly();
+    let (q, r) = poly.cardano_q_r();
+    let PtResponse { cubic, oscillatory, stable, damping_ratio, natural_frequency } = analyse_response(p);
+    let [_, r2, _] = cubic.roots;
     let omega_roots = omega_roots(p);
     PtAnalysis {
         kappa: p.kappa(),

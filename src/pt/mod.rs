@@ -18,7 +18,7 @@ pub mod response;
 pub mod roots;
 pub mod table;
 
-pub use analysis::{analyse, PtAnalysis};
+pub use analysis::{analyse, analyse_response, PtAnalysis, PtResponse};
 pub use critical::{critical_damping, kappa, omega_discriminant, omega_poly, omega_roots, KAPPA_THRESHOLD};
 pub use error::PtError;
 pub use lumping::{lump_joint, lump_stiffnesses, LumpedJoint, MuscleTendonUnit};

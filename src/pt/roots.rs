@@ -154,7 +154,9 @@ fn deflate(p: &CharPoly, r: f64) -> (f64, f64) {
 
 /// Newton steps on P, each kept only if it lowers |P|.
 fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
-    let mut best = p.eval(z).norm();
+    // P(z) is kept from the step that accepted z (it is the same value re-evaluated).
+    let mut pz = p.eval(z);
+    let mut best = pz.norm();
     for _ in 0..8 {
         if best == 0.0 {
             break;
@@ -163,13 +165,15 @@ fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
         if dp.norm() == 0.0 {
             break;
         }
-        let next = z - p.eval(z) / dp;
-        let val = p.eval(next).norm();
+        let next = z - pz / dp;
+        let p_next = p.eval(next);
+        let val = p_next.norm();
         // NaN (overflow) also stops here.
         if val.partial_cmp(&best) != Some(std::cmp::Ordering::Less) {
             break;
         }
         z = next;
+        pz = p_next;
         best = val;
     }
     z
