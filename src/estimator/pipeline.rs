@@ -487,13 +487,12 @@ impl Estimator {
             return Ok(());
         }
         if from_ik {
-            let ik = self.ik_ws.evaluation();
-            self.ws.y.copy_from(&ik.y);
-            self.ws.w.copy_from(&ik.w);
+            // Its forward kinematics too: the muscle paths need no second one at the same q.
+            self.model.evaluate_muscles_from(&self.q, self.ik_ws.evaluation(), &mut self.ws)?;
         } else {
             self.model.evaluate_markers(&self.q, &mut self.ws)?;
+            self.model.evaluate_muscles(&self.q, &mut self.ws)?;
         }
-        self.model.evaluate_muscles(&self.q, &mut self.ws)?;
         Ok(())
     }
 

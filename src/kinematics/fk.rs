@@ -34,6 +34,18 @@ impl FkState {
         }
     }
 
+    /// The state of another workspace of the same model (what `update` at its q gives, without
+    /// recomputing it). No allocation.
+    pub(crate) fn copy_from(&mut self, other: &FkState) {
+        self.theta.copy_from_slice(&other.theta);
+        self.theta_d1.copy_from_slice(&other.theta_d1);
+        self.theta_d2.copy_from_slice(&other.theta_d2);
+        self.axis.copy_from_slice(&other.axis);
+        self.origin.copy_from_slice(&other.origin);
+        self.body_rot.copy_from_slice(&other.body_rot);
+        self.body_pos.copy_from_slice(&other.body_pos);
+    }
+
     /// Recomputes everything at q (length `model.nq()`, checked by the callers:
     /// use `Model::forward_kinematics`).
     pub(crate) fn update(&mut self, model: &Model, q: &[f64]) {

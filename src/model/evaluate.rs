@@ -45,6 +45,18 @@ impl Model {
         Ok(())
     }
 
+    /// [`Model::evaluate_muscles`] with y, W and the forward kinematics taken from `from`, a
+    /// workspace of this model already evaluated (markers included) at the same q, e.g. the
+    /// inverse kinematics' at the q it returned: the same values, one forward kinematics fewer.
+    pub fn evaluate_muscles_from(&self, q: &[f64], from: &ModelWorkspace, ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        check_input("q", q, self.nq())?;
+        ws.fk.copy_from(&from.fk);
+        ws.y.copy_from(&from.y);
+        ws.w.copy_from(&from.w);
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        Ok(())
+    }
+
     /// Muscle lengths and B only (no Hessians).
     pub fn evaluate_lengths(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;

@@ -946,22 +946,29 @@ fn certify_into(
     }
     let mut stationarity = 0.0f64;
     let mut sign_violation = 0.0f64;
+    // Per row once (r and row_size are not needed any more, so they take them): y_j and the
+    // rounding bound e_j + ε'|y_j| of each product G_ji y_j.
+    for j in 0..k {
+        let (yj, ej) = match weight {
+            None => (y_in[j], ROUNDING * y_in[j].abs()),
+            Some(w) => (w * r[j], ROUNDING * w * row_size[j]),
+        };
+        r[j] = yj;
+        row_size[j] = ej + ROUNDING * yj.abs();
+    }
+    let (y, bound) = (&*r, &*row_size);
     for i in 0..n {
+        let column = &qp.g.as_slice()[i * k..(i + 1) * k];
         // s_i = p_i x_i + c_i + Σ_j G_ji y_j with the rounding bound of each y_j: in penalised
         // form y = w r carries w·ε·(size of the row's terms).
         let mut gy = 0.0;
         let mut err = 0.0;
-        for j in 0..k {
-            let g = qp.g[(j, i)];
+        for ((&g, &yj), &bj) in column.iter().zip(y).zip(bound) {
             if g == 0.0 {
                 continue;
             }
-            let (yj, ej) = match weight {
-                None => (y_in[j], ROUNDING * y_in[j].abs()),
-                Some(w) => (w * r[j], ROUNDING * w * row_size[j]),
-            };
             gy += g * yj;
-            err += g.abs() * (ej + ROUNDING * yj.abs());
+            err += g.abs() * bj;
         }
         s[i] = qp.p[i] * x[i] + qp.c[i] + gy;
         let tol = settings.tol_stationarity * (1.0 + (qp.p[i] * x[i]).abs() + qp.c[i].abs()) + err;
