@@ -101,16 +101,8 @@ impl CartesianStiffness {
         let (red, inv) = (self.reduced.as_slice(), self.w_inv.as_slice());
         let tmp = self.tmp.as_mut_slice();
         tmp.fill(0.0);
-        for c in 0..k {
-            // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
-            let out = &mut tmp[c * k..(c + 1) * k];
-            for b in 0..k {
-                let f = inv[c * k + b];
-                for (o, x) in out.iter_mut().zip(&red[b * k..(b + 1) * k]) {
-                    *o += x * f;
-                }
-            }
-        }
+        // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
+        accumulate_product(red, inv, tmp, k);
         // K_y[a, c] = Σ_b W⁻¹[b, a] tmp[b, c], as a sum of columns of W⁻ᵀ (contiguous axpys over
         // a that vectorise, instead of k² serial dot products), each entry from −0.0 and over b
         // ascending: bit for bit the `Iterator::sum` of the products.
@@ -123,15 +115,7 @@ impl CartesianStiffness {
         let tmp = self.tmp.as_slice();
         let ky = self.k_y.as_mut_slice();
         ky.fill(-0.0);
-        for c in 0..k {
-            let out = &mut ky[c * k..(c + 1) * k];
-            for b in 0..k {
-                let f = tmp[c * k + b];
-                for (o, x) in out.iter_mut().zip(&inv_t[b * k..(b + 1) * k]) {
-                    *o += x * f;
-                }
-            }
-        }
+        accumulate_product(inv_t, tmp, ky, k);
         Ok(&self.k_y)
     }
 
@@ -228,6 +212,38 @@ impl CartesianStiffness {
             return Err(StiffnessError::SingularJacobian { condition: self.condition, limit });
         }
         Ok(())
+    }
+}
+
+/// out += A·B for column-major k×k slices, column by column: out[:, c] += A[:, b]·B[b, c] for b
+/// ascending (each entry's terms in that order). For the default arm's k = 15 with fixed-size
+/// columns, which unrolls each axpy (the same operations without the loop overheads of
+/// 15-element slices).
+fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize) {
+    if k == 15 {
+        return accumulate_product_fixed::<15>(a, b, out);
+    }
+    for c in 0..k {
+        let out = &mut out[c * k..(c + 1) * k];
+        for bb in 0..k {
+            let f = b[c * k + bb];
+            for (o, x) in out.iter_mut().zip(&a[bb * k..(bb + 1) * k]) {
+                *o += x * f;
+            }
+        }
+    }
+}
+
+fn accumulate_product_fixed<const K: usize>(a: &[f64], b: &[f64], out: &mut [f64]) {
+    let (a_cols, _) = a.as_chunks::<K>();
+    let (b_cols, _) = b.as_chunks::<K>();
+    let (out_cols, _) = out.as_chunks_mut::<K>();
+    for (out_c, b_c) in out_cols.iter_mut().zip(b_cols) {
+        for (a_col, &f) in a_cols.iter().zip(b_c) {
+            for i in 0..K {
+                out_c[i] += a_col[i] * f;
+            }
+        }
     }
 }
 
