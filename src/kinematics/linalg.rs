@@ -264,7 +264,7 @@ fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max:
         x -= step;
         // The pivots, hence the steps near the root, carry rounding of order ε‖T‖ (the accuracy
         // of any eigenvalue, as from QL): below it the iterate cannot improve.
-        if !(step.abs() > 4.0 * f64::EPSILON * (x.abs() + scale)) {
+        if step.is_nan() || step.abs() <= 4.0 * f64::EPSILON * (x.abs() + scale) {
             // Converged: no eigenvalue more than rounding beyond x on the outer side.
             let margin = 64.0 * f64::EPSILON * scale;
             let (_, _, below) = ldl_pivots(d, e, if towards_max { x + margin } else { x - margin }, tiny);

@@ -938,7 +938,7 @@ fn certify_into(
         }
     }
     for j in 0..k {
-        row_size[j] = qp.b[j].abs() + row_size[j];
+        row_size[j] += qp.b[j].abs();
         equality_residual = equality_residual.max(r[j].abs());
         if weight.is_none() && !(r[j].abs() <= settings.tol_feasibility * (1.0 + row_size[j])) {
             feasible = false;
