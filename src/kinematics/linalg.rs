@@ -64,9 +64,42 @@ pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f6
     true
 }
 
-/// Upper and lower triangles of WᵀW (columns of W dotted), into `out`.
+/// [`dot`] of two fixed-size columns: the same operations in the same order, unrolled.
+#[inline]
+fn dot_fixed<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let full = N / 4 * 4;
+    for c in (0..full).step_by(4) {
+        for l in 0..4 {
+            acc[l] += a[c + l] * b[c + l];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for i in full..N {
+        s += a[i] * b[i];
+    }
+    s
+}
+
+fn gram_fixed<const M: usize>(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let n = w.ncols();
+    let (cols, _) = w.as_slice().as_chunks::<M>();
+    for i in 0..n {
+        for j in i..n {
+            let v = dot_fixed(&cols[i], &cols[j]);
+            out[(i, j)] = v;
+            out[(j, i)] = v;
+        }
+    }
+}
+
+/// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
+/// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
 pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let (m, n) = (w.nrows(), w.ncols());
+    if m == 15 {
+        return gram_fixed::<15>(w, out);
+    }
     let ws = w.as_slice();
     for i in 0..n {
         let ci = &ws[i * m..(i + 1) * m];

@@ -765,16 +765,34 @@ fn validate(qp: &BoxQp<'_>, n: usize, k: usize) -> Result<(), ActiveSetError> {
     Ok(())
 }
 
-/// G x − b into `out` (k).
+/// G x − b into `out` (k), by contiguous columns of G (for the default arm's k = 15 with
+/// fixed-size columns, unrolled; the same operations either way).
 fn residual(qp: &BoxQp<'_>, x: &[f64], out: &mut [f64]) {
     out.copy_from_slice(qp.b);
     for o in out.iter_mut() {
         *o = -*o;
     }
+    let k = out.len();
+    let g = qp.g.as_slice();
+    if k == 15 {
+        return residual_fixed::<15>(g, x, out);
+    }
     for (i, &xi) in x.iter().enumerate() {
         if xi != 0.0 {
-            for (j, o) in out.iter_mut().enumerate() {
-                *o += qp.g[(j, i)] * xi;
+            for (o, &gj) in out.iter_mut().zip(&g[i * k..(i + 1) * k]) {
+                *o += gj * xi;
+            }
+        }
+    }
+}
+
+fn residual_fixed<const K: usize>(g: &[f64], x: &[f64], out: &mut [f64]) {
+    let (columns, _) = g.as_chunks::<K>();
+    let Some(out) = out.first_chunk_mut::<K>() else { return };
+    for (column, &xi) in columns.iter().zip(x) {
+        if xi != 0.0 {
+            for j in 0..K {
+                out[j] += column[j] * xi;
             }
         }
     }
@@ -881,8 +899,8 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
 /// (Gᵀy)_i, Σ_j |G_ji y_j| and ‖G_·i‖² of column i.
 fn column_products(qp: &BoxQp<'_>, i: usize, y: &[f64]) -> (f64, f64, f64) {
     let (mut g, mut gabs, mut norm2) = (0.0, 0.0, 0.0);
-    for (j, &yj) in y.iter().enumerate() {
-        let a = qp.g[(j, i)];
+    let k = qp.g.nrows();
+    for (&a, &yj) in qp.g.as_slice()[i * k..(i + 1) * k].iter().zip(y) {
         g += a * yj;
         gabs += (a * yj).abs();
         norm2 += a * a;

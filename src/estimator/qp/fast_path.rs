@@ -272,9 +272,10 @@ impl FastPath {
         for (j, r) in self.residual.iter_mut().enumerate() {
             *r = -self.b[j];
         }
+        let k = self.residual.len();
         for (i, &xi) in x.iter().enumerate() {
-            for (j, r) in self.residual.iter_mut().enumerate() {
-                *r += self.g[(j, i)] * xi;
+            for (r, &g) in self.residual.iter_mut().zip(&self.g.as_slice()[i * k..(i + 1) * k]) {
+                *r += g * xi;
             }
         }
         let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Equality };
