@@ -628,11 +628,12 @@ impl ActiveSetSolver {
         self.m_fac.fill(0.0);
         for &i in &self.free_pos {
             let rows = &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]];
+            let column = &qp.g.as_slice()[i * k..(i + 1) * k];
             for (a, &j) in rows.iter().enumerate() {
-                let gj = qp.g[(j, i)] / qp.p[i];
+                let gj = column[j] / qp.p[i];
                 for &l in &rows[a..] {
                     let (hi, lo) = if l >= j { (l, j) } else { (j, l) };
-                    self.m_fac[lo * k + hi] += gj * qp.g[(l, i)];
+                    self.m_fac[lo * k + hi] += gj * column[l];
                 }
             }
         }
@@ -667,7 +668,8 @@ impl ActiveSetSolver {
     }
 
     fn col_dot(&self, qp: &BoxQp<'_>, i: usize, y: &[f64]) -> f64 {
-        self.nz_row[self.nz_start[i]..self.nz_start[i + 1]].iter().map(|&j| qp.g[(j, i)] * y[j]).sum()
+        let column = &qp.g.as_slice()[i * self.k..(i + 1) * self.k];
+        self.nz_row[self.nz_start[i]..self.nz_start[i + 1]].iter().map(|&j| column[j] * y[j]).sum()
     }
 
     /// Updates the working set from the iterate; false when nothing changes (optimal).
