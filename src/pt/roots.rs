@@ -162,7 +162,8 @@ fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
             break;
         }
         let dp = p.derivative(z);
-        if dp.norm() == 0.0 {
+        // |P'(z)| = 0 exactly when both parts are zero (without the `hypot` call).
+        if dp.re == 0.0 && dp.im == 0.0 {
             break;
         }
         let next = z - pz / dp;
