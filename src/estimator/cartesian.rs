@@ -21,6 +21,8 @@ pub struct CartesianStiffness {
     lu: DMatrix<f64>,
     perm: Vec<usize>,
     w_inv: DMatrix<f64>,
+    /// (W⁻¹)ᵀ, for the second product of the congruence.
+    w_inv_t: DMatrix<f64>,
     reduced: DMatrix<f64>,
     tmp: DMatrix<f64>,
     k_y: DMatrix<f64>,
@@ -55,6 +57,7 @@ impl CartesianStiffness {
             lu: z(),
             perm: (0..k).collect(),
             w_inv: z(),
+            w_inv_t: z(),
             reduced: z(),
             tmp: z(),
             k_y: z(),
@@ -98,24 +101,21 @@ impl CartesianStiffness {
         let (red, inv) = (self.reduced.as_slice(), self.w_inv.as_slice());
         let tmp = self.tmp.as_mut_slice();
         tmp.fill(0.0);
-        for c in 0..k {
-            // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
-            let out = &mut tmp[c * k..(c + 1) * k];
+        // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
+        accumulate_product(red, inv, tmp, k);
+        // K_y[a, c] = Σ_b W⁻¹[b, a] tmp[b, c], as a sum of columns of W⁻ᵀ (contiguous axpys over
+        // a that vectorise, instead of k² serial dot products), each entry from −0.0 and over b
+        // ascending: bit for bit the `Iterator::sum` of the products.
+        let inv_t = self.w_inv_t.as_mut_slice();
+        for a in 0..k {
             for b in 0..k {
-                let f = inv[c * k + b];
-                for (o, x) in out.iter_mut().zip(&red[b * k..(b + 1) * k]) {
-                    *o += x * f;
-                }
+                inv_t[b * k + a] = inv[a * k + b];
             }
         }
         let tmp = self.tmp.as_slice();
         let ky = self.k_y.as_mut_slice();
-        for c in 0..k {
-            for a in 0..k {
-                // K_y[a, c] = W⁻¹[:, a] · tmp[:, c]
-                ky[c * k + a] = inv[a * k..(a + 1) * k].iter().zip(&tmp[c * k..(c + 1) * k]).map(|(x, y)| x * y).sum();
-            }
-        }
+        ky.fill(-0.0);
+        accumulate_product(inv_t, tmp, ky, k);
         Ok(&self.k_y)
     }
 
@@ -171,25 +171,31 @@ impl CartesianStiffness {
             }
         }
         // Column e of W⁻¹ solves L U x = P e, by column-oriented substitution: each step is an
-        // axpy with a contiguous column of L or U (column-major), not a strided row dot.
+        // axpy with a contiguous column of L or U (column-major), not a strided row dot. Step j
+        // is taken for every column e before step j + 1: the k substitutions (each with its
+        // divisions by U_jj on its dependency chain) then overlap instead of running one after
+        // another, with each column's operations unchanged.
         let lu_s = self.lu.as_slice();
         let inv = self.w_inv.as_mut_slice();
-        for e in 0..k {
-            let x = &mut inv[e * k..(e + 1) * k];
+        for (e, x) in inv.chunks_exact_mut(k.max(1)).enumerate() {
             for (i, xi) in x.iter_mut().enumerate() {
                 *xi = if self.perm[i] == e { 1.0 } else { 0.0 };
             }
-            for j in 0..k {
+        }
+        for j in 0..k {
+            let col = &lu_s[j * k..(j + 1) * k];
+            for x in inv.chunks_exact_mut(k.max(1)) {
                 let xj = x[j];
                 if xj != 0.0 {
-                    let col = &lu_s[j * k..(j + 1) * k];
                     for (xi, l) in x[j + 1..].iter_mut().zip(&col[j + 1..]) {
                         *xi -= l * xj;
                     }
                 }
             }
-            for j in (0..k).rev() {
-                let col = &lu_s[j * k..(j + 1) * k];
+        }
+        for j in (0..k).rev() {
+            let col = &lu_s[j * k..(j + 1) * k];
+            for x in inv.chunks_exact_mut(k.max(1)) {
                 x[j] /= col[j];
                 let xj = x[j];
                 for (xi, u) in x[..j].iter_mut().zip(&col[..j]) {
@@ -206,6 +212,38 @@ impl CartesianStiffness {
             return Err(StiffnessError::SingularJacobian { condition: self.condition, limit });
         }
         Ok(())
+    }
+}
+
+/// out += A·B for column-major k×k slices, column by column: out[:, c] += A[:, b]·B[b, c] for b
+/// ascending (each entry's terms in that order). For the default arm's k = 15 with fixed-size
+/// columns, which unrolls each axpy (the same operations without the loop overheads of
+/// 15-element slices).
+fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize) {
+    if k == 15 {
+        return accumulate_product_fixed::<15>(a, b, out);
+    }
+    for c in 0..k {
+        let out = &mut out[c * k..(c + 1) * k];
+        for bb in 0..k {
+            let f = b[c * k + bb];
+            for (o, x) in out.iter_mut().zip(&a[bb * k..(bb + 1) * k]) {
+                *o += x * f;
+            }
+        }
+    }
+}
+
+fn accumulate_product_fixed<const K: usize>(a: &[f64], b: &[f64], out: &mut [f64]) {
+    let (a_cols, _) = a.as_chunks::<K>();
+    let (b_cols, _) = b.as_chunks::<K>();
+    let (out_cols, _) = out.as_chunks_mut::<K>();
+    for (out_c, b_c) in out_cols.iter_mut().zip(b_cols) {
+        for (a_col, &f) in a_cols.iter().zip(b_c) {
+            for i in 0..K {
+                out_c[i] += a_col[i] * f;
+            }
+        }
     }
 }
 

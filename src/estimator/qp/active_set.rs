@@ -195,6 +195,8 @@ pub struct ActiveSetSolver {
     // Non-zero rows of each column of G (flat, `nz_start[i]..nz_start[i + 1]`).
     nz_row: Vec<usize>,
     nz_start: Vec<usize>,
+    // The same pattern as a mask of G (column-major).
+    nz_mask: Vec<bool>,
     free_pos: Vec<usize>,
     free_zero: Vec<usize>,
     m_fac: Vec<f64>,
@@ -228,6 +230,7 @@ impl ActiveSetSolver {
             y: vec![0.0; k],
             nz_row: Vec::with_capacity(n * k),
             nz_start: Vec::with_capacity(n + 1),
+            nz_mask: vec![false; n * k],
             free_pos: Vec::with_capacity(n),
             free_zero: Vec::with_capacity(n),
             m_fac: vec![0.0; k * k],
@@ -282,17 +285,24 @@ impl ActiveSetSolver {
             Form::Equality => 0.0,
             Form::Penalised { weight } => 1.0 / weight,
         };
-        self.nz_row.clear();
-        self.nz_start.clear();
-        for i in 0..n {
-            self.nz_start.push(self.nz_row.len());
-            for j in 0..k {
-                if qp.g[(j, i)] != 0.0 {
-                    self.nz_row.push(j);
+        // G's pattern is usually the last call's (the muscles' crossings): a branch-free compare
+        // of the masks, and the row lists rebuilt only when it changed.
+        let changed = qp.g.as_slice().iter().zip(&self.nz_mask).fold(false, |c, (&v, &nz)| c | ((v != 0.0) != nz));
+        if changed || self.nz_start.len() != n + 1 {
+            self.nz_row.clear();
+            self.nz_start.clear();
+            for i in 0..n {
+                self.nz_start.push(self.nz_row.len());
+                for j in 0..k {
+                    let nz = qp.g[(j, i)] != 0.0;
+                    self.nz_mask[i * k + j] = nz;
+                    if nz {
+                        self.nz_row.push(j);
+                    }
                 }
             }
+            self.nz_start.push(self.nz_row.len());
         }
-        self.nz_start.push(self.nz_row.len());
         for i in 0..n {
             if qp.lower[i] == qp.upper[i] {
                 self.state[i] = Bound::Lower;
@@ -684,11 +694,12 @@ impl ActiveSetSolver {
         self.m_fac.fill(0.0);
         for &i in &self.free_pos {
             let rows = &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]];
+            let column = &qp.g.as_slice()[i * k..(i + 1) * k];
             for (a, &j) in rows.iter().enumerate() {
-                let gj = qp.g[(j, i)] / qp.p[i];
+                let gj = column[j] / qp.p[i];
                 for &l in &rows[a..] {
                     let (hi, lo) = if l >= j { (l, j) } else { (j, l) };
-                    self.m_fac[lo * k + hi] += gj * qp.g[(l, i)];
+                    self.m_fac[lo * k + hi] += gj * column[l];
                 }
             }
         }
@@ -723,7 +734,8 @@ impl ActiveSetSolver {
     }
 
     fn col_dot(&self, qp: &BoxQp<'_>, i: usize, y: &[f64]) -> f64 {
-        self.nz_row[self.nz_start[i]..self.nz_start[i + 1]].iter().map(|&j| qp.g[(j, i)] * y[j]).sum()
+        let column = &qp.g.as_slice()[i * self.k..(i + 1) * self.k];
+        self.nz_row[self.nz_start[i]..self.nz_start[i + 1]].iter().map(|&j| column[j] * y[j]).sum()
     }
 
     /// Updates the working set from the iterate; false when nothing changes (optimal).
@@ -801,7 +813,9 @@ fn validate(qp: &BoxQp<'_>, n: usize, k: usize) -> Result<(), ActiveSetError> {
     finite("c", qp.c)?;
     finite("lower", qp.lower)?;
     finite("b", qp.b)?;
-    finite("G (column-major)", qp.g.as_slice())?;
+    if !crate::estimator::stiffness::all_finite(qp.g.as_slice()) {
+        finite("G (column-major)", qp.g.as_slice())?;
+    }
     for i in 0..n {
         if qp.p[i] < 0.0 {
             return Err(ActiveSetError::NegativeCost { index: i, value: qp.p[i] });
@@ -819,16 +833,34 @@ fn validate(qp: &BoxQp<'_>, n: usize, k: usize) -> Result<(), ActiveSetError> {
     Ok(())
 }
 
-/// G x − b into `out` (k).
+/// G x − b into `out` (k), by contiguous columns of G (for the default arm's k = 15 with
+/// fixed-size columns, unrolled; the same operations either way).
 fn residual(qp: &BoxQp<'_>, x: &[f64], out: &mut [f64]) {
     out.copy_from_slice(qp.b);
     for o in out.iter_mut() {
         *o = -*o;
     }
+    let k = out.len();
+    let g = qp.g.as_slice();
+    if k == 15 {
+        return residual_fixed::<15>(g, x, out);
+    }
     for (i, &xi) in x.iter().enumerate() {
         if xi != 0.0 {
-            for (j, o) in out.iter_mut().enumerate() {
-                *o += qp.g[(j, i)] * xi;
+            for (o, &gj) in out.iter_mut().zip(&g[i * k..(i + 1) * k]) {
+                *o += gj * xi;
+            }
+        }
+    }
+}
+
+fn residual_fixed<const K: usize>(g: &[f64], x: &[f64], out: &mut [f64]) {
+    let (columns, _) = g.as_chunks::<K>();
+    let Some(out) = out.first_chunk_mut::<K>() else { return };
+    for (column, &xi) in columns.iter().zip(x) {
+        if xi != 0.0 {
+            for j in 0..K {
+                out[j] += column[j] * xi;
             }
         }
     }
@@ -935,8 +967,8 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
 /// (Gᵀy)_i, Σ_j |G_ji y_j| and ‖G_·i‖² of column i.
 fn column_products(qp: &BoxQp<'_>, i: usize, y: &[f64]) -> (f64, f64, f64) {
     let (mut g, mut gabs, mut norm2) = (0.0, 0.0, 0.0);
-    for (j, &yj) in y.iter().enumerate() {
-        let a = qp.g[(j, i)];
+    let k = qp.g.nrows();
+    for (&a, &yj) in qp.g.as_slice()[i * k..(i + 1) * k].iter().zip(y) {
         g += a * yj;
         gabs += (a * yj).abs();
         norm2 += a * a;
@@ -983,8 +1015,16 @@ fn certify_into(
     residual(qp, x, r);
     let mut feasible = y_in.iter().all(|v| v.is_finite());
     let mut equality_residual = 0.0f64;
+    // Σ_i |G_ji x_i| of every row at once, over contiguous columns of G, each row's sum from
+    // −0.0 over i ascending (bit for bit `Iterator::sum`).
+    row_size.fill(-0.0);
+    for (column, &xi) in qp.g.as_slice().chunks_exact(k.max(1)).zip(x) {
+        for (size, &g) in row_size.iter_mut().zip(column) {
+            *size += (g * xi).abs();
+        }
+    }
     for j in 0..k {
-        row_size[j] = qp.b[j].abs() + (0..n).map(|i| (qp.g[(j, i)] * x[i]).abs()).sum::<f64>();
+        row_size[j] += qp.b[j].abs();
         equality_residual = equality_residual.max(r[j].abs());
         if weight.is_none() && !(r[j].abs() <= settings.tol_feasibility * (1.0 + row_size[j])) {
             feasible = false;
@@ -992,22 +1032,29 @@ fn certify_into(
     }
     let mut stationarity = 0.0f64;
     let mut sign_violation = 0.0f64;
+    // Per row once (r and row_size are not needed any more, so they take them): y_j and the
+    // rounding bound e_j + ε'|y_j| of each product G_ji y_j.
+    for j in 0..k {
+        let (yj, ej) = match weight {
+            None => (y_in[j], ROUNDING * y_in[j].abs()),
+            Some(w) => (w * r[j], ROUNDING * w * row_size[j]),
+        };
+        r[j] = yj;
+        row_size[j] = ej + ROUNDING * yj.abs();
+    }
+    let (y, bound) = (&*r, &*row_size);
     for i in 0..n {
+        let column = &qp.g.as_slice()[i * k..(i + 1) * k];
         // s_i = p_i x_i + c_i + Σ_j G_ji y_j with the rounding bound of each y_j: in penalised
         // form y = w r carries w·ε·(size of the row's terms).
         let mut gy = 0.0;
         let mut err = 0.0;
-        for j in 0..k {
-            let g = qp.g[(j, i)];
+        for ((&g, &yj), &bj) in column.iter().zip(y).zip(bound) {
             if g == 0.0 {
                 continue;
             }
-            let (yj, ej) = match weight {
-                None => (y_in[j], ROUNDING * y_in[j].abs()),
-                Some(w) => (w * r[j], ROUNDING * w * row_size[j]),
-            };
             gy += g * yj;
-            err += g.abs() * (ej + ROUNDING * yj.abs());
+            err += g.abs() * bj;
         }
         s[i] = qp.p[i] * x[i] + qp.c[i] + gy;
         let tol = settings.tol_stationarity * (1.0 + (qp.p[i] * x[i]).abs() + qp.c[i].abs()) + err;
