@@ -579,33 +579,17 @@ impl ForceSolver {
                 *s = 1.0;
             }
         }
-        // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern);
-        // a contact column C_jc φ̄ / s_j (its variable is λ/φ̄).
-        for (i, rows) in self.cross.iter().enumerate() {
-            for (n, &j) in rows.iter().enumerate() {
-                let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
-                self.a_eq[self.col_start[i] + n] = v;
-                self.a_pen[self.col_start[i] + n] = v;
-            }
-        }
+        // Which rows a contact column can push up or down: the hull below is unbounded there.
         self.push_up.fill(false);
         self.push_down.fill(false);
-        let ls = self.lambda_scale;
-        for (c, &(j, d)) in self.fixed.iter().enumerate() {
-            let v = d * ls / self.row_scale[j];
-            self.a_eq[self.fixed_start + 2 * c] = v;
-            self.a_pen[self.fixed_start + 2 * c] = v;
+        for &(j, d) in &self.fixed {
             self.push_up[j] |= d > 0.0;
             self.push_down[j] |= d < 0.0;
         }
         if let Some(cols) = p.contact_columns {
             for c in 0..self.dynamic {
-                let start = self.dynamic_start + (k + 1) * c;
                 for j in 0..k {
                     let cj = cols[(j, c)];
-                    let v = cj * ls / self.row_scale[j];
-                    self.a_eq[start + j] = v;
-                    self.a_pen[start + j] = v;
                     self.push_up[j] |= cj > 0.0;
                     self.push_down[j] |= cj < 0.0;
                 }
@@ -613,10 +597,6 @@ impl ForceSolver {
         }
         for j in 0..k {
             self.b[j] = p.torque[j] / self.row_scale[j];
-        }
-        for i in 0..m {
-            self.b[k + i] = p.phi_max[i] / self.phi0[i];
-            self.b[k + m + i] = -p.phi_min[i] / self.phi0[i];
         }
         if let (QpMode::Hybrid, Some(emg)) = (self.mode, p.phi_emg) {
             for (i, e) in emg.iter().enumerate() {
@@ -631,8 +611,9 @@ impl ForceSolver {
         self.row_lo.fill(0.0);
         self.row_hi.fill(0.0);
         for (i, rows) in self.cross.iter().enumerate() {
-            for (n, &j) in rows.iter().enumerate() {
-                let a = self.a_eq[self.col_start[i] + n];
+            for &j in rows {
+                // The scaled matrix entry of `fill_clarabel_data`, the same expression.
+                let a = r[(i, j)] * self.phi0[i] / self.row_scale[j];
                 let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
                 self.row_lo[j] += x.min(y);
                 self.row_hi[j] += x.max(y);
@@ -647,6 +628,9 @@ impl ForceSolver {
         }
 
         let fast = self.try_fast_path(p, rho);
+        if fast.is_none() {
+            self.fill_clarabel_data(p);
+        }
         let upd = |e: clarabel::solver::DataUpdateError| QpError::Setup(e.to_string());
         let mut iterations = 0;
         let mut clarabel_solves = 0;
@@ -723,6 +707,7 @@ impl ForceSolver {
             correction = correction.max((phi - clipped).abs());
             self.phi[i] = clipped;
         }
+        let ls = self.lambda_scale;
         for l in self.lambda.iter_mut() {
             *l = (*l * ls).max(0.0);
         }
@@ -760,6 +745,44 @@ impl ForceSolver {
             solver: if fast.is_some() { QpSolver::ActiveSet } else { QpSolver::Clarabel },
             active_set_iterations: self.fast_path_iterations(),
         })
+    }
+}
+
+impl ForceSolver {
+    /// Clarabel's constraint values and bounds for this step (after `solve` has set the row
+    /// scales): only when the fast path leaves the step to Clarabel, which alone reads them.
+    fn fill_clarabel_data(&mut self, p: &QpProblem<'_>) {
+        let (m, k) = (self.m, self.k);
+        let r = p.moment_arms;
+        // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern);
+        // a contact column C_jc φ̄ / s_j (its variable is λ/φ̄).
+        for (i, rows) in self.cross.iter().enumerate() {
+            for (n, &j) in rows.iter().enumerate() {
+                let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
+                self.a_eq[self.col_start[i] + n] = v;
+                self.a_pen[self.col_start[i] + n] = v;
+            }
+        }
+        let ls = self.lambda_scale;
+        for (c, &(j, d)) in self.fixed.iter().enumerate() {
+            let v = d * ls / self.row_scale[j];
+            self.a_eq[self.fixed_start + 2 * c] = v;
+            self.a_pen[self.fixed_start + 2 * c] = v;
+        }
+        if let Some(cols) = p.contact_columns {
+            for c in 0..self.dynamic {
+                let start = self.dynamic_start + (k + 1) * c;
+                for j in 0..k {
+                    let v = cols[(j, c)] * ls / self.row_scale[j];
+                    self.a_eq[start + j] = v;
+                    self.a_pen[start + j] = v;
+                }
+            }
+        }
+        for i in 0..m {
+            self.b[k + i] = p.phi_max[i] / self.phi0[i];
+            self.b[k + m + i] = -p.phi_min[i] / self.phi0[i];
+        }
     }
 }
 
