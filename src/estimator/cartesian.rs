@@ -88,7 +88,8 @@ impl CartesianStiffness {
 
         self.invert(inp.jacobian)?;
 
-        self.reduced.copy_from(inp.joint_stiffness);
+        // k × k both (checked above).
+        self.reduced.as_mut_slice().copy_from_slice(inp.joint_stiffness.as_slice());
         for (h, &f) in inp.marker_hessians.iter().zip(inp.external_force) {
             if f != 0.0 {
                 for (a, b) in self.reduced.as_mut_slice().iter_mut().zip(h.as_slice()) {
@@ -133,11 +134,11 @@ impl CartesianStiffness {
     fn invert(&mut self, w: &DMatrix<f64>) -> Result<(), StiffnessError> {
         let k = self.k;
         let limit = self.max_condition;
-        self.lu.copy_from(w);
+        self.lu.as_mut_slice().copy_from_slice(w.as_slice());
         for (i, p) in self.perm.iter_mut().enumerate() {
             *p = i;
         }
-        let norm_w = (0..k).map(|c| w.column(c).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let norm_w = one_norm(w.as_slice(), k);
         let lu = &mut self.lu;
         for c in 0..k {
             let (mut piv, mut best) = (c, lu[(c, c)].abs());
@@ -203,8 +204,7 @@ impl CartesianStiffness {
                 }
             }
         }
-        let norm_inv =
-            (0..k).map(|c| self.w_inv.column(c).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let norm_inv = one_norm(self.w_inv.as_slice(), k);
         let cond = norm_w * norm_inv;
         self.condition = if cond.is_finite() { cond } else { f64::INFINITY };
         // condition is never NaN here (non-finite values became ∞ above).
@@ -213,6 +213,12 @@ impl CartesianStiffness {
         }
         Ok(())
     }
+}
+
+/// ‖A‖₁ (largest column sum of |a|) of a column-major k × k slice, each column summed from −0.0
+/// in row order as `Iterator::sum` does.
+fn one_norm(a: &[f64], k: usize) -> f64 {
+    a.chunks_exact(k.max(1)).map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
 }
 
 /// out += A·B for column-major k×k slices, column by column: out[:, c] += A[:, b]·B[b, c] for b

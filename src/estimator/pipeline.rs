@@ -449,11 +449,12 @@ impl Estimator {
         };
         self.diff.step(h, &self.q, source)?;
         // ẋ = B q̇ as a sum of B's columns (contiguous, all muscles at once: it vectorises),
-        // from −0.0 and over j ascending: bit for bit the per-muscle `Iterator::sum`.
+        // from −0.0 and over j ascending: bit for bit the per-muscle `Iterator::sum`. Columns as
+        // slices: nalgebra's element iterators cost a branch per element.
         let qd = self.diff.velocity();
         self.x_dot.fill(-0.0);
-        for (column, &v) in self.ws.b.column_iter().zip(qd) {
-            for (xd, &b) in self.x_dot.iter_mut().zip(column.iter()) {
+        for (column, &v) in self.ws.b.as_slice().chunks_exact(self.x_dot.len().max(1)).zip(qd) {
+            for (xd, &b) in self.x_dot.iter_mut().zip(column) {
                 *xd += b * v;
             }
         }
@@ -518,8 +519,10 @@ impl Estimator {
     /// Changes no state that a later step depends on.
     fn analyse(&mut self) -> Result<(), EstimatorError> {
         let nq = self.nq();
-        self.r.copy_from(&self.ws.b);
-        self.r.neg_mut();
+        // r = −B (same shape), over the slices.
+        for (r, &b) in self.r.as_mut_slice().iter_mut().zip(self.ws.b.as_slice()) {
+            *r = -b;
+        }
         self.model.marker_forces_to_generalized(&self.ws.w, &self.f_ext, &mut self.tau_ext)?;
         self.model.inverse_dynamics(
             &self.q,
@@ -582,12 +585,13 @@ impl Estimator {
         o.phi_min.copy_from_slice(self.bank.force_min());
         o.phi_max.copy_from_slice(self.bank.force_max());
         o.phi_emg.copy_from_slice(self.bank.force());
-        o.r.copy_from(self.stiffness.joint());
-        o.r_min.copy_from(self.stiffness.joint_min());
-        o.r_max.copy_from(self.stiffness.joint_max());
+        // Same shapes (nq × nq, ny × ny): slice copies, not nalgebra's element iterators.
+        o.r.as_mut_slice().copy_from_slice(self.stiffness.joint().as_slice());
+        o.r_min.as_mut_slice().copy_from_slice(self.stiffness.joint_min().as_slice());
+        o.r_max.as_mut_slice().copy_from_slice(self.stiffness.joint_max().as_slice());
         o.has_cartesian = self.cartesian.is_some();
         if let Some(cartesian) = &self.cartesian {
-            o.k_cartesian.copy_from(cartesian.stiffness());
+            o.k_cartesian.as_mut_slice().copy_from_slice(cartesian.stiffness().as_slice());
         }
         o.joint_pt.copy_from_slice(self.joint_pt.results());
         o.qp_status = self.qp.last_status().code();

@@ -182,7 +182,7 @@ impl Model {
             self.evaluate_markers(q, &mut ws.model)?;
         }
         let mut cost = residual(y_target, &ws.model.y, &mut ws.r);
-        ws.w.copy_from(&ws.model.w);
+        ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
         let mut lambda = opts.initial_damping;
         let mut model_at_q = true;
         let mut iterations = 0;
@@ -212,7 +212,7 @@ impl Model {
             }
             let mut accepted = false;
             for _try in 0..30 {
-                ws.a.copy_from(&ws.jtj);
+                ws.a.as_mut_slice().copy_from_slice(ws.jtj.as_slice());
                 for j in 0..nq {
                     if ws.free[j] {
                         let d = ws.a[(j, j)];
@@ -239,8 +239,8 @@ impl Model {
                 let trial_cost = residual(y_target, &ws.model.y, &mut ws.r_trial);
                 if trial_cost < cost {
                     q.copy_from_slice(&ws.q_trial);
-                    ws.r.copy_from(&ws.r_trial);
-                    ws.w.copy_from(&ws.model.w);
+                    ws.r.as_mut_slice().copy_from_slice(ws.r_trial.as_slice());
+                    ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
                     cost = trial_cost;
                     model_at_q = true;
                     lambda = (lambda / 3.0).max(1e-12);
