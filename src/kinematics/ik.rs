@@ -22,7 +22,11 @@ pub struct IkOptions {
     pub step_tolerance: f64,
     /// A final ‖r‖ above this makes the target unreachable (an error).
     pub max_residual: f64,
-    /// Initial Levenberg–Marquardt damping (relative to the diagonal of WᵀW).
+    /// Initial Levenberg–Marquardt damping (relative to the diagonal of WᵀW). Small: from the
+    /// previous frame's q the undamped Gauss–Newton step is the right one, and a damping λ leaves
+    /// a first-order error ≈ λ·|Δq| that costs a third iteration (default trial, frames 1201–1599:
+    /// 2.38 iterations a frame at 1e-6, 2.00 at 1e-9). A step that fails to reduce ‖r‖ still
+    /// raises λ (×4 per retry, up to 30 retries).
     pub initial_damping: f64,
     /// Compute cond(W) at the solution (eigenvalues of WᵀW by tridiagonal QL, a few µs).
     pub compute_condition: bool,
@@ -35,7 +39,7 @@ impl Default for IkOptions {
             residual_tolerance: 1e-10,
             step_tolerance: 1e-12,
             max_residual: 0.01,
-            initial_damping: 1e-6,
+            initial_damping: 1e-9,
             compute_condition: true,
         }
     }
