@@ -126,3 +126,34 @@ fn default_model_tracks_a_movement_frame_by_frame() {
     }
     assert!(worst_cond.is_finite() && worst_cond < 1e5, "cond(W) stays bounded: {worst_cond}");
 }
+
+/// A solve warm-started from the last returned q reuses that solve's W and WᵀW (kept from
+/// cond(W)); a fresh workspace from the same q evaluates both again. The two must agree bit for
+/// bit, frame after frame, and so must a warm solve whose previous call skipped cond(W) (no
+/// WᵀW kept).
+#[test]
+fn warm_started_solves_equal_fresh_solves_from_the_same_q_bit_for_bit() {
+    let m = armstiff::model::default::default_model();
+    let trial = armstiff::trial::default_trial();
+    let opts = IkOptions::default();
+    let no_cond = IkOptions { compute_condition: false, ..IkOptions::default() };
+    let mut warm_ws = m.ik_workspace();
+    let mut q = m.default_q();
+    m.inverse_kinematics(&trial.y[1000], &mut q, &opts, &mut warm_ws).expect("frame 1000");
+    for k in 1001..1060 {
+        // Every fifth frame the previous warm solve computes no cond(W).
+        let prev_opts = if k % 5 == 0 { &no_cond } else { &opts };
+        let mut q_prev = q.clone();
+        m.inverse_kinematics(&trial.y[k - 1], &mut q_prev, prev_opts, &mut warm_ws).expect("re-solve of the previous frame");
+        let mut q_fresh = q_prev.clone();
+        let warm = m.inverse_kinematics(&trial.y[k], &mut q_prev, &opts, &mut warm_ws).expect("warm solve");
+        let fresh = m.inverse_kinematics(&trial.y[k], &mut q_fresh, &opts, &mut m.ik_workspace()).expect("fresh solve");
+        assert!(warm.iterations >= 1, "frame {k}: the warm solve must iterate to exercise the kept WᵀW");
+        assert_eq!(warm.iterations, fresh.iterations, "frame {k}");
+        assert_eq!(warm.cond_w.to_bits(), fresh.cond_w.to_bits(), "frame {k}");
+        for (a, b) in q_prev.iter().zip(&q_fresh) {
+            assert_eq!(a.to_bits(), b.to_bits(), "frame {k}: warm {q_prev:?} vs fresh {q_fresh:?}");
+        }
+        q = q_prev;
+    }
+}

@@ -5,7 +5,7 @@
 //! The residual r = y_target − y(q) mixes units: metres for position entries
 //! and radians for angle entries (1 mm weighs like 1 mrad); norms are the
 //! plain Euclidean norm of r in those units.
-use super::linalg::{cholesky_solve, condition_number, gram};
+use super::linalg::{cholesky_solve, condition_from_gram, condition_number, gram};
 use crate::model::compile::Model;
 use crate::model::error::{check_input, EvalError};
 use crate::model::workspace::ModelWorkspace;
@@ -120,6 +120,10 @@ pub struct IkWorkspace {
     wtw: DMatrix<f64>,
     eig: DVector<f64>,
     off: Vec<f64>,
+    /// WᵀW at the q last returned, kept from cond(W) (whose eigen-solve overwrites `wtw`): the
+    /// next solve's first iteration, warm-started there, needs the same Gram matrix.
+    gram_at_last: DMatrix<f64>,
+    gram_at_last_valid: bool,
 }
 
 impl IkWorkspace {
@@ -143,6 +147,8 @@ impl IkWorkspace {
             wtw: DMatrix::zeros(nq, nq),
             eig: DVector::zeros(nq),
             off: vec![0.0; nq],
+            gram_at_last: DMatrix::zeros(nq, nq),
+            gram_at_last_valid: false,
         }
     }
 }
@@ -182,6 +188,9 @@ impl Model {
         }
         let warm = ws.last_valid && ws.last_q.len() == nq && ws.last_q.iter().zip(q.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
         ws.last_valid = false;
+        // The first iteration's W is W at the last returned q only on a warm start.
+        let mut gram_cached = warm && ws.gram_at_last_valid;
+        ws.gram_at_last_valid = false;
         if !warm {
             self.evaluate_markers(q, &mut ws.model)?;
         }
@@ -205,7 +214,13 @@ impl Model {
                     ws.g[j] = 0.0;
                 }
             }
-            gram(&ws.w, &mut ws.jtj);
+            if gram_cached {
+                // The same `gram` of the same W, computed at the end of the last solve.
+                ws.jtj.as_mut_slice().copy_from_slice(ws.gram_at_last.as_slice());
+                gram_cached = false;
+            } else {
+                gram(&ws.w, &mut ws.jtj);
+            }
             for i in 0..nq {
                 if !ws.free[i] {
                     for j in 0..nq {
@@ -281,7 +296,13 @@ impl Model {
         }
         ws.last_q.copy_from_slice(q);
         ws.last_valid = true;
-        let cond_w = if opts.compute_condition { condition_number(&ws.model.w, &mut ws.wtw, &mut ws.eig, &mut ws.off) } else { f64::NAN };
+        let cond_w = if opts.compute_condition {
+            gram(&ws.model.w, &mut ws.gram_at_last);
+            ws.gram_at_last_valid = true;
+            condition_from_gram(&ws.gram_at_last, &mut ws.wtw, &mut ws.eig, &mut ws.off)
+        } else {
+            f64::NAN
+        };
         let report = IkReport { iterations, residual_norm: cost.sqrt(), converged, cond_w, worst_index, worst_residual, limits_hit, start_clamped };
         if report.residual_norm > opts.max_residual {
             return Err(IkError::Unreachable { worst: self.marker_coordinates[worst_index].name.clone(), worst_residual, report });

@@ -352,6 +352,21 @@ pub fn condition_number(w: &DMatrix<f64>, wtw: &mut DMatrix<f64>, eig: &mut DVec
         return 0.0;
     }
     gram(w, wtw);
+    condition_of_gram_in_place(wtw, eig, off)
+}
+
+/// cond(W) from a given WᵀW (`gram`'s output, left unchanged; `scratch` is overwritten), the
+/// same value as [`condition_number`] of that W.
+pub fn condition_from_gram(gram: &DMatrix<f64>, scratch: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> f64 {
+    if gram.ncols() == 0 {
+        return 0.0;
+    }
+    scratch.as_mut_slice().copy_from_slice(gram.as_slice());
+    condition_of_gram_in_place(scratch, eig, off)
+}
+
+/// √(λ_max/λ_min) of WᵀW, destroying it (the eigen-solve works in place).
+fn condition_of_gram_in_place(wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> f64 {
     let (lo, hi) = extreme_eigenvalues(wtw, eig, off, true);
     if lo <= hi * 1e-300 || lo <= 0.0 {
         f64::INFINITY
