@@ -612,8 +612,7 @@ impl ForceSolver {
         self.row_hi.fill(0.0);
         for (i, rows) in self.cross.iter().enumerate() {
             for &j in rows {
-                // The scaled matrix entry of `fill_clarabel_data`, the same expression.
-                let a = r[(i, j)] * self.phi0[i] / self.row_scale[j];
+                let a = self.scaled_arm(r, i, j);
                 let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
                 self.row_lo[j] += x.min(y);
                 self.row_hi[j] += x.max(y);
@@ -749,6 +748,12 @@ impl ForceSolver {
 }
 
 impl ForceSolver {
+    /// Entry (j, i) of Clarabel's scaled constraint matrix, r_ij φ₀_i / s_j: one expression for
+    /// the row hulls and the matrix, so the hull bounds exactly the matrix Clarabel is given.
+    fn scaled_arm(&self, r: &DMatrix<f64>, i: usize, j: usize) -> f64 {
+        r[(i, j)] * self.phi0[i] / self.row_scale[j]
+    }
+
     /// Clarabel's constraint values and bounds for this step (after `solve` has set the row
     /// scales): only when the fast path leaves the step to Clarabel, which alone reads them.
     fn fill_clarabel_data(&mut self, p: &QpProblem<'_>) {
@@ -758,7 +763,7 @@ impl ForceSolver {
         // a contact column C_jc φ̄ / s_j (its variable is λ/φ̄).
         for (i, rows) in self.cross.iter().enumerate() {
             for (n, &j) in rows.iter().enumerate() {
-                let v = r[(i, j)] * self.phi0[i] / self.row_scale[j];
+                let v = self.scaled_arm(r, i, j);
                 self.a_eq[self.col_start[i] + n] = v;
                 self.a_pen[self.col_start[i] + n] = v;
             }
