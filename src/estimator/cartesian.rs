@@ -7,6 +7,7 @@
 //! R = ∂(WᵀF)/∂q with dF = K_y dy the force needed to deflect the markers by dy:
 //! R = Wᵀ K_y W + Σ_i F_i ∂²y_i/∂q∂q (the geometric term K_g of Chen & Kao 2000), and therefore
 //! K_y = W⁻ᵀ (R − Σ_i F_i ∂²y_i/∂q∂q) W⁻¹.
+use crate::kinematics::linalg::one_norm;
 use super::stiffness::{check_mat, check_vec, StiffnessError};
 use nalgebra::DMatrix;
 
@@ -213,12 +214,6 @@ impl CartesianStiffness {
         }
         Ok(())
     }
-}
-
-/// ‖A‖₁ (largest column sum of |a|) of a column-major k × k slice, each column summed from −0.0
-/// in row order as `Iterator::sum` does.
-fn one_norm(a: &[f64], k: usize) -> f64 {
-    a.chunks_exact(k.max(1)).map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
 }
 
 /// out += A·B for column-major k×k slices, column by column: out[:, c] += A[:, b]·B[b, c] for b

@@ -93,6 +93,12 @@ fn gram_fixed<const M: usize>(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     }
 }
 
+/// ‖A‖₁, the largest column sum of |a|, of a column-major n × n slice; each column summed from
+/// −0.0 in row order, as `Iterator::sum` does.
+pub(crate) fn one_norm(a: &[f64], n: usize) -> f64 {
+    a.chunks_exact(n.max(1)).map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
+}
+
 /// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
 /// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
 pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {

@@ -59,7 +59,7 @@ where
 
 /// Maximum absolute column sum.
 fn one_norm<const N: usize>(a: &SMatrix<f64, N, N>) -> f64 {
-    a.column_iter().map(|c| c.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max)
+    crate::kinematics::linalg::one_norm(a.as_slice(), N)
 }
 
 #[cfg(test)]
