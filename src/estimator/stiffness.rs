@@ -82,6 +82,8 @@ pub struct StiffnessInput<'a> {
     /// Moment arms r = −∂x/∂q (m×k; m revolute, dimensionless prismatic).
     pub moment_arms: &'a DMatrix<f64>,
     /// H_m = ∂²x_m/∂q∂q, m matrices k×k (m/rad² revolute, 1/m prismatic, mixed off-diagonal).
+    /// Symmetric: Γ is summed over the lower triangle (all entries are still checked finite
+    /// unless crossings are declared).
     pub hessians: &'a [DMatrix<f64>],
     /// Estimated tensions Φ (m; N).
     pub phi: &'a [f64],
@@ -132,6 +134,34 @@ pub(super) fn all_finite(v: &[f64]) -> bool {
     }
     let tail: f64 = chunks.remainder().iter().map(|x| x * 0.0).sum();
     acc.iter().sum::<f64>() + tail == 0.0
+}
+
+/// Copies the lower triangle of a column-major k×k matrix onto its upper triangle. Γ and R are
+/// summed over one triangle: half the work, and symmetric bit for bit (the two triangles would
+/// otherwise round the same sum in different orders).
+fn mirror_lower(a: &mut [f64], k: usize) {
+    if k == 15 {
+        return mirror_lower_fixed::<15>(a);
+    }
+    for b in 0..k {
+        // Column b below the diagonal goes to row b of the columns right of b.
+        let (head, tail) = a.split_at_mut((b + 1) * k);
+        for (col, &v) in tail.chunks_exact_mut(k).zip(&head[b * k + b + 1..]) {
+            col[b] = v;
+        }
+    }
+}
+
+/// [`mirror_lower`] for the default arm's k = 15: fixed-size columns, so the indices need no
+/// checks and the copies unroll (the general loop costs ~14 instructions an entry).
+fn mirror_lower_fixed<const K: usize>(a: &mut [f64]) {
+    let (cols, _) = a.as_chunks_mut::<K>();
+    let Some(cols) = cols.get_mut(..K) else { return };
+    for b in 0..K {
+        for r in b + 1..K {
+            cols[r][b] = cols[b][r];
+        }
+    }
 }
 
 fn first_non_finite(what: &'static str, v: &[f64]) -> Result<(), StiffnessError> {
@@ -192,8 +222,9 @@ impl StiffnessAssembler {
     /// crossings × crossings is not read: the caller declares it zero, as the model's path
     /// derivatives are by construction (`Muscle::coordinates` lists the coordinates of the very
     /// motions the path is differentiated over; `tests/model_derivatives.rs` checks it). Inside the
-    /// block a non-finite H_m entry is still a [`StiffnessError::NonFinite`]. The results equal the
-    /// dense assembler's (the same sums in the same order, without the zero terms).
+    /// block a non-finite H_m entry of the lower triangle (the one summed) is still a
+    /// [`StiffnessError::NonFinite`]. The results equal the dense assembler's (the same sums in the
+    /// same order, without the zero terms).
     pub fn with_crossings(m: usize, k: usize, crossings: &[Vec<usize>]) -> Result<Self, StiffnessError> {
         if crossings.len() != m {
             return Err(StiffnessError::Dimension { what: "crossings", expected: m, got: crossings.len() });
@@ -282,20 +313,27 @@ impl StiffnessAssembler {
         for (i, h) in inp.hessians.iter().enumerate() {
             let (p0, p1, p2) = (inp.phi[i], inp.phi_min[i], inp.phi_max[i]);
             let hs = h.as_slice();
+            // The lower triangle only (rows a ≥ b of column b), mirrored below: H_m is symmetric,
+            // so the upper triangle would repeat the same sums.
             match &self.crossings {
                 None => {
-                    for (n, &hv) in hs.iter().enumerate() {
-                        g0[n] += p0 * hv;
-                        g1[n] += p1 * hv;
-                        g2[n] += p2 * hv;
+                    for b in 0..k {
+                        let span = b * k + b..(b + 1) * k;
+                        let (h_col, c0, c1, c2) = (&hs[span.clone()], &mut g0[span.clone()], &mut g1[span.clone()], &mut g2[span]);
+                        for (n, &hv) in h_col.iter().enumerate() {
+                            c0[n] += p0 * hv;
+                            c1[n] += p1 * hv;
+                            c2[n] += p2 * hv;
+                        }
                     }
                 }
                 Some(c) => {
                     // Only the crossings' block of H_m is non-zero (declared, see `with_crossings`).
                     let cols = &c.coords[c.start[i]..c.start[i + 1]];
-                    for &b in cols {
+                    for (ib, &b) in cols.iter().enumerate() {
                         let (h_col, c0, c1, c2) = (&hs[b * k..(b + 1) * k], &mut g0[b * k..(b + 1) * k], &mut g1[b * k..(b + 1) * k], &mut g2[b * k..(b + 1) * k]);
-                        for &a in cols {
+                        // `cols` is sorted: from ib on, a ≥ b.
+                        for &a in &cols[ib..] {
                             let hv = h_col[a];
                             c0[a] += p0 * hv;
                             c1[a] += p1 * hv;
@@ -304,6 +342,9 @@ impl StiffnessAssembler {
                     }
                 }
             }
+        }
+        for g in &mut self.gamma_mat {
+            mirror_lower(g.as_mut_slice(), k);
         }
         // Finite Φ and finite H give a finite Γ (short of overflow, also worth refusing): so a
         // non-finite Γ is the one sign of a bad H entry, found only then.
@@ -341,16 +382,20 @@ impl StiffnessAssembler {
             let (km0, km1, km2) = (self.k_m[EST][i], self.k_m[MIN][i], self.k_m[MAX][i]);
             let [j0, j1, j2] = &mut self.joint;
             let (j0, j1, j2) = (j0.as_mut_slice(), j1.as_mut_slice(), j2.as_mut_slice());
-            for (&c, &rc) in cols.iter().zip(arms.iter()) {
+            // Lower triangle (a ≥ c: `cols` is sorted), mirrored below.
+            for (ic, (&c, &rc)) in cols.iter().zip(arms.iter()).enumerate() {
                 let (kc0, kc1, kc2) = (km0 * rc, km1 * rc, km2 * rc);
                 let range = c * k..(c + 1) * k;
                 let (c0, c1, c2) = (&mut j0[range.clone()], &mut j1[range.clone()], &mut j2[range]);
-                for (&a, &ra) in cols.iter().zip(arms.iter()) {
+                for (&a, &ra) in cols[ic..].iter().zip(&arms[ic..]) {
                     c0[a] += ra * kc0;
                     c1[a] += ra * kc1;
                     c2[a] += ra * kc2;
                 }
             }
+        }
+        for j in &mut self.joint {
+            mirror_lower(j.as_mut_slice(), k);
         }
         Ok(())
     }
@@ -483,7 +528,7 @@ mod tests {
     }
 
     #[test]
-    fn joint_stiffness_is_symmetric_when_hessians_are() {
+    fn joint_stiffness_is_symmetric_bit_for_bit_when_hessians_are() {
         let mut rng = TestRng::new(7);
         let (m, k) = (39, 15);
         let r = DMatrix::from_fn(m, k, |_, _| rng.uniform(-0.05, 0.05));
@@ -493,15 +538,23 @@ mod tests {
                 &a + a.transpose()
             })
             .collect();
-        let phi: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 800.0)).collect();
+        let phi_min: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
+        let phi: Vec<f64> = phi_min.iter().map(|p| p + rng.uniform(0.0, 400.0)).collect();
+        let phi_max: Vec<f64> = phi.iter().map(|p| p + rng.uniform(0.0, 400.0)).collect();
         let x0: Vec<f64> = (0..m).map(|_| rng.uniform(0.05, 0.3)).collect();
         let mut a = StiffnessAssembler::new(m, k);
-        a.assemble(&input(&r, &h, &phi, &phi, &phi, &x0, 23.4)).expect("assemble");
+        a.assemble(&input(&r, &h, &phi, &phi_min, &phi_max, &x0, 23.4)).expect("assemble");
+        // Summed over one triangle and mirrored: exactly symmetric, not just to rounding.
+        for (what, mat) in [("R", a.joint()), ("R_min", a.joint_min()), ("R_max", a.joint_max()), ("Γ", a.geometric()), ("Γ_min", a.geometric_min()), ("Γ_max", a.geometric_max())] {
+            assert_eq!(mat, &mat.transpose(), "{what} not symmetric");
+        }
+        // And the mirrored triangle is the sum itself: R = rᵀK_M r + Γ entry by entry.
         let rr = a.joint();
         let scale = rr.amax();
         for i in 0..k {
             for j in 0..k {
-                assert!((rr[(i, j)] - rr[(j, i)]).abs() <= 1e-13 * scale, "R[{i},{j}] {} vs {}", rr[(i, j)], rr[(j, i)]);
+                let direct: f64 = (0..m).map(|n| 23.4 * phi[n] / x0[n] * r[(n, i)] * r[(n, j)] + phi[n] * h[n][(i, j)]).sum();
+                assert!((rr[(i, j)] - direct).abs() <= 1e-12 * scale, "R[{i},{j}] {} vs {direct}", rr[(i, j)]);
             }
         }
     }
