@@ -248,6 +248,8 @@ pub struct Estimator {
     inertia: Vec<f64>,
     x0: Vec<f64>,
     snapshot: Vec<f64>,
+    /// The muscle bank's state at the last snapshot (a clone of `bank`, see `take_snapshot`).
+    snapshot_bank: MuscleBank,
     /// Point-contact columns J_pᵀn (nq × point contacts; N·m/N, N/N) and gaps (m) of this step.
     contact_columns: DMatrix<f64>,
     contact_gaps: Vec<f64>,
@@ -319,6 +321,7 @@ impl Estimator {
         let joint_pt = JointPtAnalyser::new(nm, &kinds);
         let crossings: Vec<Vec<usize>> = model.muscles.iter().map(|m| m.coordinates.clone()).collect();
         let out = StepOutput::new(nq, ny, nm, (qp.contact_columns(), npoint), joint_pt.results().to_vec());
+        let snapshot_bank = bank.clone();
         let mut est = Estimator {
             ik_ws: model.ik_workspace(),
             ws: model.workspace(),
@@ -346,6 +349,7 @@ impl Estimator {
             inertia: vec![0.0; nq],
             x0,
             snapshot: Vec::new(),
+            snapshot_bank,
             contact_columns: DMatrix::zeros(nq, npoint),
             contact_gaps: vec![0.0; npoint],
             out,

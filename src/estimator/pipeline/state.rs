@@ -19,18 +19,38 @@ impl Estimator {
 
     /// Appends the state to `out` (no allocation when `out` has the capacity).
     fn write_state(&self, out: &mut Vec<f64>) {
+        self.write_head(out);
+        self.bank.write_state(out);
+        self.diff.write_state(out);
+    }
+
+    /// The values before the muscle bank's: started, q, F_ext, the step scalars.
+    fn write_head(&self, out: &mut Vec<f64>) {
         out.push(if self.started { 1.0 } else { 0.0 });
         out.extend_from_slice(&self.q);
         out.extend_from_slice(&self.f_ext);
         let s = &self.scalars;
         out.extend_from_slice(&[s.ik_residual, s.ik_iterations as f64, s.cond_w, s.clamped_excitations as f64, s.bound_adjustments as f64]);
-        self.bank.write_state(out);
-        self.diff.write_state(out);
+    }
+
+    fn head_len(&self) -> usize {
+        1 + self.nq() + self.ny() + SCALARS
     }
 
     /// Sets the state from values of `state_len()`; false when a part is malformed
     /// (the parts before it are then already set: callers check the length first).
     fn read_state(&mut self, src: &[f64]) -> bool {
+        let off = self.head_len();
+        self.read_head(&src[..off]);
+        let nb = self.bank.state_len();
+        if !self.bank.read_state(&src[off..off + nb]) {
+            return false;
+        }
+        self.diff.read_state(&src[off + nb..])
+    }
+
+    /// Sets what [`write_head`](Self::write_head) wrote (`head_len()` values).
+    fn read_head(&mut self, src: &[f64]) {
         let (nq, ny) = (self.nq(), self.ny());
         self.started = src[0] != 0.0;
         let mut off = 1;
@@ -46,26 +66,27 @@ impl Estimator {
             clamped_excitations: s[3] as u32,
             bound_adjustments: s[4] as u32,
         };
-        off += SCALARS;
-        let nb = self.bank.state_len();
-        if !self.bank.read_state(&src[off..off + nb]) {
-            return false;
-        }
-        off += nb;
-        self.diff.read_state(&src[off..])
     }
 
+    /// The step's transaction: the head and the differentiator as values, the muscle bank
+    /// (most of the state) by a plain copy into its twin.
     pub(super) fn take_snapshot(&mut self) {
         let mut buf = std::mem::take(&mut self.snapshot);
         buf.clear();
-        self.write_state(&mut buf);
+        self.write_head(&mut buf);
+        self.diff.write_state(&mut buf);
         self.snapshot = buf;
+        // A clone of `bank` made with it: the sizes match.
+        let ok = self.snapshot_bank.copy_state_from(&self.bank);
+        debug_assert!(ok, "snapshot bank size");
     }
 
     pub(super) fn restore_snapshot(&mut self) {
         let buf = std::mem::take(&mut self.snapshot);
         // Written by `take_snapshot` from this estimator: the layout matches.
-        let ok = self.read_state(&buf);
+        let off = self.head_len();
+        self.read_head(&buf[..off]);
+        let ok = self.diff.read_state(&buf[off..]) && self.bank.copy_state_from(&self.snapshot_bank);
         debug_assert!(ok, "snapshot layout");
         self.snapshot = buf;
     }

@@ -72,6 +72,33 @@ impl MuscleBank {
         }
     }
 
+    /// Copies the state [`write_state`](Self::write_state) covers from `src`, a bank of the same
+    /// size (a clone of this one): a transaction's snapshot at memory-copy speed, where the flat
+    /// list took ~17k instructions a step. Returns false (state unchanged) on a size mismatch.
+    pub fn copy_state_from(&mut self, src: &MuscleBank) -> bool {
+        if src.len() != self.len() {
+            return false;
+        }
+        self.initialised = src.initialised;
+        self.cases.copy_from_slice(&src.cases);
+        self.shared.copy_from_slice(&src.shared);
+        self.prev_length_m.copy_from_slice(&src.prev_length_m);
+        self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
+        for (o, so) in self.out.iter_mut().zip(&src.out) {
+            o.raw_force_n.copy_from_slice(&so.raw_force_n);
+            o.force_n.copy_from_slice(&so.force_n);
+            o.fascicle_length_m.copy_from_slice(&so.fascicle_length_m);
+            o.k_m_n_per_m.copy_from_slice(&so.k_m_n_per_m);
+        }
+        self.lin.copy_from_slice(&src.lin);
+        self.k_s.copy_from_slice(&src.k_s);
+        self.k_p.copy_from_slice(&src.k_p);
+        self.c_p.copy_from_slice(&src.c_p);
+        self.kappa.copy_from_slice(&src.kappa);
+        self.oscillatory.copy_from_slice(&src.oscillatory);
+        true
+    }
+
     /// Sets the state from `src` as written by [`write_state`](Self::write_state) for a bank
     /// of the same size. Returns false (state unchanged) when `src` has the wrong length.
     pub fn read_state(&mut self, src: &[f64]) -> bool {
@@ -154,5 +181,39 @@ mod tests {
         }
         let mut one = MuscleBank::new(&[p], MuscleOptions::default()).expect("bank");
         assert!(!one.read_state(&saved));
+    }
+
+    #[test]
+    fn copied_state_equals_the_written_state_and_continues_bit_identically() {
+        let p = params();
+        let mut a = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
+        // The twin is cloned before any step, as the estimator's snapshot bank is.
+        let mut twin = a.clone();
+        a.step(&[0.3, 0.31], &[0.0, 0.0], &[0.2, 0.4], 4e-4).expect("init");
+        for k in 1..4 {
+            let x = 0.3 + 1e-4 * k as f64;
+            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("step");
+        }
+        assert!(twin.copy_state_from(&a));
+        // Every value the flat state holds is copied, bit for bit.
+        let (mut wa, mut wt) = (Vec::new(), Vec::new());
+        a.write_state(&mut wa);
+        twin.write_state(&mut wt);
+        assert_eq!(wa.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), wt.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        for k in 4..8 {
+            let x = 0.3 + 1e-4 * k as f64;
+            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("a");
+            twin.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("twin");
+            assert_eq!(a.force(), twin.force());
+            assert_eq!(a.force_max(), twin.force_max());
+            assert_eq!(a.k_s(), twin.k_s());
+        }
+        let mut one = MuscleBank::new(&[p], MuscleOptions::default()).expect("bank");
+        let mut w1 = Vec::new();
+        one.write_state(&mut w1);
+        assert!(!one.copy_state_from(&a));
+        let mut w1_after = Vec::new();
+        one.write_state(&mut w1_after);
+        assert_eq!(w1, w1_after, "a refused copy leaves the state unchanged");
     }
 }
