@@ -156,64 +156,67 @@ mod tests {
         }
     }
 
+    fn two_muscles() -> MuscleBank {
+        MuscleBank::new(&[params(), params()], MuscleOptions::default()).expect("bank")
+    }
+
+    /// Frame k of a short stretch of muscle 0 (frame 0 initialises the bank at rest).
+    fn step_frame(bank: &mut MuscleBank, k: usize) {
+        let x = 0.3 + 1e-4 * k as f64;
+        let v = if k == 0 { [0.0, 0.0] } else { [0.25, 0.0] };
+        bank.step(&[x, 0.31], &v, &[0.2, 0.4], 4e-4).expect("bank step");
+    }
+
+    /// Frames 4–7 from equal states give equal outputs, bit for bit.
+    fn continue_alike(a: &mut MuscleBank, b: &mut MuscleBank) {
+        for k in 4..8 {
+            step_frame(a, k);
+            step_frame(b, k);
+            assert_eq!(a.force(), b.force());
+            assert_eq!(a.force_min(), b.force_min());
+            assert_eq!(a.force_max(), b.force_max());
+            assert_eq!(a.k_s(), b.k_s());
+        }
+    }
+
+    fn written(bank: &MuscleBank) -> Vec<u64> {
+        let mut w = Vec::new();
+        bank.write_state(&mut w);
+        w.iter().map(|v| v.to_bits()).collect()
+    }
+
     #[test]
     fn restored_bank_continues_bit_identically_and_wrong_sizes_are_refused() {
-        let p = params();
-        let mut a = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
-        a.step(&[0.3, 0.31], &[0.0, 0.0], &[0.2, 0.4], 4e-4).expect("init");
-        for k in 1..4 {
-            let x = 0.3 + 1e-4 * k as f64;
-            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("step");
+        let mut a = two_muscles();
+        for k in 0..4 {
+            step_frame(&mut a, k);
         }
         let mut saved = Vec::new();
         a.write_state(&mut saved);
         assert_eq!(saved.len(), a.state_len());
-        let mut b = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
+        let mut b = two_muscles();
         assert!(b.read_state(&saved));
         assert_eq!(a.force(), b.force());
-        for k in 4..8 {
-            let x = 0.3 + 1e-4 * k as f64;
-            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("a");
-            b.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.4], 4e-4).expect("b");
-            assert_eq!(a.force(), b.force());
-            assert_eq!(a.force_min(), b.force_min());
-            assert_eq!(a.k_s(), b.k_s());
-        }
-        let mut one = MuscleBank::new(&[p], MuscleOptions::default()).expect("bank");
+        continue_alike(&mut a, &mut b);
+        let mut one = MuscleBank::new(&[params()], MuscleOptions::default()).expect("bank");
         assert!(!one.read_state(&saved));
     }
 
     #[test]
     fn copied_state_equals_the_written_state_and_continues_bit_identically() {
-        let p = params();
-        let mut a = MuscleBank::new(&[p.clone(), p.clone()], MuscleOptions::default()).expect("bank");
+        let mut a = two_muscles();
         // The twin is cloned before any step, as the estimator's snapshot bank is.
         let mut twin = a.clone();
-        a.step(&[0.3, 0.31], &[0.0, 0.0], &[0.2, 0.4], 4e-4).expect("init");
-        for k in 1..4 {
-            let x = 0.3 + 1e-4 * k as f64;
-            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("step");
+        for k in 0..4 {
+            step_frame(&mut a, k);
         }
         assert!(twin.copy_state_from(&a));
-        // Every value the flat state holds is copied, bit for bit.
-        let (mut wa, mut wt) = (Vec::new(), Vec::new());
-        a.write_state(&mut wa);
-        twin.write_state(&mut wt);
-        assert_eq!(wa.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), wt.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
-        for k in 4..8 {
-            let x = 0.3 + 1e-4 * k as f64;
-            a.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("a");
-            twin.step(&[x, 0.31], &[0.25, 0.0], &[0.2, 0.9], 4e-4).expect("twin");
-            assert_eq!(a.force(), twin.force());
-            assert_eq!(a.force_max(), twin.force_max());
-            assert_eq!(a.k_s(), twin.k_s());
-        }
-        let mut one = MuscleBank::new(&[p], MuscleOptions::default()).expect("bank");
-        let mut w1 = Vec::new();
-        one.write_state(&mut w1);
+        // Every value the flat state holds is copied.
+        assert_eq!(written(&a), written(&twin));
+        continue_alike(&mut a, &mut twin);
+        let mut one = MuscleBank::new(&[params()], MuscleOptions::default()).expect("bank");
+        let before = written(&one);
         assert!(!one.copy_state_from(&a));
-        let mut w1_after = Vec::new();
-        one.write_state(&mut w1_after);
-        assert_eq!(w1, w1_after, "a refused copy leaves the state unchanged");
+        assert_eq!(before, written(&one), "a refused copy leaves the state unchanged");
     }
 }
