@@ -356,7 +356,8 @@ impl Estimator {
             model,
             options,
         };
-        est.snapshot = Vec::with_capacity(est.state_len());
+        // The snapshot holds the state without the bank (copied into `snapshot_bank`).
+        est.snapshot = Vec::with_capacity(est.state_len() - est.bank.state_len());
         Ok(est)
     }
 

@@ -28,7 +28,8 @@ pub struct IkOptions {
     /// 2.38 iterations a frame at 1e-6, 2.00 at 1e-9). A step that fails to reduce ‖r‖ still
     /// raises λ (×4 per retry, up to 30 retries).
     pub initial_damping: f64,
-    /// Compute cond(W) at the solution (eigenvalues of WᵀW by tridiagonal QL, a few µs).
+    /// Compute cond(W) at the solution (extreme eigenvalues of WᵀW: tridiagonalisation, then
+    /// Laguerre's method with the tridiagonal QL as fallback; about 30 k instructions a frame).
     pub compute_condition: bool,
 }
 
