@@ -42,6 +42,13 @@ impl Model {
             return Err(EvalError::WrongLength { what: "mass matrix diagonal", expected: n, got: diag.len() });
         }
         ws.fk.update(self, q);
+        self.mass_matrix_diagonal_at_fk(ws, diag);
+        Ok(())
+    }
+
+    /// [`Model::mass_matrix_diagonal`] with `ws.fk` already at q (see
+    /// [`Model::inverse_dynamics_at_fk`]); `diag` has length nq.
+    pub(crate) fn mass_matrix_diagonal_at_fk(&self, ws: &mut DynamicsWorkspace, diag: &mut [f64]) {
         diag.fill(0.0);
         for (b, body) in self.bodies.iter().enumerate() {
             self.com_jacobians(b, ws);
@@ -52,7 +59,6 @@ impl Model {
                 *d += body.mass_kg * ws.jv[i].dot(&ws.jv[i]) + iwi.dot(&ws.jw[i]);
             }
         }
-        Ok(())
     }
 
     /// COM linear and angular Jacobian columns of body `b` into `ws.jv`, `ws.jw` (ground axes).
@@ -94,5 +100,40 @@ mod tests {
             }
         }
         assert!(model.mass_matrix_diagonal(&vec![0.0; n], &mut ws, &mut diag[..n - 1]).is_err());
+    }
+
+    /// The estimator's path: the forward kinematics of a model evaluation copied in, then the
+    /// `_at_fk` variants: bit for bit the public functions, which compute their own. A copy from
+    /// another q gives other values, so the copy is what they read.
+    #[test]
+    fn the_at_fk_variants_equal_the_public_functions() {
+        let model = crate::model::default::default_model();
+        let n = model.nq();
+        let (mut own, mut reused) = (model.dynamics_workspace(), model.dynamics_workspace());
+        let mut eval = model.workspace();
+        let (mut tau, mut tau_reused) = (vec![0.0; n], vec![0.0; n]);
+        let (mut diag, mut diag_reused) = (vec![0.0; n], vec![0.0; n]);
+        let tau_ext: Vec<f64> = (0..n).map(|j| 0.3 * j as f64 - 1.0).collect();
+        for t in 0..4 {
+            let q: Vec<f64> = model.coordinates.iter().enumerate().map(|(j, c)| c.default + 0.05 * ((t * 5 + j * 3) % 7) as f64 - 0.15).collect();
+            let qd: Vec<f64> = (0..n).map(|j| 0.4 * ((t + j) % 3) as f64 - 0.4).collect();
+            let qdd: Vec<f64> = (0..n).map(|j| 2.0 * ((t * 2 + j) % 5) as f64 - 4.0).collect();
+            model.inverse_dynamics(&q, &qd, &qdd, Some(&tau_ext), &mut own, &mut tau).unwrap();
+            model.mass_matrix_diagonal(&q, &mut own, &mut diag).unwrap();
+            model.evaluate_markers(&q, &mut eval).unwrap();
+            reused.fk.copy_from(&eval.fk);
+            model.inverse_dynamics_at_fk(&qd, &qdd, Some(&tau_ext), &mut reused, &mut tau_reused);
+            model.mass_matrix_diagonal_at_fk(&mut reused, &mut diag_reused);
+            for j in 0..n {
+                assert_eq!(tau_reused[j].to_bits(), tau[j].to_bits(), "pose {t}, tau[{j}]");
+                assert_eq!(diag_reused[j].to_bits(), diag[j].to_bits(), "pose {t}, M[{j},{j}]");
+            }
+        }
+        // A forward kinematics at another q changes the result: the variants read the copy.
+        let q0 = model.default_q();
+        model.evaluate_markers(&q0, &mut eval).unwrap();
+        reused.fk.copy_from(&eval.fk);
+        model.mass_matrix_diagonal_at_fk(&mut reused, &mut diag_reused);
+        assert!(diag_reused.iter().zip(&diag).any(|(a, b)| a != b));
     }
 }

@@ -31,6 +31,7 @@ use crate::estimator::joint_pt::{CoordinateKind, JointPt, JointPtAnalyser, Joint
 use crate::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
 use crate::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
 use crate::kinematics::{IkOptions, IkWorkspace};
+use crate::model::error::check_input;
 use crate::model::format::CoordinateKind as ModelCoordinateKind;
 use crate::model::{Model, ModelWorkspace};
 use crate::muscle::{MuscleBank, MuscleOptions};
@@ -529,16 +530,15 @@ impl Estimator {
             *r = -b;
         }
         self.model.marker_forces_to_generalized(&self.ws.w, &self.f_ext, &mut self.tau_ext)?;
-        self.model.inverse_dynamics(
-            &self.q,
-            self.diff.velocity(),
-            self.diff.acceleration(),
-            Some(&self.tau_ext),
-            &mut self.dyn_ws,
-            &mut self.tau,
-        )?;
-        self.model.mass_matrix_diagonal(&self.q, &mut self.dyn_ws, &mut self.inertia)?;
-        // `evaluate_at_q` left the forward kinematics at q.
+        // `evaluate_at_q` left the forward kinematics at q in `ws.fk`: the dynamics take a copy
+        // instead of two more (the same values). The checks of `Model::inverse_dynamics` stay.
+        let (qd, qdd) = (self.diff.velocity(), self.diff.acceleration());
+        check_input("qd", qd, nq)?;
+        check_input("qdd", qdd, nq)?;
+        check_input("tau_ext", &self.tau_ext, nq)?;
+        self.dyn_ws.fk.copy_from(&self.ws.fk);
+        self.model.inverse_dynamics_at_fk(qd, qdd, Some(&self.tau_ext), &mut self.dyn_ws, &mut self.tau);
+        self.model.mass_matrix_diagonal_at_fk(&mut self.dyn_ws, &mut self.inertia);
         if self.contact_columns.ncols() > 0 {
             self.model.contact_columns(&self.ws.fk, &mut self.contact_columns, &mut self.contact_gaps)?;
         }
