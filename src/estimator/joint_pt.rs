@@ -164,6 +164,19 @@ pub struct JointPtAnalyser {
     thresholds: Vec<f64>,
     pairs: Vec<(f64, f64)>,
     results: Vec<JointPt>,
+    crossing: Option<JointCrossings>,
+    /// 0, 1, …, m − 1: the scan without declared crossings.
+    every_unit: Vec<usize>,
+}
+
+/// The units declared to cross each joint (see [`JointPtAnalyser::with_crossings`]).
+#[derive(Clone, Debug)]
+struct JointCrossings {
+    /// Units of joint j, ascending: `units[start[j]..start[j + 1]]`.
+    units: Vec<usize>,
+    start: Vec<usize>,
+    /// Column-major m×k: unit i declared to cross joint j.
+    inside: Vec<bool>,
 }
 
 fn check(what: &'static str, v: &[f64], n: usize) -> Result<(), JointPtError> {
@@ -198,7 +211,37 @@ impl JointPtAnalyser {
                 CoordinateKind::Prismatic => DEFAULT_PRISMATIC_THRESHOLD,
             })
             .collect();
-        Self { m, thresholds, pairs: Vec::with_capacity(m), results: vec![JointPt::EMPTY; kinds.len()] }
+        Self { m, thresholds, pairs: Vec::with_capacity(m), results: vec![JointPt::EMPTY; kinds.len()], crossing: None, every_unit: (0..m).collect() }
+    }
+
+    /// Like [`new`](Self::new), with the joints each unit can cross (`crossings[i]`: joint
+    /// indices of unit i, e.g. a model muscle's coordinates). Each joint then scans only its
+    /// declared units, which is where a moment arm can be non-zero. The results are the same as
+    /// without: a step whose moment arms are non-zero outside the declared crossings is analysed
+    /// by the full scan.
+    pub fn with_crossings(m: usize, kinds: &[CoordinateKind], crossings: &[Vec<usize>]) -> Result<Self, JointPtError> {
+        let k = kinds.len();
+        if crossings.len() != m {
+            return Err(JointPtError::Dimension { what: "crossings", expected: m, got: crossings.len() });
+        }
+        let mut inside = vec![false; m * k];
+        for (i, joints) in crossings.iter().enumerate() {
+            for &j in joints {
+                if j >= k {
+                    return Err(JointPtError::Dimension { what: "crossing joint index", expected: k, got: j });
+                }
+                inside[j * m + i] = true;
+            }
+        }
+        let (mut units, mut start) = (Vec::new(), Vec::with_capacity(k + 1));
+        for column in inside.chunks_exact(m.max(1)).take(k) {
+            start.push(units.len());
+            units.extend(column.iter().enumerate().filter(|(_, &c)| c).map(|(i, _)| i));
+        }
+        start.resize(k + 1, units.len());
+        let mut a = Self::new(m, kinds);
+        a.crossing = Some(JointCrossings { units, start, inside });
+        Ok(a)
     }
 
     /// Replaces the threshold of joint `j` (m for revolute, dimensionless for prismatic).
@@ -245,13 +288,25 @@ impl JointPtAnalyser {
             return Err(JointPtError::NonPositiveInertia { joint, value });
         }
 
+        // A branch-free scan (it vectorises) that the declared crossings hold this step.
+        let declared = self
+            .crossing
+            .as_ref()
+            .filter(|c| !r.as_slice().iter().zip(&c.inside).fold(false, |bad, (&v, &ok)| bad | ((v != 0.0) & !ok)));
         for j in 0..k {
             self.pairs.clear();
             let mut c_p = 0.0;
             let mut slack = 0;
             // Column j of r, contiguous (column-major).
             let arms = &r.as_slice()[j * m..(j + 1) * m];
-            for (i, &arm) in arms.iter().enumerate() {
+            // The same units in the same (ascending) order either way: the declared list skips
+            // only exact zeros, which never pass the threshold (≥ 0).
+            let units = match declared {
+                Some(c) => &c.units[c.start[j]..c.start[j + 1]],
+                None => &self.every_unit[..],
+            };
+            for &i in units {
+                let arm = arms[i];
                 if arm.abs() > self.thresholds[j] {
                     if inp.k_s[i] == 0.0 || inp.k_p[i] == 0.0 {
                         slack += 1;
@@ -485,5 +540,54 @@ mod tests {
         assert!(matches!(a.analyse(&JointPtInput { inertia: &[0.1, 0.2], ..base }), Err(JointPtError::Dimension { what: "inertia", .. })));
         assert!(matches!(a.set_threshold(0, -1.0), Err(JointPtError::BadThreshold(_))));
         assert!(a.analyse(&base).is_ok());
+    }
+
+    /// Declared crossings change which units each joint scans, never the results: with the
+    /// moment arms inside the declaration, and (by the full-scan fallback) with one outside it.
+    #[test]
+    fn declared_crossings_give_the_results_of_the_full_scan() {
+        let elbow = units(&ELBOW);
+        let wrist = units(&WRIST);
+        let all: Vec<(f64, f64, f64)> = elbow.iter().chain(&wrist).copied().collect();
+        let m = all.len();
+        let kinds = [CoordinateKind::Revolute, CoordinateKind::Prismatic, CoordinateKind::Revolute];
+        // Elbow units cross joints 0 and 1, wrist units joint 2 (and the last one joint 0 too).
+        let crossings: Vec<Vec<usize>> = (0..m).map(|i| if i < elbow.len() { vec![0, 1] } else if i + 1 < m { vec![2] } else { vec![2, 0] }).collect();
+        let mut r = DMatrix::zeros(m, kinds.len());
+        for (i, c) in crossings.iter().enumerate() {
+            for &j in c {
+                // One arm below the revolute threshold (1 mm) must still be left out.
+                r[(i, j)] = if (i, j) == (1, 0) { 5e-4 } else { all[i].2 * (1.0 + 0.1 * j as f64) };
+            }
+        }
+        let ks: Vec<f64> = all.iter().map(|u| u.0).collect();
+        let mut kp: Vec<f64> = all.iter().map(|u| u.1).collect();
+        kp[3] = 0.0; // a slack unit is counted the same way
+        let cp: Vec<f64> = (0..m).map(|i| 1.5 + 0.1 * i as f64).collect();
+        let inertia = [0.08, 1.9, 0.004];
+        let mut full = JointPtAnalyser::new(m, &kinds);
+        let mut declared = JointPtAnalyser::with_crossings(m, &kinds, &crossings).expect("crossings");
+        let same = |r: &DMatrix<f64>, full: &mut JointPtAnalyser, declared: &mut JointPtAnalyser| {
+            let inp = JointPtInput { moment_arms: r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &inertia };
+            let a = format!("{:?}", full.analyse(&inp).expect("full scan"));
+            let b = format!("{:?}", declared.analyse(&inp).expect("declared crossings"));
+            assert_eq!(a, b);
+            full.results().to_vec()
+        };
+        let inside = same(&r, &mut full, &mut declared);
+        assert_eq!(inside[0].units, elbow.len() - 2 + 1, "elbow joint: one arm under the threshold, one slack, one wrist unit");
+        assert_eq!(inside[0].slack_units, 1);
+        assert_eq!(inside[2].units, wrist.len());
+        // A moment arm outside the declaration (joint 2 of an elbow unit): the full scan counts it.
+        r[(0, 2)] = 0.02;
+        let outside = same(&r, &mut full, &mut declared);
+        assert_eq!(outside[2].units, wrist.len() + 1);
+        assert!(matches!(
+            JointPtAnalyser::with_crossings(m, &kinds, &crossings[..m - 1]),
+            Err(JointPtError::Dimension { what: "crossings", .. })
+        ));
+        let mut bad = crossings.clone();
+        bad[0] = vec![3];
+        assert!(matches!(JointPtAnalyser::with_crossings(m, &kinds, &bad), Err(JointPtError::Dimension { what: "crossing joint index", .. })));
     }
 }

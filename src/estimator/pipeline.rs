@@ -319,8 +319,8 @@ impl Estimator {
                 ModelCoordinateKind::Prismatic => CoordinateKind::Prismatic,
             })
             .collect();
-        let joint_pt = JointPtAnalyser::new(nm, &kinds);
         let crossings: Vec<Vec<usize>> = model.muscles.iter().map(|m| m.coordinates.clone()).collect();
+        let joint_pt = JointPtAnalyser::with_crossings(nm, &kinds, &crossings)?;
         let out = StepOutput::new(nq, ny, nm, (qp.contact_columns(), npoint), joint_pt.results().to_vec());
         let snapshot_bank = bank.clone();
         let mut est = Estimator {
