@@ -288,11 +288,8 @@ impl JointPtAnalyser {
             return Err(JointPtError::NonPositiveInertia { joint, value });
         }
 
-        // A branch-free scan (it vectorises) that the declared crossings hold this step.
-        let declared = self
-            .crossing
-            .as_ref()
-            .filter(|c| !r.as_slice().iter().zip(&c.inside).fold(false, |bad, (&v, &ok)| bad | ((v != 0.0) & !ok)));
+        // The declared crossings hold this step (a branch-free scan); else the full scan.
+        let declared = self.crossing.as_ref().filter(|c| !super::stiffness::nonzero_outside(r.as_slice(), &c.inside));
         for j in 0..k {
             self.pairs.clear();
             let mut c_p = 0.0;

@@ -122,6 +122,12 @@ struct Crossings {
     inside: Vec<bool>,
 }
 
+/// Whether some `v[i]` is non-zero where `inside[i]` is false (a value outside a declared
+/// sparsity pattern). Branch-free, so it vectorises.
+pub(super) fn nonzero_outside(v: &[f64], inside: &[bool]) -> bool {
+    v.iter().zip(inside).fold(false, |bad, (&x, &ok)| bad | ((x != 0.0) & !ok))
+}
+
 /// Whether every entry is finite: x·0 is 0 for finite x and NaN otherwise, and eight
 /// independent sums let the compiler vectorise (the per-element `find` was ~10 µs a step).
 pub(super) fn all_finite(v: &[f64]) -> bool {
@@ -283,8 +289,7 @@ impl StiffnessAssembler {
         let r = inp.moment_arms;
         // A branch-free scan of the mask first (it vectorises); muscle by muscle only to name
         // the first offender.
-        let outside = |c: &Crossings| r.as_slice().iter().zip(&c.inside).fold(false, |bad, (&v, &ok)| bad | ((v != 0.0) & !ok));
-        if let Some(c) = self.crossings.as_ref().filter(|c| outside(c)) {
+        if let Some(c) = self.crossings.as_ref().filter(|c| nonzero_outside(r.as_slice(), &c.inside)) {
             for i in 0..m {
                 let cols = &c.coords[c.start[i]..c.start[i + 1]];
                 let mut next = cols.iter().peekable();
