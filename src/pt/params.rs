@@ -50,9 +50,14 @@ impl PtParams {
                 return Err(PtError::OutOfScale { what: name, value: v });
             }
         }
-        let s = poly.scale();
-        if !(1.0 / SCALE_LIMIT..=SCALE_LIMIT).contains(&s) {
-            return Err(PtError::OutOfScale { what: "the root scale max(a2, √a1, ∛a0) in 1/s", value: s });
+        // The root scale max(a2, √a1, ∛a0) within [1/L, L], tested on the powers of L: the same
+        // verdict without the cube root, which `solve_cubic` takes again (the per-step joint PT
+        // analyses build one PtParams per joint). The scale itself only for the message.
+        let (l, (a2, a1, a0)) = (SCALE_LIMIT, (poly.a2, poly.a1, poly.a0));
+        let below = a2 <= l && a1 <= l * l && a0 <= l * l * l;
+        let above = a2 >= 1.0 / l || a1 >= 1.0 / (l * l) || a0 >= 1.0 / (l * l * l);
+        if !(below && above) {
+            return Err(PtError::OutOfScale { what: "the root scale max(a2, √a1, ∛a0) in 1/s", value: poly.scale() });
         }
         Ok(p)
     }
@@ -140,6 +145,38 @@ mod tests {
             }
         }
         assert!(PtParams::new(good[0], good[1], good[2], good[3]).is_ok());
+    }
+
+    /// The range test on a2, a1, a0 against powers of the limit gives the verdict of the scale
+    /// max(a2, √a1, ∛a0) itself, a factor 1.01 inside and outside both ends, with a2 or √a1
+    /// leading; the error reports that scale. (∛a0 never leads for PT parameters: a2·a1 − a0 =
+    /// (K^S)²/(M C^P) > 0, so a0 < a2·a1 ≤ s³.)
+    #[test]
+    fn the_scale_limit_tested_without_the_cube_root_keeps_its_verdict() {
+        let mut cases = 0;
+        for end in [SCALE_LIMIT, 1.0 / SCALE_LIMIT] {
+            for f in [1.01, 1.0 / 1.01] {
+                let s = end * f;
+                let inside = (1.0 / SCALE_LIMIT..=SCALE_LIMIT).contains(&s);
+                // [a2, a1, a0]: the other two a tenth of their share of s.
+                for a in [[s, 0.01 * s * s, 0.001 * s * s * s], [0.1 * s, s * s, 0.001 * s * s * s]] {
+                    // M = 1: K^S = a1, K^P/C^P = a0/a1 and C^P = K^S/(a2 − a0/a1).
+                    let (k_s, ratio) = (a[1], a[2] / a[1]);
+                    let c_p = k_s / (a[0] - ratio);
+                    let k_p = ratio * c_p;
+                    let p = PtParams { inertia: 1.0, k_p, k_s, c_p };
+                    let scale = p.char_poly().scale();
+                    assert!((scale / s - 1.0).abs() < 1e-9, "s {s:e}: built scale {scale:e}");
+                    let got = PtParams::new(1.0, k_p, k_s, c_p);
+                    assert_eq!(got.is_ok(), inside, "s {s:e}, a {a:?}: {got:?}");
+                    if let Err(e) = got {
+                        assert!(matches!(e, PtError::OutOfScale { value, .. } if value == scale), "{e}");
+                    }
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 8);
     }
 
     #[test]
