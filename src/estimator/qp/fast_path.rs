@@ -32,7 +32,9 @@ impl ForceSolver {
             }
         }
         let input = FastInput {
-            moment_arms: p.moment_arms,
+            cross: &self.cross,
+            scaled_arms: &self.scaled_arms,
+            arm_start: &self.arm_start,
             contacts: &self.contact_columns,
             phi0: &self.phi0,
             row_scale: &self.row_scale,
@@ -66,8 +68,11 @@ impl ForceSolver {
 
 /// One step's scaled data, as the parent module builds them.
 pub(super) struct FastInput<'a> {
-    /// Moment arms r (m×k; m or dimensionless).
-    pub moment_arms: &'a DMatrix<f64>,
+    /// Rows each muscle crosses, and its scaled moment arms r_ij φ₀_i / s_j there (dimensionless),
+    /// muscle i's from `arm_start[i]`; every other entry of G's muscle columns stays zero.
+    pub cross: &'a [Vec<usize>],
+    pub scaled_arms: &'a [f64],
+    pub arm_start: &'a [usize],
     /// Contact columns C (k×nc; generalized force per unit contact force).
     pub contacts: &'a DMatrix<f64>,
     /// φ₀ (m; N).
@@ -216,14 +221,10 @@ impl FastPath {
 
     fn load(&mut self, d: &FastInput<'_>) {
         let (m, k) = (self.m, d.row_scale.len());
-        let arms = d.moment_arms.as_slice();
         for i in 0..m {
             let column = &mut self.g.as_mut_slice()[i * k..(i + 1) * k];
-            for (j, g) in column.iter_mut().enumerate() {
-                // Most moment arms are ±0 (muscles cross few coordinates), and ±0·φ₀/s is that
-                // same zero (φ₀ > 0, s > 0): the division only where it can change anything.
-                let v = arms[j * m + i];
-                *g = if v == 0.0 { v } else { v * d.phi0[i] / d.row_scale[j] };
+            for (&j, &a) in d.cross[i].iter().zip(&d.scaled_arms[d.arm_start[i]..d.arm_start[i + 1]]) {
+                column[j] = a;
             }
             self.p[i] = d.p[i];
             self.c[i] = d.c[i];

@@ -198,6 +198,11 @@ pub struct ForceSolver {
     cross: Vec<Vec<usize>>,
     crosses: Vec<bool>,
     col_start: Vec<usize>,
+    // This step's scaled moment arms r_ij φ₀_i / s_j at the crossings, muscle by muscle in the
+    // order of `cross` (muscle i's from arm_start[i]): computed once for the hull, the fast path
+    // and Clarabel's values.
+    scaled_arms: Vec<f64>,
+    arm_start: Vec<usize>,
     phi: Vec<f64>,
     torque_error: Vec<f64>,
     // Contact columns: the fixed unit ones (coordinate, d), the count of per-step ones, where
@@ -402,6 +407,11 @@ impl ForceSolver {
             contact_columns[(j, c)] = d;
         }
         let fast = config.fast_path.map(|s| fast_path::FastPath::new(m, k, nl, s));
+        let mut arm_start = Vec::with_capacity(m + 1);
+        arm_start.push(0);
+        for row in &cross {
+            arm_start.push(arm_start[arm_start.len() - 1] + row.len());
+        }
         Ok(Self {
             m,
             k,
@@ -423,6 +433,8 @@ impl ForceSolver {
             row_hi: vec![0.0; k],
             push_up: vec![false; k],
             push_down: vec![false; k],
+            scaled_arms: vec![0.0; arm_start[m]],
+            arm_start,
             cross,
             crosses,
             col_start,
@@ -565,12 +577,14 @@ impl ForceSolver {
         let r = p.moment_arms;
 
         // s_j = Σ_i |r_ij| φ₀_i from −0.0 over i ascending (bit for bit `Iterator::sum`), all
-        // rows at once: k independent chains instead of one serial sum per row.
+        // rows at once, over the crossings only: `validate` has refused any non-zero arm outside
+        // them, and |±0|·φ₀ = +0 changes no sum (a row no muscle crosses is set to 1 below).
         self.row_scale.fill(-0.0);
         let rs = r.as_slice();
-        for (i, &phi0) in self.phi0.iter().enumerate() {
-            for (s, column) in self.row_scale.iter_mut().zip(rs.chunks_exact(m)) {
-                *s += column[i].abs() * phi0;
+        for (i, rows) in self.cross.iter().enumerate() {
+            let phi0 = self.phi0[i];
+            for &j in rows {
+                self.row_scale[j] += rs[j * m + i].abs() * phi0;
             }
         }
         let largest = self.row_scale.iter().fold(0.0f64, |a, &s| a.max(s));
@@ -611,8 +625,10 @@ impl ForceSolver {
         self.row_lo.fill(0.0);
         self.row_hi.fill(0.0);
         for (i, rows) in self.cross.iter().enumerate() {
-            for &j in rows {
-                let a = self.scaled_arm(r, i, j);
+            let arms = &mut self.scaled_arms[self.arm_start[i]..self.arm_start[i + 1]];
+            for (scaled, &j) in arms.iter_mut().zip(rows) {
+                let a = rs[j * m + i] * self.phi0[i] / self.row_scale[j];
+                *scaled = a;
                 let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
                 self.row_lo[j] += x.min(y);
                 self.row_hi[j] += x.max(y);
@@ -722,11 +738,13 @@ impl ForceSolver {
                 }
             }
         }
-        // rᵀΦ row by row from −0.0 over i ascending (as `Iterator::sum`), all rows at once.
+        // rᵀΦ row by row from −0.0 over i ascending (as `Iterator::sum`), over the crossings
+        // (the arms outside are zero, see the row scales).
         self.torque_error.fill(-0.0);
-        for (i, &phi) in self.phi.iter().enumerate() {
-            for (t, column) in self.torque_error.iter_mut().zip(rs.chunks_exact(m)) {
-                *t += column[i] * phi;
+        for (i, rows) in self.cross.iter().enumerate() {
+            let phi = self.phi[i];
+            for &j in rows {
+                self.torque_error[j] += rs[j * m + i] * phi;
             }
         }
         let mut sq = 0.0;
@@ -748,22 +766,15 @@ impl ForceSolver {
 }
 
 impl ForceSolver {
-    /// Entry (j, i) of Clarabel's scaled constraint matrix, r_ij φ₀_i / s_j: one expression for
-    /// the row hulls and the matrix, so the hull bounds exactly the matrix Clarabel is given.
-    fn scaled_arm(&self, r: &DMatrix<f64>, i: usize, j: usize) -> f64 {
-        r[(i, j)] * self.phi0[i] / self.row_scale[j]
-    }
-
     /// Clarabel's constraint values and bounds for this step (after `solve` has set the row
     /// scales): only when the fast path leaves the step to Clarabel, which alone reads them.
     fn fill_clarabel_data(&mut self, p: &QpProblem<'_>) {
         let (m, k) = (self.m, self.k);
-        let r = p.moment_arms;
         // Column i of A holds r_ij φ₀_i / s_j in its rows, then +1 and −1 (see constraint_pattern);
         // a contact column C_jc φ̄ / s_j (its variable is λ/φ̄).
         for (i, rows) in self.cross.iter().enumerate() {
-            for (n, &j) in rows.iter().enumerate() {
-                let v = self.scaled_arm(r, i, j);
+            for n in 0..rows.len() {
+                let v = self.scaled_arms[self.arm_start[i] + n];
                 self.a_eq[self.col_start[i] + n] = v;
                 self.a_pen[self.col_start[i] + n] = v;
             }
