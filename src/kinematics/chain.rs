@@ -15,7 +15,7 @@ pub(crate) fn is_simple(model: &Model, rel: &[usize]) -> bool {
 }
 
 /// Adds the q-gradient of a scalar (θ-gradient `g` over motions `rel`) to
-/// row `row` of `grad`, and its q-Hessian (`h`, r×r row-major) to `hess`.
+/// row `row` of `grad`, and its q-Hessian (`h`, r×r, both triangles) to `hess`.
 /// `simple` (see [`is_simple`]) lets the map be a copy; otherwise `hess` is
 /// zeroed first. `grad`'s row must be zero on entry.
 /// Longest chain the copy path handles on the stack (longer ones take the general path).
@@ -50,10 +50,11 @@ pub(crate) fn add_to_q(
         }
         let coord = &coord[..r];
         let hs = hess.as_mut_slice();
-        for (t, &cj) in coord.iter().enumerate() {
+        // Column t of the symmetric h is its row t: contiguous reads.
+        for (row, &cj) in h.chunks_exact(r.max(1)).zip(coord) {
             let col = &mut hs[cj * n..(cj + 1) * n];
-            for (s, &ci) in coord.iter().enumerate() {
-                col[ci] = h[s * r + t];
+            for (&v, &ci) in row.iter().zip(coord) {
+                col[ci] = v;
             }
         }
         return;
