@@ -252,13 +252,18 @@ pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s:
 fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
     let rm = s.r_max;
     s.active.clear();
-    for (pi, p) in m.path.iter().enumerate() {
-        let on = match &p.kind {
-            PathPointKind::Fixed => true,
-            PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
-        };
-        if on {
-            s.active.push(pi);
+    if m.all_fixed {
+        // No per-point test (a data-dependent branch each) where none can be off.
+        s.active.extend(0..m.path.len());
+    } else {
+        for (pi, p) in m.path.iter().enumerate() {
+            let on = match &p.kind {
+                PathPointKind::Fixed => true,
+                PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+            };
+            if on {
+                s.active.push(pi);
+            }
         }
     }
     let np = s.active.len();

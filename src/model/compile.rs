@@ -222,6 +222,8 @@ pub struct Muscle {
     /// Coordinates the length can depend on (sorted): B's row and H_m are
     /// zero outside them, so Γ = Σ Φ_m H_m can be summed over these blocks.
     pub coordinates: Vec<usize>,
+    /// Every path point is fixed (none conditional): all of them are active at any q.
+    pub all_fixed: bool,
 }
 
 /// A validated, compiled model. Create a [`super::ModelWorkspace`] with
@@ -531,7 +533,8 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
             let mut coordinates: Vec<usize> = elems_m.iter().filter_map(|&k| elems[k].coordinate).collect();
             coordinates.sort_unstable();
             coordinates.dedup();
-            Muscle { name: m.name.clone(), params: m.scaled_params(), path, elems: elems_m, simple: false, point_moves, slot_rotation, wraps, wrap_moves, envelope_b, coordinates }
+            let all_fixed = path.iter().all(|p| matches!(p.kind, PathPointKind::Fixed));
+            Muscle { name: m.name.clone(), params: m.scaled_params(), path, elems: elems_m, simple: false, point_moves, slot_rotation, wraps, wrap_moves, envelope_b, coordinates, all_fixed }
         })
         .collect();
 
