@@ -160,6 +160,8 @@ fn mirror_lower(a: &mut [f64], k: usize) {
 
 /// [`mirror_lower`] for the default arm's k = 15: fixed-size columns, so the indices need no
 /// checks and the copies unroll (the general loop costs ~14 instructions an entry).
+// A transpose: each index addresses both a column and a row, which iterators cannot express.
+#[allow(clippy::needless_range_loop)]
 fn mirror_lower_fixed<const K: usize>(a: &mut [f64]) {
     let (cols, _) = a.as_chunks_mut::<K>();
     let Some(cols) = cols.get_mut(..K) else { return };
