@@ -16,7 +16,12 @@ cargo nextest run --workspace --no-fail-fast
 cargo test --workspace --doc -q
 echo "== benchmarks compile"
 cargo bench --workspace --no-run -q
-
+echo "== clippy (warnings are errors)"
+if cargo clippy --version >/dev/null 2>&1; then
+  cargo clippy --workspace --all-targets -q -- -D warnings
+else
+  echo "clippy is not installed with this toolchain: lints skipped"
+fi
 
 echo "== Python tests"
 set +e
