@@ -639,27 +639,39 @@ impl ActiveSetSolver {
         }
     }
 
-    /// Equality form: [P_F G_Fᵀ; G_F 0] [x_F; y] = [−c_F; b − G_B x_B] by dense LU with two
-    /// steps of iterative refinement, free variables in `free_pos` then `free_zero` order.
-    /// False when the matrix is singular to working precision.
+    /// Equality form when M is singular: [P_F G_Fᵀ; G_F 0] [x_F; y] = [−c_F; b − G_B x_B] with the
+    /// costed free variables eliminated, x₊ = P₊⁻¹(r₊ − G₊ᵀy): what is left is the symmetric
+    /// indefinite [−M G₀; G₀ᵀ 0] [y; x₀] of size k + n₀ (M = G₊P₊⁻¹G₊ᵀ, singular on its own), by
+    /// dense LU. It is nonsingular exactly when the whole system is (a Schur complement of the
+    /// positive diagonal P₊), and at the default trial's 13 free muscles and 5 free contact forces
+    /// for 15 rows it is 20 × 20 instead of 33 × 33: about a quarter of the factorisation's work.
+    /// Two steps of iterative refinement on the residual of the whole system follow.
+    /// False when the reduced matrix is singular to working precision.
     fn solve_full_kkt(&mut self, qp: &BoxQp<'_>) -> bool {
         let k = self.k;
-        let nf = self.free_pos.len() + self.free_zero.len();
-        let dim = nf + k;
+        let n0 = self.free_zero.len();
+        let dim = k + n0;
+        let g = qp.g.as_slice();
         let a = &mut self.kkt[..dim * dim];
         a.fill(0.0);
-        for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
-            a[r * dim + r] = qp.p[i];
+        for &i in &self.free_pos {
+            let rows = &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]];
+            let column = &g[i * k..(i + 1) * k];
+            for &j in rows {
+                let gj = column[j] / qp.p[i];
+                for &l in rows {
+                    a[j * dim + l] -= gj * column[l];
+                }
+            }
+        }
+        for (b, &i) in self.free_zero.iter().enumerate() {
             for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
-                a[r * dim + nf + j] = qp.g[(j, i)];
-                a[(nf + j) * dim + r] = qp.g[(j, i)];
+                a[j * dim + k + b] = g[i * k + j];
+                a[(k + b) * dim + j] = g[i * k + j];
             }
         }
         if !super::dense_lu::factor(a, dim, &mut self.kkt_perm[..dim]) {
             return false;
-        }
-        for v in self.kkt_sol[..dim].iter_mut() {
-            *v = 0.0;
         }
         for i in 0..self.n {
             if self.state[i] == Bound::Free {
@@ -667,21 +679,38 @@ impl ActiveSetSolver {
             }
         }
         self.y.fill(0.0);
-        // From x_F = 0, y = 0 the first residual is the right-hand side itself.
         for _ in 0..=REFINEMENT_STEPS {
-            for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
-                self.kkt_rhs[r] = -(qp.p[i] * self.x[i] + qp.c[i] + self.col_dot(qp, i, &self.y));
-            }
+            // Residuals of the whole system: r_F = −(P x + c + Gᵀy) (r₊ kept in `s`), r_eq = b − G x;
+            // reduced right-hand side [r_eq − G₊P₊⁻¹r₊; r₀].
             residual(qp, &self.x, &mut self.tmp[..k]);
             for j in 0..k {
-                self.kkt_rhs[nf + j] = -self.tmp[j];
+                self.kkt_rhs[j] = -self.tmp[j];
+            }
+            for idx in 0..self.free_pos.len() {
+                let i = self.free_pos[idx];
+                let ri = -(qp.p[i] * self.x[i] + qp.c[i] + self.col_dot(qp, i, &self.y));
+                self.s[i] = ri;
+                let f = ri / qp.p[i];
+                for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
+                    self.kkt_rhs[j] -= g[i * k + j] * f;
+                }
+            }
+            for (b, &i) in self.free_zero.iter().enumerate() {
+                self.kkt_rhs[k + b] = -(qp.p[i] * self.x[i] + qp.c[i] + self.col_dot(qp, i, &self.y));
             }
             super::dense_lu::solve(&self.kkt[..dim * dim], dim, &self.kkt_perm[..dim], &self.kkt_rhs[..dim], &mut self.kkt_sol[..dim]);
-            for (r, &i) in self.free_pos.iter().chain(&self.free_zero).enumerate() {
-                self.x[i] += self.kkt_sol[r];
+            let (dy, dx0) = self.kkt_sol[..dim].split_at(k);
+            for idx in 0..self.free_pos.len() {
+                let i = self.free_pos[idx];
+                let column = &g[i * k..(i + 1) * k];
+                let gdy: f64 = self.nz_row[self.nz_start[i]..self.nz_start[i + 1]].iter().map(|&j| column[j] * dy[j]).sum();
+                self.x[i] += (self.s[i] - gdy) / qp.p[i];
+            }
+            for (b, &i) in self.free_zero.iter().enumerate() {
+                self.x[i] += dx0[b];
             }
             for j in 0..k {
-                self.y[j] += self.kkt_sol[nf + j];
+                self.y[j] += dy[j];
             }
         }
         self.x.iter().all(|v| v.is_finite()) && self.y.iter().all(|v| v.is_finite())

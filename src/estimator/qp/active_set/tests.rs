@@ -267,6 +267,49 @@ fn an_optimum_with_fewer_free_costed_variables_than_rows_is_certified() {
     assert!(cert.stationarity <= 1.0 && cert.equality_residual < 1e-12, "{cert:?}");
 }
 
+/// The reduced system of `solve_full_kkt` (costed free variables eliminated) against the whole
+/// KKT system [P_F G_Fᵀ; G_F 0] solved by nalgebra's LU: random problems with 9 costed and 10
+/// zero-cost free variables for 15 rows, so that M = G₊P₊⁻¹G₊ᵀ has rank 9 and the Cholesky
+/// path cannot take them.
+#[test]
+fn the_reduced_kkt_solve_equals_the_whole_system_when_m_is_singular() {
+    let (m, k, nc) = (9, 15, 10);
+    for seed in 1..=30u64 {
+        let mut rng = TestRng::new(seed);
+        let d = random_data(&mut rng, m, k, nc, 1.0);
+        let n = m + nc;
+        let qp = d.qp(Form::Equality);
+        let mut solver = ActiveSetSolver::new(n, k, ActiveSetSettings::default());
+        // `solve` fills the column pattern; then every variable free, this working set solved.
+        let _ = solver.solve(&qp).expect("solve");
+        solver.state.fill(Bound::Free);
+        assert!(solver.solve_working_set(&qp, 0.0), "seed {seed}: reduced solve failed");
+        assert!(solver.free_pos.len() < k && solver.free_zero.len() == nc, "seed {seed}: {} costed free", solver.free_pos.len());
+        let dim = n + k;
+        let mut a = DMatrix::<f64>::zeros(dim, dim);
+        let mut rhs = nalgebra::DVector::<f64>::zeros(dim);
+        for i in 0..n {
+            a[(i, i)] = d.p[i];
+            rhs[i] = -d.c[i];
+            for j in 0..k {
+                a[(i, n + j)] = d.g[(j, i)];
+                a[(n + j, i)] = d.g[(j, i)];
+            }
+        }
+        for j in 0..k {
+            rhs[n + j] = d.b[j];
+        }
+        let want = a.lu().solve(&rhs).expect("the whole KKT system is nonsingular");
+        let scale = want.amax().max(1.0);
+        for i in 0..n {
+            assert!((solver.x()[i] - want[i]).abs() <= 1e-10 * scale, "seed {seed}: x[{i}] {} vs {}", solver.x()[i], want[i]);
+        }
+        for j in 0..k {
+            assert!((solver.y()[j] - want[n + j]).abs() <= 1e-10 * scale, "seed {seed}: y[{j}] {} vs {}", solver.y()[j], want[n + j]);
+        }
+    }
+}
+
 #[test]
 fn bad_inputs_are_typed_errors() {
     let g = DMatrix::from_row_slice(1, 2, &[1.0, 1.0]);
