@@ -31,12 +31,16 @@ pub(crate) fn factor(a: &mut [f64], n: usize, perm: &mut [usize]) -> bool {
             }
             perm.swap(p, c);
         }
-        for r in c + 1..n {
-            let f = a[r * n + c] / pivot;
-            a[r * n + c] = f;
+        // Rows below the pivot row against its tail, as slices: no index checks in the update,
+        // which then vectorises (the same operations in the same order).
+        let (head, below) = a[..n * n].split_at_mut((c + 1) * n);
+        let pivot_tail = &head[c * n + c + 1..(c + 1) * n];
+        for row in below.chunks_exact_mut(n) {
+            let f = row[c] / pivot;
+            row[c] = f;
             if f != 0.0 {
-                for k in c + 1..n {
-                    a[r * n + k] -= f * a[c * n + k];
+                for (x, &u) in row[c + 1..].iter_mut().zip(pivot_tail) {
+                    *x -= f * u;
                 }
             }
         }
