@@ -50,19 +50,20 @@ pub(crate) fn factor(a: &mut [f64], n: usize, perm: &mut [usize]) -> bool {
 
 /// Solves A x = b with the factors of [`factor`]: `b` (n) in, x out in `x` (n).
 pub(crate) fn solve(a: &[f64], n: usize, perm: &[usize], b: &[f64], x: &mut [f64]) {
-    for r in 0..n {
+    // Rows as slices: no index checks in the dot products (the same sums in the same order).
+    for (r, row) in a[..n * n].chunks_exact(n.max(1)).enumerate() {
         let mut s = b[perm[r]];
-        for k in 0..r {
-            s -= a[r * n + k] * x[k];
+        for (&l, &xk) in row[..r].iter().zip(&x[..r]) {
+            s -= l * xk;
         }
         x[r] = s;
     }
-    for r in (0..n).rev() {
+    for (r, row) in a[..n * n].chunks_exact(n.max(1)).enumerate().rev() {
         let mut s = x[r];
-        for k in r + 1..n {
-            s -= a[r * n + k] * x[k];
+        for (&u, &xk) in row[r + 1..].iter().zip(&x[r + 1..n]) {
+            s -= u * xk;
         }
-        x[r] = s / a[r * n + r];
+        x[r] = s / row[r];
     }
 }
 
