@@ -492,17 +492,24 @@ impl ActiveSetSolver {
                 Bound::Free => self.free_zero.push(i),
             }
         }
-        let largest = self.fill_schur(qp, delta);
-        if !cholesky(&mut self.m_fac, k, largest) {
+        // In equality form M has rank ≤ the number of free costed columns: with fewer than k of
+        // them the Cholesky cannot succeed (its pivot would be rounding, far under its floor),
+        // so the attempt and M itself are skipped.
+        let singular = delta == 0.0 && self.free_pos.len() < k;
+        let mut largest = if singular { 0.0 } else { self.fill_schur(qp, delta) };
+        if singular || !cholesky(&mut self.m_fac, k, largest) {
             if delta > 0.0 {
                 return false;
             }
             // Fewer free costed columns than rows (equality form): M is singular although the
             // KKT system with the free zero-cost columns may not be. A feasible optimum at a
             // vertex of the box is like that (13 free muscles and 5 free contact forces for 15
-            // rows on the default trial), so solve the whole system by LU.
+            // rows on the default trial), so solve the KKT system by LU (`solve_full_kkt`).
             if self.solve_full_kkt(qp) {
                 return true;
+            }
+            if singular {
+                largest = self.fill_schur(qp, 0.0);
             }
             // Singular as a whole: a slightly regularised system, whose iterate only steers
             // the exchange; the certificate of the final iterate is what counts.
