@@ -1159,12 +1159,15 @@ fn forward(a: &[f64], n: usize, v: &mut [f64]) {
 
 /// Solves Lᵀ z = v in place.
 fn backward(a: &[f64], n: usize, v: &mut [f64]) {
+    // Column i of L below the diagonal is contiguous: slices, the same sum in the same order.
     for i in (0..n).rev() {
-        let mut t = v[i];
-        for l in i + 1..n {
-            t -= a[i * n + l] * v[l];
+        let column = &a[i * n..(i + 1) * n];
+        let (head, later) = v[..n].split_at_mut(i + 1);
+        let mut t = head[i];
+        for (&l, &vl) in column[i + 1..].iter().zip(later.iter()) {
+            t -= l * vl;
         }
-        v[i] = t / a[i * n + i];
+        head[i] = t / column[i];
     }
 }
 
