@@ -496,7 +496,7 @@ impl ActiveSetSolver {
         // them the Cholesky cannot succeed (its pivot would be rounding, far under its floor),
         // so the attempt and M itself are skipped.
         let singular = delta == 0.0 && self.free_pos.len() < k;
-        let mut largest = if singular { 0.0 } else { self.fill_schur(qp, delta) };
+        let largest = if singular { 0.0 } else { self.fill_schur(qp, delta) };
         if singular || !cholesky(&mut self.m_fac, k, largest) {
             if delta > 0.0 {
                 return false;
@@ -508,9 +508,8 @@ impl ActiveSetSolver {
             if self.solve_full_kkt(qp) {
                 return true;
             }
-            if singular {
-                largest = self.fill_schur(qp, 0.0);
-            }
+            // `solve_full_kkt` has filled M: its largest diagonal sets the regularisation.
+            let largest = (0..k).fold(0.0f64, |m, j| m.max(self.m_fac[j * k + j]));
             // Singular as a whole: a slightly regularised system, whose iterate only steers
             // the exchange; the certificate of the final iterate is what counts.
             self.fill_schur(qp, REGULARISATION * largest.max(1.0));
@@ -659,16 +658,15 @@ impl ActiveSetSolver {
         let n0 = self.free_zero.len();
         let dim = k + n0;
         let g = qp.g.as_slice();
+        // M afresh (a failed Cholesky overwrites it), its lower triangle mirrored into −M.
+        self.fill_schur(qp, 0.0);
         let a = &mut self.kkt[..dim * dim];
         a.fill(0.0);
-        for &i in &self.free_pos {
-            let rows = &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]];
-            let column = &g[i * k..(i + 1) * k];
-            for &j in rows {
-                let gj = column[j] / qp.p[i];
-                for &l in rows {
-                    a[j * dim + l] -= gj * column[l];
-                }
+        for l in 0..k {
+            for j in l..k {
+                let v = -self.m_fac[l * k + j];
+                a[j * dim + l] = v;
+                a[l * dim + j] = v;
             }
         }
         for (b, &i) in self.free_zero.iter().enumerate() {
