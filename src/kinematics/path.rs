@@ -15,7 +15,7 @@
 //! wrap-surface points change only the point and segment stage here.
 use super::fk::FkState;
 use super::wrap_path::WrapScratch;
-use crate::model::compile::{Model, PathPointKind, V3};
+use crate::model::compile::{Model, V3};
 use nalgebra::{DMatrix, DVector};
 
 /// Step of the central differences on wrapped paths, rad or m: OpenSim's
@@ -257,11 +257,7 @@ fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &
         s.active.extend(0..m.path.len());
     } else {
         for (pi, p) in m.path.iter().enumerate() {
-            let on = match &p.kind {
-                PathPointKind::Fixed => true,
-                PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
-            };
-            if on {
+            if p.active_at(q) {
                 s.active.push(pi);
             }
         }

@@ -135,13 +135,6 @@ fn wrap_frame(model: &Model, object: usize, fk: &FkState) -> (M3, V3) {
     (fk.body_rotation(w.body) * w.frame.rot, fk.point(w.body, &w.frame.pos))
 }
 
-fn is_active(m: &Muscle, q: &[f64], i: usize) -> bool {
-    match &m.path[i].kind {
-        crate::model::compile::PathPointKind::Fixed => true,
-        crate::model::compile::PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
-    }
-}
-
 fn apply_wraps(model: &Model, m: &Muscle, q: &[f64], fk: &FkState, path: &mut Vec<CurPoint>, cache: &mut [Option<V3>]) {
     let n = m.wraps.len().min(MAX_PATH_WRAPS);
     let single_wrap = n == 1;
@@ -164,8 +157,8 @@ fn apply_wraps(model: &Model, m: &Muscle, q: &[f64], fk: &FkState, path: &mut Ve
             }
             let [wrap_start, wrap_end] = pw.points;
             // As OpenSim: the first and last active points of the range; none ends all wrapping.
-            let Some(jfwd) = (wrap_start..=wrap_end).find(|&j| is_active(m, q, j)) else { return };
-            let Some(jrev) = (wrap_start..=wrap_end).rev().find(|&j| is_active(m, q, j)) else { return };
+            let Some(jfwd) = (wrap_start..=wrap_end).find(|&j| m.path[j].active_at(q)) else { return };
+            let Some(jrev) = (wrap_start..=wrap_end).rev().find(|&j| m.path[j].active_at(q)) else { return };
             let start = path.iter().position(|p| p.point.map(|(pi, _)| pi) == Some(jfwd));
             let end = path.iter().position(|p| p.point.map(|(pi, _)| pi) == Some(jrev));
             let (Some(start), Some(end)) = (start, end) else { return };

@@ -161,6 +161,17 @@ pub struct PathPoint {
     pub offsets: [Option<usize>; 3],
 }
 
+impl PathPoint {
+    /// Whether the point is on the path at q: always for a fixed point, inside its coordinate's
+    /// range (ends included) for a conditional one.
+    pub fn active_at(&self, q: &[f64]) -> bool {
+        match &self.kind {
+            PathPointKind::Fixed => true,
+            PathPointKind::Conditional { coordinate, range } => q[*coordinate] >= range[0] && q[*coordinate] <= range[1],
+        }
+    }
+}
+
 /// Shape of a wrap surface, m (centred at its frame's origin; a cylinder
 /// along the frame's z axis).
 #[derive(Clone, Copy, Debug, PartialEq)]
