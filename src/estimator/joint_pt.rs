@@ -175,8 +175,9 @@ struct JointCrossings {
     /// Units of joint j, ascending: `units[start[j]..start[j + 1]]`.
     units: Vec<usize>,
     start: Vec<usize>,
-    /// Column-major m×k: unit i declared to cross joint j.
-    inside: Vec<bool>,
+    /// Column-major m×k: the bits that must be zero where unit i is not declared to cross joint j
+    /// (`stiffness::outside_mask`).
+    outside: Vec<u64>,
 }
 
 fn check(what: &'static str, v: &[f64], n: usize) -> Result<(), JointPtError> {
@@ -240,7 +241,7 @@ impl JointPtAnalyser {
         }
         start.resize(k + 1, units.len());
         let mut a = Self::new(m, kinds);
-        a.crossing = Some(JointCrossings { units, start, inside });
+        a.crossing = Some(JointCrossings { units, start, outside: super::stiffness::outside_mask(&inside) });
         Ok(a)
     }
 
@@ -289,7 +290,7 @@ impl JointPtAnalyser {
         }
 
         // The declared crossings hold this step (a branch-free scan); else the full scan.
-        let declared = self.crossing.as_ref().filter(|c| !super::stiffness::nonzero_outside(r.as_slice(), &c.inside));
+        let declared = self.crossing.as_ref().filter(|c| !super::stiffness::nonzero_outside(r.as_slice(), &c.outside));
         for j in 0..k {
             self.pairs.clear();
             let mut c_p = 0.0;

@@ -118,28 +118,38 @@ pub struct StiffnessAssembler {
 struct Crossings {
     coords: Vec<usize>,
     start: Vec<usize>,
-    /// The same pattern as an m×k mask, column-major like the moment arms.
-    inside: Vec<bool>,
+    /// The same pattern as an m×k mask, column-major like the moment arms ([`outside_mask`]).
+    outside: Vec<u64>,
 }
 
-/// Whether some `v[i]` is non-zero where `inside[i]` is false (a value outside a declared
-/// sparsity pattern). Branch-free, so it vectorises.
-pub(super) fn nonzero_outside(v: &[f64], inside: &[bool]) -> bool {
-    v.iter().zip(inside).fold(false, |bad, (&x, &ok)| bad | ((x != 0.0) & !ok))
+/// Whether some `v[i]` is non-zero where `outside[i]` (from [`outside_mask`]) marks a value
+/// outside a declared sparsity pattern. The test is on the bits: x ≠ 0 (NaN included, −0 not)
+/// exactly when x's bits without the sign are not all zero, so one AND and one OR an entry
+/// decide it, in integer lanes (a per-entry float compare and bool mask cost four times that).
+pub(super) fn nonzero_outside(v: &[f64], outside: &[u64]) -> bool {
+    v.iter().zip(outside).fold(0u64, |bad, (&x, &mask)| bad | (x.to_bits() & mask)) != 0
 }
 
-/// Whether every entry is finite: x·0 is 0 for finite x and NaN otherwise, and eight
-/// independent sums let the compiler vectorise (the per-element `find` was ~10 µs a step).
+/// The mask of [`nonzero_outside`] for a pattern given as `inside` flags: the bits of |x| where
+/// a value must be zero, none where it may be anything.
+pub(super) fn outside_mask(inside: &[bool]) -> Vec<u64> {
+    inside.iter().map(|&ok| if ok { 0 } else { !(1u64 << 63) }).collect()
+}
+
+/// Whether every entry is finite. A sum of the entries is finite when they all are, short of
+/// overflow, and NaN or infinite when one is not; eight independent sums let the compiler
+/// vectorise (the per-element `find` was ~10 µs a step). A non-finite sum of finite entries
+/// is told apart by the exact test, which runs only then.
 pub(super) fn all_finite(v: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let mut chunks = v.chunks_exact(8);
     for c in &mut chunks {
         for l in 0..8 {
-            acc[l] += c[l] * 0.0;
+            acc[l] += c[l];
         }
     }
-    let tail: f64 = chunks.remainder().iter().map(|x| x * 0.0).sum();
-    acc.iter().sum::<f64>() + tail == 0.0
+    let tail: f64 = chunks.remainder().iter().sum();
+    (acc.iter().sum::<f64>() + tail).is_finite() || v.iter().all(|x| x.is_finite())
 }
 
 /// Copies the lower triangle of a column-major k×k matrix onto its upper triangle. Γ and R are
@@ -260,7 +270,7 @@ impl StiffnessAssembler {
             }
         }
         let mut asm = Self::new(m, k);
-        asm.crossings = Some(Crossings { coords, start, inside });
+        asm.crossings = Some(Crossings { coords, start, outside: outside_mask(&inside) });
         Ok(asm)
     }
 
@@ -291,7 +301,7 @@ impl StiffnessAssembler {
         let r = inp.moment_arms;
         // A branch-free scan of the mask first (it vectorises); muscle by muscle only to name
         // the first offender.
-        if let Some(c) = self.crossings.as_ref().filter(|c| nonzero_outside(r.as_slice(), &c.inside)) {
+        if let Some(c) = self.crossings.as_ref().filter(|c| nonzero_outside(r.as_slice(), &c.outside)) {
             for i in 0..m {
                 let cols = &c.coords[c.start[i]..c.start[i + 1]];
                 let mut next = cols.iter().peekable();
@@ -841,6 +851,28 @@ mod tests {
                     assert!(!all_finite(&v), "n {n} at {at} {bad}");
                     assert!(matches!(check_vec("v", &v, n), Err(StiffnessError::NonFinite { index, .. }) if index == at));
                 }
+            }
+        }
+        // Finite entries whose sum overflows (to +∞, or to NaN through +∞ − ∞) are finite.
+        for v in [vec![f64::MAX; 9], vec![f64::MAX, f64::MAX, -f64::MAX, -f64::MAX, 1.0, 2.0, 3.0, 4.0, f64::MAX]] {
+            assert!(all_finite(&v), "{v:?}");
+            assert!(check_vec("v", &v, v.len()).is_ok());
+        }
+    }
+
+    /// The bit test of `nonzero_outside` agrees with `x != 0.0` outside the pattern (−0 and +0 are
+    /// zero; the smallest subnormal, NaN and ±∞ are not) and ignores every value inside it.
+    #[test]
+    fn the_outside_test_is_x_not_zero_outside_the_pattern_only() {
+        let inside = [true, false, true, false, false, true, false, false, false];
+        let mask = outside_mask(&inside);
+        let values = [0.0, -0.0, f64::from_bits(1), -f64::from_bits(1), 1e-300, -3.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        assert!(!nonzero_outside(&[0.0; 9], &mask));
+        for at in 0..inside.len() {
+            for &x in &values {
+                let mut v = [-0.0; 9];
+                v[at] = x;
+                assert_eq!(nonzero_outside(&v, &mask), !inside[at] && x != 0.0, "value {x:e} at {at}");
             }
         }
     }

@@ -73,7 +73,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
-use super::stiffness::all_finite;
+use super::stiffness::{all_finite, nonzero_outside, outside_mask};
 use nalgebra::DMatrix;
 use std::fmt;
 
@@ -194,9 +194,10 @@ pub struct ForceSolver {
     push_up: Vec<bool>,
     push_down: Vec<bool>,
     // Sparsity of the moment-arm block: coordinates per muscle, the same as an m×k mask
-    // (column-major, like r), and where each muscle's column starts in the CSC values.
+    // (column-major, like r; `stiffness::outside_mask`), and where each muscle's column starts in
+    // the CSC values.
     cross: Vec<Vec<usize>>,
-    crosses: Vec<bool>,
+    outside: Vec<u64>,
     col_start: Vec<usize>,
     // This step's scaled moment arms r_ij φ₀_i / s_j at the crossings, muscle by muscle in the
     // order of `cross` (muscle i's from arm_start[i]): computed once for the hull, the fast path
@@ -436,7 +437,7 @@ impl ForceSolver {
             scaled_arms: vec![0.0; arm_start[m]],
             arm_start,
             cross,
-            crosses,
+            outside: outside_mask(&crosses),
             col_start,
             phi: vec![0.0; m],
             torque_error: vec![0.0; k],
@@ -530,9 +531,8 @@ impl ForceSolver {
                 return Err(QpError::NonFinite { what: "moment_arms (column-major)", index, value });
             }
         }
-        let outside = rs.iter().zip(&self.crosses).fold(false, |bad, (&v, &crosses)| bad | ((v != 0.0) & !crosses));
-        if outside {
-            if let Some(n) = rs.iter().zip(&self.crosses).position(|(&v, &crosses)| v != 0.0 && !crosses) {
+        if nonzero_outside(rs, &self.outside) {
+            if let Some(n) = rs.iter().zip(&self.outside).position(|(&v, &mask)| v.to_bits() & mask != 0) {
                 return Err(QpError::OutsideCrossings { muscle: n % m, coordinate: n / m, value: rs[n] });
             }
         }
