@@ -252,6 +252,33 @@ fn nan_input_is_named_state_unchanged_and_next_step_identical() {
     }
 }
 
+/// A step that fails after the muscle bank has advanced (an external force so large that its
+/// generalized forces overflow, found after the bank's step) still leaves the whole state as it
+/// was, the bank's derived outputs included (`save_state` holds them), and the next good steps
+/// are the ones the estimator would have taken without it.
+#[test]
+fn a_failure_after_the_muscle_step_restores_the_bank_bit_for_bit() {
+    let (trial, u) = inputs();
+    let mut a = estimator();
+    let mut b = estimator();
+    for k in 0..5 {
+        a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
+        b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
+    }
+    let before = b.save_state();
+    let muscles_before = (b.muscles().force().to_vec(), b.muscles().k_s().to_vec(), b.muscles().kappa().to_vec());
+    let f = [f64::MAX; 15];
+    let e = b.step(step_h(trial, 5), &StepInput { f_ext: Some(&f), ..input(trial, u, 5) }).expect_err("overflowing F_ext must fail");
+    assert!(e.to_string().contains("tau_ext"), "the error names the overflowing generalized force: {e}");
+    assert_eq!(b.save_state(), before, "state changed by the failed step");
+    assert_eq!((b.muscles().force().to_vec(), b.muscles().k_s().to_vec(), b.muscles().kappa().to_vec()), muscles_before);
+    for k in 5..10 {
+        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
+        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
+        assert_eq!(oa, ob, "frame {k} differs after the rejected step");
+    }
+}
+
 #[test]
 fn unreachable_markers_are_an_error_and_recoverable() {
     let (trial, u) = inputs();

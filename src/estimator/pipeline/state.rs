@@ -69,7 +69,9 @@ impl Estimator {
     }
 
     /// The step's transaction: the head and the differentiator as values, the muscle bank
-    /// (most of the state) by a plain copy into its twin.
+    /// (most of the state) by a plain copy of its advancing states into its twin. The bank's
+    /// derived outputs are not copied (a quarter of its bytes, on every step): the rare restore
+    /// derives them again, bit for bit.
     pub(super) fn take_snapshot(&mut self) {
         let mut buf = std::mem::take(&mut self.snapshot);
         buf.clear();
@@ -77,7 +79,7 @@ impl Estimator {
         self.diff.write_state(&mut buf);
         self.snapshot = buf;
         // A clone of `bank` made with it: the sizes match.
-        let ok = self.snapshot_bank.copy_state_from(&self.bank);
+        let ok = self.snapshot_bank.copy_dynamics_from(&self.bank);
         debug_assert!(ok, "snapshot bank size");
     }
 
@@ -86,7 +88,7 @@ impl Estimator {
         // Written by `take_snapshot` from this estimator: the layout matches.
         let off = self.head_len();
         self.read_head(&buf[..off]);
-        let ok = self.diff.read_state(&buf[off..]) && self.bank.copy_state_from(&self.snapshot_bank);
+        let ok = self.diff.read_state(&buf[off..]) && self.bank.restore_dynamics_from(&self.snapshot_bank);
         debug_assert!(ok, "snapshot layout");
         self.snapshot = buf;
     }

@@ -99,6 +99,39 @@ impl MuscleBank {
         true
     }
 
+    /// What a snapshot before a step needs of `src` (same size; false otherwise, nothing
+    /// copied): the states that the step advances. The outputs derived from them (forces,
+    /// linearisation) are left out; [`restore_dynamics_from`](Self::restore_dynamics_from)
+    /// derives them again. Before the first step there is nothing to derive them from, so then
+    /// everything is copied.
+    pub(crate) fn copy_dynamics_from(&mut self, src: &MuscleBank) -> bool {
+        if src.len() != self.len() {
+            return false;
+        }
+        if !src.initialised {
+            return self.copy_state_from(src);
+        }
+        self.initialised = true;
+        self.cases.copy_from_slice(&src.cases);
+        self.shared.copy_from_slice(&src.shared);
+        self.prev_length_m.copy_from_slice(&src.prev_length_m);
+        self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
+        true
+    }
+
+    /// Undoes a step from a snapshot taken by [`copy_dynamics_from`](Self::copy_dynamics_from):
+    /// the states, then the outputs derived from them by the same code as after a step, so that
+    /// the bank equals, bit for bit, what it was when the snapshot was taken.
+    pub(crate) fn restore_dynamics_from(&mut self, snapshot: &MuscleBank) -> bool {
+        if !self.copy_dynamics_from(snapshot) {
+            return false;
+        }
+        if snapshot.initialised {
+            self.update_outputs(&mut super::StepReport::default());
+        }
+        true
+    }
+
     /// Sets the state from `src` as written by [`write_state`](Self::write_state) for a bank
     /// of the same size. Returns false (state unchanged) when `src` has the wrong length.
     pub fn read_state(&mut self, src: &[f64]) -> bool {
