@@ -8,7 +8,7 @@
 //! R = Wᵀ K_y W + Σ_i F_i ∂²y_i/∂q∂q (the geometric term K_g of Chen & Kao 2000), and therefore
 //! K_y = W⁻ᵀ (R − Σ_i F_i ∂²y_i/∂q∂q) W⁻¹.
 use crate::kinematics::linalg::one_norm;
-use super::stiffness::{check_mat, check_vec, StiffnessError};
+use super::stiffness::{check_mat, check_vec, mirror_lower, StiffnessError};
 use nalgebra::DMatrix;
 
 /// Default limit on the 1-norm condition number of W above which it counts as singular.
@@ -19,8 +19,9 @@ pub const DEFAULT_MAX_CONDITION: f64 = 1e12;
 pub struct CartesianStiffness {
     k: usize,
     max_condition: f64,
-    lu: DMatrix<f64>,
-    perm: Vec<usize>,
+    /// Pivot row of each Gauss–Jordan step, and the pivot column's entries (scratch, k each).
+    pivots: Vec<usize>,
+    multipliers: Vec<f64>,
     w_inv: DMatrix<f64>,
     /// (W⁻¹)ᵀ, for the second product of the congruence.
     w_inv_t: DMatrix<f64>,
@@ -55,8 +56,8 @@ impl CartesianStiffness {
         Self {
             k,
             max_condition,
-            lu: z(),
-            perm: (0..k).collect(),
+            pivots: vec![0; k],
+            multipliers: vec![0.0; k],
             w_inv: z(),
             w_inv_t: z(),
             reduced: z(),
@@ -118,6 +119,8 @@ impl CartesianStiffness {
         let ky = self.k_y.as_mut_slice();
         ky.fill(-0.0);
         accumulate_product(inv_t, tmp, ky, k);
+        // W⁻ᵀ(R W⁻¹) is symmetric, but its two triangles round differently: the lower one is kept.
+        mirror_lower(ky, k);
         Ok(&self.k_y)
     }
 
@@ -131,84 +134,72 @@ impl CartesianStiffness {
         self.condition
     }
 
-    /// W⁻¹ by LU with partial pivoting in the preallocated buffers, and cond₁(W) = ‖W‖₁‖W⁻¹‖₁.
+    /// W⁻¹ by Gauss–Jordan elimination with partial pivoting, in place in `w_inv`, and
+    /// cond₁(W) = ‖W‖₁‖W⁻¹‖₁. Column-major storage turns every elimination into whole-column
+    /// updates of fixed length k (they vectorise; an LU's triangular solves run over columns of
+    /// every length). The row interchanges make it the inverse of PW = … , so the columns are
+    /// interchanged back at the end in reverse order: W⁻¹ = (PW)⁻¹P.
     fn invert(&mut self, w: &DMatrix<f64>) -> Result<(), StiffnessError> {
         let k = self.k;
         let limit = self.max_condition;
-        self.lu.as_mut_slice().copy_from_slice(w.as_slice());
-        for (i, p) in self.perm.iter_mut().enumerate() {
-            *p = i;
-        }
         let norm_w = one_norm(w.as_slice(), k);
-        let lu = &mut self.lu;
+        let a = self.w_inv.as_mut_slice();
+        a.copy_from_slice(w.as_slice());
+        let m = &mut self.multipliers[..k];
         for c in 0..k {
-            let (mut piv, mut best) = (c, lu[(c, c)].abs());
-            for rr in c + 1..k {
-                if lu[(rr, c)].abs() > best {
-                    best = lu[(rr, c)].abs();
-                    piv = rr;
+            let column = &a[c * k..(c + 1) * k];
+            let (mut piv, mut best) = (c, column[c].abs());
+            for (r, v) in column.iter().enumerate().skip(c + 1) {
+                if v.abs() > best {
+                    best = v.abs();
+                    piv = r;
                 }
             }
             if best == 0.0 {
                 self.condition = f64::INFINITY;
                 return Err(StiffnessError::SingularJacobian { condition: f64::INFINITY, limit });
             }
+            self.pivots[c] = piv;
             if piv != c {
-                lu.swap_rows(piv, c);
-                self.perm.swap(piv, c);
-            }
-            let d = lu[(c, c)];
-            let ls = lu.as_mut_slice();
-            for x in &mut ls[c * k + c + 1..(c + 1) * k] {
-                *x /= d;
-            }
-            // Column-wise update (contiguous in column-major storage).
-            let (head, tail) = ls.split_at_mut((c + 1) * k);
-            let pivot_col = &head[c * k + c + 1..(c + 1) * k];
-            for col in tail.chunks_exact_mut(k) {
-                let v = col[c];
-                for (x, f) in col[c + 1..].iter_mut().zip(pivot_col) {
-                    *x -= f * v;
+                for col in a.chunks_exact_mut(k) {
+                    col.swap(piv, c);
                 }
             }
-        }
-        // Column e of W⁻¹ solves L U x = P e, by column-oriented substitution: each step is an
-        // axpy with a contiguous column of L or U (column-major), not a strided row dot. Step j
-        // is taken for every column e before step j + 1: the k substitutions (each with its
-        // divisions by U_jj on its dependency chain) then overlap instead of running one after
-        // another, with each column's operations unchanged.
-        let lu_s = self.lu.as_slice();
-        let inv = self.w_inv.as_mut_slice();
-        for (e, x) in inv.chunks_exact_mut(k.max(1)).enumerate() {
-            for (i, xi) in x.iter_mut().enumerate() {
-                *xi = if self.perm[i] == e { 1.0 } else { 0.0 };
+            // Column c becomes the inverse's column: it starts as e_c (the identity's column that
+            // the eliminations with pivot row c act on); its entries a_rc, the multiples of row c
+            // to subtract from rows r ≠ c, are kept aside.
+            let column = &mut a[c * k..(c + 1) * k];
+            let inv_pivot = 1.0 / column[c];
+            for (mr, x) in m.iter_mut().zip(column.iter_mut()) {
+                *mr = *x;
+                *x = 0.0;
             }
-        }
-        for j in 0..k {
-            let col = &lu_s[j * k..(j + 1) * k];
-            for x in inv.chunks_exact_mut(k.max(1)) {
-                let xj = x[j];
-                if xj != 0.0 {
-                    for (xi, l) in x[j + 1..].iter_mut().zip(&col[j + 1..]) {
-                        *xi -= l * xj;
+            m[c] = 0.0;
+            column[c] = 1.0;
+            if k == 15 {
+                eliminate_fixed::<15>(a, m, c, inv_pivot);
+            } else {
+                for col in a.chunks_exact_mut(k) {
+                    // Row c scaled by the pivot, then subtracted from every other row.
+                    let f = col[c] * inv_pivot;
+                    col[c] = f;
+                    for (x, &mr) in col.iter_mut().zip(m.iter()) {
+                        *x -= mr * f;
                     }
                 }
             }
         }
-        for j in (0..k).rev() {
-            let col = &lu_s[j * k..(j + 1) * k];
-            for x in inv.chunks_exact_mut(k.max(1)) {
-                x[j] /= col[j];
-                let xj = x[j];
-                for (xi, u) in x[..j].iter_mut().zip(&col[..j]) {
-                    *xi -= u * xj;
-                }
+        for c in (0..k).rev() {
+            let p = self.pivots[c];
+            if p != c {
+                let (lo, hi) = (c.min(p), c.max(p));
+                let (head, tail) = a.split_at_mut(hi * k);
+                head[lo * k..(lo + 1) * k].swap_with_slice(&mut tail[..k]);
             }
         }
-        let norm_inv = one_norm(self.w_inv.as_slice(), k);
+        let norm_inv = one_norm(a, k);
         let cond = norm_w * norm_inv;
         self.condition = if cond.is_finite() { cond } else { f64::INFINITY };
-        // condition is never NaN here (non-finite values became ∞ above).
         if self.condition > limit {
             return Err(StiffnessError::SingularJacobian { condition: self.condition, limit });
         }
@@ -216,10 +207,21 @@ impl CartesianStiffness {
     }
 }
 
-/// out += A·B for column-major k×k slices, column by column: out[:, c] += A[:, b]·B[b, c] for b
-/// ascending (each entry's terms in that order). For the default arm's k = 15 with fixed-size
-/// columns, which unrolls each axpy (the same operations without the loop overheads of
-/// 15-element slices).
+/// One Gauss–Jordan elimination step of [`CartesianStiffness::invert`] for the default arm's
+/// k = 15, on fixed-size columns (the same operations in the same order, unrolled: the general
+/// loop costs a remainder and a bound per column).
+fn eliminate_fixed<const K: usize>(a: &mut [f64], m: &[f64], c: usize, inv_pivot: f64) {
+    let (cols, _) = a.as_chunks_mut::<K>();
+    let Some(m) = m.first_chunk::<K>() else { return };
+    for col in cols {
+        let f = col[c] * inv_pivot;
+        col[c] = f;
+        for i in 0..K {
+            col[i] -= m[i] * f;
+        }
+    }
+}
+
 fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize) {
     if k == 15 {
         return accumulate_product_fixed::<15>(a, b, out);
@@ -331,6 +333,51 @@ mod tests {
             c.compute(&CartesianInput { joint_stiffness: &r, jacobian: &w, marker_hessians: &h_nan, external_force: &[3.0, -1.0] }),
             Err(StiffnessError::NonFinite { what: "marker_hessian", index: 2, .. })
         ));
+    }
+
+    /// The Gauss–Jordan inverse and the congruence against nalgebra's LU inverse and a plain
+    /// W⁻ᵀ R W⁻¹, on random W of sizes 1 to 15 whose pivots force row interchanges (a small
+    /// diagonal), and the default arm's W along the trial; K_y comes out exactly symmetric.
+    #[test]
+    fn the_gauss_jordan_inverse_and_congruence_match_nalgebra() {
+        use crate::estimator::test_rng::TestRng;
+        let mut rng = TestRng::new(0x6a55);
+        let mut cases: Vec<(DMatrix<f64>, DMatrix<f64>)> = Vec::new();
+        for n in (1..=15).chain([15; 20]) {
+            let mut w = DMatrix::from_fn(n, n, |_, _| rng.uniform(-1.0, 1.0));
+            for i in 0..n {
+                w[(i, i)] *= 1e-3;
+            }
+            let a = DMatrix::from_fn(n, n, |_, _| rng.uniform(-50.0, 50.0));
+            cases.push((w, &a + a.transpose()));
+        }
+        let model = crate::model::default::default_model();
+        let trial = crate::trial::default_trial();
+        let mut ws = model.ik_workspace();
+        let mut q = model.default_q();
+        for k in (0..trial.time.len()).step_by(300) {
+            model.inverse_kinematics(&trial.y[k], &mut q, &crate::kinematics::IkOptions::default(), &mut ws).expect("IK");
+            let w = ws.evaluation().w.clone();
+            let a = DMatrix::from_fn(15, 15, |i, j| 100.0 / (1.0 + (i + j) as f64));
+            cases.push((w, a));
+        }
+        for (index, (w, r)) in cases.iter().enumerate() {
+            let n = w.nrows();
+            let mut c = CartesianStiffness::new(n);
+            let hessians = vec![DMatrix::zeros(n, n); n];
+            let k_y = c
+                .compute(&CartesianInput { joint_stiffness: r, jacobian: w, marker_hessians: &hessians, external_force: &vec![0.0; n] })
+                .expect("compute")
+                .clone();
+            let inv = w.clone().try_inverse().expect("invertible");
+            let scale = inv.amax();
+            assert!((&c.w_inv - &inv).amax() <= 1e-11 * scale, "case {index}: W⁻¹ off by {:e}", (&c.w_inv - &inv).amax());
+            let want = inv.transpose() * r * &inv;
+            assert!((&k_y - &want).amax() <= 1e-10 * want.amax(), "case {index}: K_y off by {:e}", (&k_y - &want).amax());
+            assert_eq!(k_y, k_y.transpose(), "case {index}: K_y not symmetric");
+            let want_cond = w.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max) * inv.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max);
+            assert!((c.condition() - want_cond).abs() <= 1e-9 * want_cond, "case {index}: cond {} against {want_cond}", c.condition());
+        }
     }
 
     #[test]

@@ -155,7 +155,7 @@ pub(super) fn all_finite(v: &[f64]) -> bool {
 /// Copies the lower triangle of a column-major k×k matrix onto its upper triangle. Γ and R are
 /// summed over one triangle: half the work, and symmetric bit for bit (the two triangles would
 /// otherwise round the same sum in different orders).
-fn mirror_lower(a: &mut [f64], k: usize) {
+pub(super) fn mirror_lower(a: &mut [f64], k: usize) {
     if k == 15 {
         return mirror_lower_fixed::<15>(a);
     }
