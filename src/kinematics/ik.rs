@@ -147,7 +147,7 @@ impl IkWorkspace {
             inv_diag: vec![0.0; nq],
             wtw: DMatrix::zeros(nq, nq),
             eig: DVector::zeros(nq),
-            off: vec![0.0; nq],
+            off: vec![0.0; 3 * nq],
             gram_at_last: DMatrix::zeros(nq, nq),
             gram_at_last_valid: false,
         }

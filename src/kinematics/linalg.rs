@@ -118,7 +118,7 @@ pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
 }
 
 /// Eigenvalues of the symmetric matrix `a` (destroyed; one triangle is read) into `eig`;
-/// `off` (≥ n entries) is scratch. Householder reduction to tridiagonal form, then the implicit
+/// `off` (≥ 3n entries) is scratch. Householder reduction to tridiagonal form, then the implicit
 /// QL iteration with Wilkinson shifts (Press et al., Numerical Recipes §11.2–11.3, eigenvalues
 /// only): about 4n³/3 flops, several times cheaper than cyclic Jacobi at n = 15; both leave
 /// errors of order ε‖a‖ in every eigenvalue. Plain √(f² + g²) instead of `hypot` (a library
@@ -132,68 +132,116 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: 
         return;
     }
     let d = &mut eig.as_mut_slice()[..n];
-    let e = &mut off[..n];
-    tridiagonalise(a, d, e);
+    let (e, scratch) = off.split_at_mut(n);
+    tridiagonalise(a, d, e, scratch);
     tridiagonal_ql(d, e);
 }
 
-/// Householder reduction of the symmetric `a` (destroyed) to the tridiagonal (d, e): diagonal d
-/// and e[i] coupling i−1 and i (e[0] = 0); n ≥ 1.
-fn tridiagonalise(a: &mut DMatrix<f64>, d: &mut [f64], e: &mut [f64]) {
+/// Householder reduction of the symmetric `a` (destroyed; both triangles are read) to the
+/// tridiagonal (d, e): diagonal d and e[i] coupling i−1 and i (e[0] = 0); n ≥ 1; `scratch` ≥ 2n.
+fn tridiagonalise(a: &mut DMatrix<f64>, d: &mut [f64], e: &mut [f64], scratch: &mut [f64]) {
     let n = a.nrows();
-    // `at(i, k)` = a[(k, i)] in column-major storage: the reduction's row i (k ≤ i) is then a
-    // contiguous column. a is symmetric, so this triangle holds the whole matrix.
-    let s = a.as_mut_slice();
-    let at = |i: usize, k: usize| i * n + k;
+    let (u, p) = scratch[..2 * n].split_at_mut(n);
+    tridiagonalise_columns(a.as_mut_slice(), n, d, e, u, p)
+}
+
+/// [`tridiagonalise`] on the column-major n×n `s`, by whole-column operations: step i reflects
+/// rows and columns 0..=l (l = i − 1) with u from column i, p = A u / h, q = p − (uᵀp / 2h) u and
+/// A ← A − u qᵀ − q uᵀ (Press et al., Numerical Recipes §11.2, on the full matrix instead of one
+/// triangle). u and q vanish beyond row l, so each update runs over whole columns of length n and
+/// leaves the rows beyond l as they are: twice the flops of a one-triangle update, but in loops of
+/// one fixed length that vectorise, where the triangle's run over rows and columns of every
+/// length, some with a stride.
+fn tridiagonalise_columns(s: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64], u: &mut [f64], p: &mut [f64]) {
     for i in (1..n).rev() {
         let l = i - 1;
-        // Column i (rows 0..=l) is the reduction's row i; the columns j < i lie before it.
-        let (head, tail) = s.split_at_mut(i * n);
-        let row_i = &mut tail[..i];
-        if l > 0 {
-            let mut h = 0.0;
-            let scale: f64 = row_i.iter().map(|x| x.abs()).sum();
-            if scale == 0.0 {
-                e[i] = row_i[l];
-            } else {
-                for x in row_i.iter_mut() {
-                    *x /= scale;
-                    h += *x * *x;
-                }
-                let f = row_i[l];
-                let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
-                e[i] = scale * g;
-                h -= f * g;
-                row_i[l] = f - g;
-                let mut f = 0.0;
-                for j in 0..=l {
-                    let row_j = &head[j * n..j * n + j + 1];
-                    let mut g: f64 = row_j.iter().zip(&row_i[..=j]).map(|(a, b)| a * b).sum();
-                    for k in j + 1..=l {
-                        g += head[k * n + j] * row_i[k];
-                    }
-                    e[j] = g / h;
-                    f += e[j] * row_i[j];
-                }
-                let hh = f / (h + h);
-                for j in 0..=l {
-                    let f = row_i[j];
-                    let g = e[j] - hh * f;
-                    e[j] = g;
-                    let row_j = &mut head[j * n..j * n + j + 1];
-                    for ((x, ek), aik) in row_j.iter_mut().zip(&e[..=j]).zip(&row_i[..=j]) {
-                        *x -= f * ek + g * aik;
-                    }
-                }
-            }
-        } else {
-            e[i] = row_i[l];
+        let x = &s[i * n..i * n + i];
+        if l == 0 {
+            e[i] = x[0];
+            continue;
         }
+        let scale: f64 = x.iter().map(|v| v.abs()).sum();
+        if scale == 0.0 {
+            e[i] = x[l];
+            continue;
+        }
+        let mut h = 0.0;
+        u.fill(0.0);
+        for (uk, &xk) in u.iter_mut().zip(x) {
+            *uk = xk / scale;
+            h += *uk * *uk;
+        }
+        let f = u[l];
+        let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
+        e[i] = scale * g;
+        h -= f * g;
+        u[l] = f - g;
+        p.fill(0.0);
+        columns_times(s, n, u, i, p);
+        let inv_h = 1.0 / h;
+        let mut up = 0.0;
+        for (pr, &ur) in p.iter_mut().zip(u.iter()).take(i) {
+            *pr *= inv_h;
+            up += ur * *pr;
+        }
+        p[i..].fill(0.0);
+        let half = up * 0.5 * inv_h;
+        for (pr, &ur) in p.iter_mut().zip(u.iter()) {
+            *pr -= half * ur;
+        }
+        rank_two_update(s, n, u, p, i);
     }
     for i in 0..n {
-        d[i] = s[at(i, i)];
+        d[i] = s[i * n + i];
     }
     e[0] = 0.0;
+}
+/// p += A[:, ..cols] u[..cols] for the column-major n×n A (whole columns).
+fn columns_times(a: &[f64], n: usize, u: &[f64], cols: usize, p: &mut [f64]) {
+    if n == 15 {
+        return columns_times_fixed::<15>(a, u, cols, p);
+    }
+    for (col, &uk) in a.chunks_exact(n).zip(u).take(cols) {
+        for (pr, &x) in p.iter_mut().zip(col) {
+            *pr += x * uk;
+        }
+    }
+}
+
+/// [`columns_times`] on fixed-size columns (the default arm's n = 15): they vectorise.
+fn columns_times_fixed<const N: usize>(a: &[f64], u: &[f64], cols: usize, p: &mut [f64]) {
+    let (columns, _) = a.as_chunks::<N>();
+    let Some(p) = p.first_chunk_mut::<N>() else { return };
+    for (col, &uk) in columns.iter().zip(u).take(cols) {
+        for r in 0..N {
+            p[r] += col[r] * uk;
+        }
+    }
+}
+
+/// A[:, j] −= u q_j + q u_j for the columns j < cols of the column-major n×n A (whole columns).
+fn rank_two_update(a: &mut [f64], n: usize, u: &[f64], q: &[f64], cols: usize) {
+    if n == 15 {
+        return rank_two_update_fixed::<15>(a, u, q, cols);
+    }
+    for (j, col) in a.chunks_exact_mut(n).enumerate().take(cols) {
+        let (qj, uj) = (q[j], u[j]);
+        for ((x, &ur), &qr) in col.iter_mut().zip(u).zip(q) {
+            *x -= ur * qj + qr * uj;
+        }
+    }
+}
+
+/// [`rank_two_update`] on fixed-size columns (the default arm's n = 15): they vectorise.
+fn rank_two_update_fixed<const N: usize>(a: &mut [f64], u: &[f64], q: &[f64], cols: usize) {
+    let (columns, _) = a.as_chunks_mut::<N>();
+    let (Some(u), Some(q)) = (u.first_chunk::<N>(), q.first_chunk::<N>()) else { return };
+    for (j, col) in columns.iter_mut().enumerate().take(cols) {
+        let (qj, uj) = (q[j], u[j]);
+        for r in 0..N {
+            col[r] -= u[r] * qj + q[r] * uj;
+        }
+    }
 }
 
 /// Eigenvalues (into d) of the tridiagonal (d, e) from [`tridiagonalise`] (e destroyed).
@@ -323,8 +371,8 @@ fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max:
 fn extreme_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64], positive_semidefinite: bool) -> (f64, f64) {
     let n = a.nrows();
     let d = &mut eig.as_mut_slice()[..n];
-    let e = &mut off[..n];
-    tridiagonalise(a, d, e);
+    let (e, scratch) = off.split_at_mut(n);
+    tridiagonalise(a, d, e, scratch);
     let (mut lo, mut hi, mut scale) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
     for i in 0..n {
         let radius = e[i].abs() + if i + 1 < n { e[i + 1].abs() } else { 0.0 };
@@ -351,7 +399,7 @@ fn extreme_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [
 }
 
 /// 2-norm condition number σ_max/σ_min of W (ny × nq, ny ≥ nq) from the extreme
-/// eigenvalues of WᵀW; `wtw` (nq × nq), `eig` and `off` (nq each) are scratch. Infinite
+/// eigenvalues of WᵀW; `wtw` (nq × nq), `eig` (nq) and `off` (≥ 3 nq) are scratch. Infinite
 /// when W is rank-deficient.
 pub fn condition_number(w: &DMatrix<f64>, wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> f64 {
     if w.ncols() == 0 {
@@ -445,7 +493,7 @@ mod tests {
         let want: Vec<f64> = sorted(&a.clone().symmetric_eigen().eigenvalues);
         let mut work = a.clone();
         let mut eig = DVector::zeros(n);
-        let mut off = vec![0.0; n];
+        let mut off = vec![0.0; 3 * n];
         symmetric_eigenvalues(&mut work, &mut eig, &mut off);
         let got = sorted(&eig);
         for (g, w) in got.iter().zip(&want) {
@@ -487,7 +535,7 @@ mod tests {
         cases.push(DMatrix::zeros(n, n));
         let mut eig = DVector::zeros(n);
         let mut reference = DVector::zeros(n);
-        let mut off = vec![0.0; n];
+        let mut off = vec![0.0; 3 * n];
         for a in &cases {
             let a = 0.5 * (a + a.transpose());
             let scale = a.amax().max(1e-300);
@@ -522,7 +570,7 @@ mod tests {
         cases.push((DMatrix::identity(n, n) * 2.5, true));
         cases.push((DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| (i as f64 - 7.0) * 0.3)), false));
         cases.push((DMatrix::zeros(n, n), true));
-        let (mut eig, mut off) = (DVector::zeros(n), vec![0.0; n]);
+        let (mut eig, mut off) = (DVector::zeros(n), vec![0.0; 3 * n]);
         for (a, psd) in &cases {
             let scale = a.amax().max(1e-300);
             let mut w1 = a.clone();
@@ -535,8 +583,9 @@ mod tests {
             // Simple extremes are found by Laguerre itself (the Sturm-checked path).
             if all[1] - all[0] > 1e-6 * scale && all[n - 1] - all[n - 2] > 1e-6 * scale {
                 let mut w3 = a.clone();
-                let (d, e) = (eig.as_mut_slice(), &mut off[..]);
-                tridiagonalise(&mut w3, d, e);
+                let (e, scratch) = off.split_at_mut(n);
+                let d = eig.as_mut_slice();
+                tridiagonalise(&mut w3, d, e, scratch);
                 let (d, e) = (d.to_vec(), e.to_vec());
                 let got = extreme_eigenvalue(&d, &e, if *psd { -1e-300 } else { lo - 1.0 }, scale * 2.0, false);
                 assert!(got.is_some_and(|v| (v - all[0]).abs() <= 1e-13 * scale), "{got:?} vs {}", all[0]);
