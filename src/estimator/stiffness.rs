@@ -372,7 +372,7 @@ impl StiffnessAssembler {
             }
         }
         for s in 0..3 {
-            self.joint[s].copy_from(&self.gamma_mat[s]);
+            self.joint[s].as_mut_slice().copy_from_slice(self.gamma_mat[s].as_slice());
         }
         // rᵀK_M r = Σ_i K_i r_iᵀ r_i over each muscle's non-zero moment arms (few per muscle),
         // gathered once per muscle into `arms` (slices: no index checks in the inner loops).

@@ -84,11 +84,14 @@ fn dot_fixed<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
 fn gram_fixed<const M: usize>(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let n = w.ncols();
     let (cols, _) = w.as_slice().as_chunks::<M>();
+    // Column-major with `rows` a column: plain slice indices, not nalgebra's two-bound checks.
+    let rows = out.nrows();
+    let out = out.as_mut_slice();
     for i in 0..n {
         for j in i..n {
             let v = dot_fixed(&cols[i], &cols[j]);
-            out[(i, j)] = v;
-            out[(j, i)] = v;
+            out[j * rows + i] = v;
+            out[i * rows + j] = v;
         }
     }
 }

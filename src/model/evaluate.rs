@@ -51,8 +51,9 @@ impl Model {
     pub fn evaluate_muscles_from(&self, q: &[f64], from: &ModelWorkspace, ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         check_input("q", q, self.nq())?;
         ws.fk.copy_from(&from.fk);
-        ws.y.copy_from(&from.y);
-        ws.w.copy_from(&from.w);
+        // Same shapes (workspaces of this model): slice copies, not nalgebra's element iterators.
+        ws.y.as_mut_slice().copy_from_slice(from.y.as_slice());
+        ws.w.as_mut_slice().copy_from_slice(from.w.as_slice());
         path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
         Ok(())
     }
