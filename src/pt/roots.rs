@@ -154,9 +154,11 @@ fn deflate(p: &CharPoly, r: f64) -> (f64, f64) {
 
 /// Newton steps on P, each kept only if it lowers |P|.
 fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
-    // P(z) is kept from the step that accepted z (it is the same value re-evaluated).
+    // P(z) is kept from the step that accepted z (it is the same value re-evaluated). |P|² orders
+    // the steps as |P| does, without a `hypot` call each: P is of the scaled cubic (roots of order
+    // one), far from where a square over- or underflows.
     let mut pz = p.eval(z);
-    let mut best = pz.norm();
+    let mut best = pz.norm_sqr();
     for _ in 0..8 {
         if best == 0.0 {
             break;
@@ -168,7 +170,7 @@ fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
         }
         let next = z - pz / dp;
         let p_next = p.eval(next);
-        let val = p_next.norm();
+        let val = p_next.norm_sqr();
         // NaN (overflow) also stops here.
         if val.partial_cmp(&best) != Some(std::cmp::Ordering::Less) {
             break;
