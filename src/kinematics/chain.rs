@@ -37,7 +37,7 @@ pub(crate) fn add_to_q(
     if simple && r <= MAX_COPY {
         // θ = q one-to-one: copy (entries outside these coordinates stay zero).
         for (s, &k) in rel.iter().enumerate() {
-            if let Some(c) = model.elems[k].coordinate {
+            if let Some(c) = model.elem_coordinate[k] {
                 grad[(row, c)] = g[s];
             }
         }
@@ -46,7 +46,7 @@ pub(crate) fn add_to_q(
         let mut coord = [0usize; MAX_COPY];
         for (s, &k) in rel.iter().enumerate() {
             // `simple` guarantees a coordinate.
-            coord[s] = model.elems[k].coordinate.unwrap_or(0);
+            coord[s] = model.elem_coordinate[k].unwrap_or(0);
         }
         let coord = &coord[..r];
         let hs = hess.as_mut_slice();
@@ -63,17 +63,17 @@ pub(crate) fn add_to_q(
         hess.as_mut_slice().fill(0.0);
     }
     for (s, &k) in rel.iter().enumerate() {
-        if let Some(c) = model.elems[k].coordinate {
+        if let Some(c) = model.elem_coordinate[k] {
             grad[(row, c)] += fk.theta_d1[k] * g[s];
         }
     }
     let (Some(h), Some(hess)) = (h, hess) else { return };
     for (s, &k) in rel.iter().enumerate() {
-        let Some(ci) = model.elems[k].coordinate else { continue };
+        let Some(ci) = model.elem_coordinate[k] else { continue };
         let d1 = fk.theta_d1[k];
         hess[(ci, ci)] += fk.theta_d2[k] * g[s];
         for (t, &l) in rel.iter().enumerate() {
-            if let Some(cj) = model.elems[l].coordinate {
+            if let Some(cj) = model.elem_coordinate[l] {
                 hess[(ci, cj)] += d1 * fk.theta_d1[l] * h[s * r + t];
             }
         }

@@ -262,6 +262,10 @@ pub struct Model {
     pub point_elem_start: usize,
     /// `ancestor[b * elems.len() + k]`: elementary motion k moves body b.
     pub(crate) ancestor: Vec<bool>,
+    /// `elems[k].coordinate` for every k, in one dense array: the chain rule reads it for every
+    /// slot of every path and marker, and the 176-byte `Elem`s put each entry on a cache line of
+    /// its own.
+    pub(crate) elem_coordinate: Vec<Option<usize>>,
     /// The (possibly scaled) file this model was compiled from.
     pub spec: ModelFile,
 }
@@ -583,8 +587,10 @@ fn compile(spec: ModelFile) -> Result<Model, ModelError> {
         contacts,
         point_elem_start,
         ancestor,
+        elem_coordinate: Vec::new(),
         spec: spec.clone(),
     };
+    model.elem_coordinate = model.elems.iter().map(|e| e.coordinate).collect();
     for b in 0..model.bodies.len() {
         let rel: Vec<usize> = (0..ne).filter(|&k| model.ancestor[b * ne + k]).collect();
         model.bodies[b].simple_chain = crate::kinematics::chain::is_simple(&model, &rel);
