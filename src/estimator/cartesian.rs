@@ -137,8 +137,8 @@ impl CartesianStiffness {
     /// W⁻¹ by Gauss–Jordan elimination with partial pivoting, in place in `w_inv`, and
     /// cond₁(W) = ‖W‖₁‖W⁻¹‖₁. Column-major storage turns every elimination into whole-column
     /// updates of fixed length k (they vectorise; an LU's triangular solves run over columns of
-    /// every length). The row interchanges make it the inverse of PW = … , so the columns are
-    /// interchanged back at the end in reverse order: W⁻¹ = (PW)⁻¹P.
+    /// every length). With the row interchanges P it computes (PW)⁻¹ = W⁻¹Pᵀ, so the columns are
+    /// interchanged back at the end, in reverse order, for W⁻¹.
     fn invert(&mut self, w: &DMatrix<f64>) -> Result<(), StiffnessError> {
         let k = self.k;
         let limit = self.max_condition;
