@@ -43,7 +43,11 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
             model.evaluate(&qm, &mut wm).unwrap();
             for i in 0..ny {
                 let fd = (wp.y[i] - wm.y[i]) / (2.0 * h);
-                assert!((ws.w[(i, j)] - fd).abs() < 1e-7, "W[{i},{j}] = {} vs central difference {fd} at q = {q:?}", ws.w[(i, j)]);
+                // Relative for large entries, as for the Hessians: near gimbal lock an angle's
+                // slope reaches ~100 and the difference's h² truncation error grows with it
+                // (seen: W = 102.818868670 against 102.818868360).
+                let ex = ws.w[(i, j)];
+                assert!((ex - fd).abs() < 1e-7 * (1.0 + ex.abs()), "W[{i},{j}] = {ex} vs central difference {fd} at q = {q:?}");
                 for k in 0..nq {
                     let fd2 = (wp.w[(i, k)] - wm.w[(i, k)]) / (2.0 * h);
                     let ex = ws.y_hessians[i][(k, j)];
@@ -192,6 +196,32 @@ fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
     q_list.push(model.default_q());
     // Evaluate twice per pose in one workspace: the copy path must not leave stale entries.
     check_model(&model, &q_list);
+}
+
+/// A pose whose `wrist_rx` marker angle is −3.099 rad, near the ±π cut of the Rx·Ry·Rz angles:
+/// 0.015 rad away the angle reads +3.03. The IK's angle residuals are taken modulo 2π, so it
+/// comes back to the pose instead of stepping away from a 6.2 rad residual (found by
+/// `inverse_kinematics_round_trips`; before, it ended 0.9 from the target, out of reach).
+#[test]
+fn inverse_kinematics_converges_across_the_angle_cut_at_pi() {
+    let model = test_model();
+    let u = [0.29594642785422515, 0.1475301609327906, 0.6727892697897982, 0.1, 0.5739206730108101, 0.18379858008292294, 0.5846566833941466];
+    let d = [0.0, -0.007637549815992218, 0.015040013035369157, 0.0, 0.0, 0.0, 0.0];
+    let qt: Vec<f64> = model.coordinates.iter().zip(&u).map(|(c, s)| c.min + s * (c.max - c.min)).collect();
+    let mut ws = model.workspace();
+    model.evaluate_markers(&qt, &mut ws).unwrap();
+    let y: Vec<f64> = ws.y.iter().copied().collect();
+    let k = model.marker_coordinates.iter().position(|c| c.name == "wrist_rx").unwrap();
+    assert!(y[k] < -3.0, "the target angle is near −π: {}", y[k]);
+    let mut q: Vec<f64> = qt.iter().zip(&d).map(|(a, b)| a + b).collect();
+    model.evaluate_markers(&q, &mut ws).unwrap();
+    assert!(ws.y[k] > 3.0, "the start reads across the cut: {}", ws.y[k]);
+    let mut ik = model.ik_workspace();
+    let rep = model.inverse_kinematics(&y, &mut q, &armstiff::kinematics::IkOptions::default(), &mut ik).unwrap();
+    assert!(rep.residual_norm < 1e-9, "{rep:?}");
+    for (a, b) in q.iter().zip(&qt) {
+        assert!((a - b).abs() < 1e-6, "{q:?} vs {qt:?}");
+    }
 }
 
 mod property {

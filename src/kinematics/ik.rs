@@ -6,7 +6,7 @@
 //! and radians for angle entries (1 mm weighs like 1 mrad); norms are the
 //! plain Euclidean norm of r in those units.
 use super::linalg::{cholesky_solve, condition_from_gram, condition_number, gram};
-use crate::model::compile::Model;
+use crate::model::compile::{MarkerCoordinateKind, Model};
 use crate::model::error::{check_input, EvalError};
 use crate::model::workspace::ModelWorkspace;
 use nalgebra::{DMatrix, DVector};
@@ -125,6 +125,8 @@ pub struct IkWorkspace {
     /// next solve's first iteration, warm-started there, needs the same Gram matrix.
     gram_at_last: DMatrix<f64>,
     gram_at_last_valid: bool,
+    /// Marker coordinates that are angles (orientation), whose residual is taken modulo 2π.
+    angle: Vec<bool>,
 }
 
 impl IkWorkspace {
@@ -150,6 +152,7 @@ impl IkWorkspace {
             off: vec![0.0; 3 * nq],
             gram_at_last: DMatrix::zeros(nq, nq),
             gram_at_last_valid: false,
+            angle: model.marker_coordinates.iter().map(|c| matches!(c.kind, MarkerCoordinateKind::Orientation { .. })).collect(),
         }
     }
 }
@@ -195,7 +198,7 @@ impl Model {
         if !warm {
             self.evaluate_markers(q, &mut ws.model)?;
         }
-        let mut cost = residual(y_target, &ws.model.y, &mut ws.r);
+        let mut cost = residual(y_target, &ws.model.y, &ws.angle, &mut ws.r);
         ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
         let mut lambda = opts.initial_damping;
         let mut model_at_q = true;
@@ -256,7 +259,7 @@ impl Model {
                 }
                 self.evaluate_markers(&ws.q_trial, &mut ws.model)?;
                 model_at_q = false;
-                let trial_cost = residual(y_target, &ws.model.y, &mut ws.r_trial);
+                let trial_cost = residual(y_target, &ws.model.y, &ws.angle, &mut ws.r_trial);
                 if trial_cost < cost {
                     q.copy_from_slice(&ws.q_trial);
                     ws.r.as_mut_slice().copy_from_slice(ws.r_trial.as_slice());
@@ -313,10 +316,16 @@ impl Model {
 }
 
 /// r = target − y; returns ‖r‖².
-fn residual(target: &[f64], y: &DVector<f64>, r: &mut DVector<f64>) -> f64 {
+/// An angle's residual is the nearest one modulo 2π: the Rx·Ry·Rz angles jump by 2π where they
+/// cross ±π, and a target at −3.10 rad is 0.08 rad, not 6.2 rad, from a pose at +3.12 rad (the
+/// plain difference made the IK step away from the very pose it started near). Unchanged, bit for
+/// bit, for |r| < π.
+fn residual(target: &[f64], y: &DVector<f64>, angle: &[bool], r: &mut DVector<f64>) -> f64 {
+    use std::f64::consts::TAU;
     let mut s = 0.0;
     for i in 0..target.len() {
-        r[i] = target[i] - y[i];
+        let d = target[i] - y[i];
+        r[i] = if angle[i] && d.abs() > std::f64::consts::PI { d - TAU * (d / TAU).round() } else { d };
         s += r[i] * r[i];
     }
     s
