@@ -225,15 +225,31 @@ fn stiffness_bounds_enclose_the_estimate_on_the_diagonal() {
     }
 }
 
-#[test]
-fn nan_input_is_named_state_unchanged_and_next_step_identical() {
+/// Two estimators stepped identically through frames 0..n of the default trial.
+fn twins(n: usize) -> (Estimator, Estimator) {
     let (trial, u) = inputs();
-    let mut a = estimator();
-    let mut b = estimator();
-    for k in 0..5 {
+    let (mut a, mut b) = (estimator(), estimator());
+    for k in 0..n {
         a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
         b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
     }
+    (a, b)
+}
+
+/// Steps both through `frames` and asserts equal outputs (after a rejected step of `b`).
+fn same_next_steps(a: &mut Estimator, b: &mut Estimator, frames: std::ops::Range<usize>) {
+    let (trial, u) = inputs();
+    for k in frames {
+        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
+        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
+        assert_eq!(oa, ob, "frame {k} differs after the rejected step");
+    }
+}
+
+#[test]
+fn nan_input_is_named_state_unchanged_and_next_step_identical() {
+    let (trial, u) = inputs();
+    let (mut a, mut b) = twins(5);
     let before = b.save_state();
     let mut y = trial.y[5];
     y[7] = f64::NAN;
@@ -245,11 +261,7 @@ fn nan_input_is_named_state_unchanged_and_next_step_identical() {
     uu[3] = f64::INFINITY;
     let e = b.step(step_h(trial, 5), &StepInput { u: &uu, ..input(trial, u, 5) }).expect_err("inf must fail");
     assert!(e.to_string().contains("u[3] = inf"), "{e}");
-    for k in 5..10 {
-        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
-        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
-        assert_eq!(oa, ob, "frame {k} differs after the rejected steps");
-    }
+    same_next_steps(&mut a, &mut b, 5..10);
 }
 
 /// A step that fails after the muscle bank has advanced (an external force so large that its
@@ -259,12 +271,7 @@ fn nan_input_is_named_state_unchanged_and_next_step_identical() {
 #[test]
 fn a_failure_after_the_muscle_step_restores_the_bank_bit_for_bit() {
     let (trial, u) = inputs();
-    let mut a = estimator();
-    let mut b = estimator();
-    for k in 0..5 {
-        a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
-        b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
-    }
+    let (mut a, mut b) = twins(5);
     let before = b.save_state();
     let muscles_before = (b.muscles().force().to_vec(), b.muscles().k_s().to_vec(), b.muscles().kappa().to_vec());
     let f = [f64::MAX; 15];
@@ -272,22 +279,13 @@ fn a_failure_after_the_muscle_step_restores_the_bank_bit_for_bit() {
     assert!(e.to_string().contains("tau_ext"), "the error names the overflowing generalized force: {e}");
     assert_eq!(b.save_state(), before, "state changed by the failed step");
     assert_eq!((b.muscles().force().to_vec(), b.muscles().k_s().to_vec(), b.muscles().kappa().to_vec()), muscles_before);
-    for k in 5..10 {
-        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
-        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
-        assert_eq!(oa, ob, "frame {k} differs after the rejected step");
-    }
+    same_next_steps(&mut a, &mut b, 5..10);
 }
 
 #[test]
 fn unreachable_markers_are_an_error_and_recoverable() {
     let (trial, u) = inputs();
-    let mut a = estimator();
-    let mut b = estimator();
-    for k in 0..3 {
-        a.step(step_h(trial, k), &input(trial, u, k)).expect("a");
-        b.step(step_h(trial, k), &input(trial, u, k)).expect("b");
-    }
+    let (mut a, mut b) = twins(3);
     let before = b.save_state();
     let mut y = trial.y[3];
     y[0] += 1.0; // the fingertip 1 m away from where the arm can reach

@@ -79,11 +79,7 @@ impl MuscleBank {
         if src.len() != self.len() {
             return false;
         }
-        self.initialised = src.initialised;
-        self.cases.copy_from_slice(&src.cases);
-        self.shared.copy_from_slice(&src.shared);
-        self.prev_length_m.copy_from_slice(&src.prev_length_m);
-        self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
+        self.copy_advancing_states(src);
         for (o, so) in self.out.iter_mut().zip(&src.out) {
             o.raw_force_n.copy_from_slice(&so.raw_force_n);
             o.force_n.copy_from_slice(&so.force_n);
@@ -111,12 +107,17 @@ impl MuscleBank {
         if !src.initialised {
             return self.copy_state_from(src);
         }
-        self.initialised = true;
+        self.copy_advancing_states(src);
+        true
+    }
+
+    /// The states a step advances, from a bank of the same size (the callers check it).
+    fn copy_advancing_states(&mut self, src: &MuscleBank) {
+        self.initialised = src.initialised;
         self.cases.copy_from_slice(&src.cases);
         self.shared.copy_from_slice(&src.shared);
         self.prev_length_m.copy_from_slice(&src.prev_length_m);
         self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
-        true
     }
 
     /// Undoes a step from a snapshot taken by [`copy_dynamics_from`](Self::copy_dynamics_from):
