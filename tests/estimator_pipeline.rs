@@ -236,13 +236,14 @@ fn twins(n: usize) -> (Estimator, Estimator) {
     (a, b)
 }
 
-/// Steps both through `frames` and asserts equal outputs (after a rejected step of `b`).
+/// Steps both through `frames` and asserts equal outputs (after a rejected step of `b`, or a
+/// restore of its state).
 fn same_next_steps(a: &mut Estimator, b: &mut Estimator, frames: std::ops::Range<usize>) {
     let (trial, u) = inputs();
     for k in frames {
         let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
         let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
-        assert_eq!(oa, ob, "frame {k} differs after the rejected step");
+        assert_eq!(oa, ob, "frame {k} differs");
     }
 }
 
@@ -296,9 +297,7 @@ fn unreachable_markers_are_an_error_and_recoverable() {
     }
     assert!(e.to_string().starts_with("markers unreachable"), "{e}");
     assert_eq!(b.save_state(), before);
-    let oa = a.step(step_h(trial, 3), &input(trial, u, 3)).expect("a").clone();
-    let ob = b.step(step_h(trial, 3), &input(trial, u, 3)).expect("b").clone();
-    assert_eq!(oa, ob);
+    same_next_steps(&mut a, &mut b, 3..4);
 }
 
 #[test]
@@ -318,11 +317,7 @@ fn save_and_restore_continue_bit_identically() {
     let mut b = estimator();
     b.restore_state(&saved).expect("restore");
     assert_eq!(b.output(), &out_saved, "outputs recomputed after restore");
-    for k in 900..910 {
-        let oa = a.step(step_h(trial, k), &input(trial, u, k)).expect("a").clone();
-        let ob = b.step(step_h(trial, k), &input(trial, u, k)).expect("b").clone();
-        assert_eq!(oa, ob, "frame {k}");
-    }
+    same_next_steps(&mut a, &mut b, 900..910);
     // Restoring into the original rewinds it.
     a.restore_state(&saved).expect("rewind");
     let again = a.step(step_h(trial, 900), &input(trial, u, 900)).expect("a").clone();
