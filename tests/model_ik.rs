@@ -157,3 +157,39 @@ fn warm_started_solves_equal_fresh_solves_from_the_same_q_bit_for_bit() {
         q = q_prev;
     }
 }
+
+/// A target held from the last solve (a zero-order hold between marker frames) is met at the q
+/// that solve returned: no iteration, q unchanged, and cond(W) the last solve's, not computed
+/// again. It must equal, bit for bit, a fresh workspace's cond(W) at the same q, also when the
+/// call before computed no cond(W) (nothing kept to report).
+#[test]
+fn a_held_target_reports_the_cond_w_of_a_fresh_solve_bit_for_bit() {
+    let m = armstiff::model::default::default_model();
+    let trial = armstiff::trial::default_trial();
+    let opts = IkOptions::default();
+    let no_cond = IkOptions { compute_condition: false, ..IkOptions::default() };
+    let mut ws = m.ik_workspace();
+    let mut q = m.default_q();
+    m.inverse_kinematics(&trial.y[1000], &mut q, &opts, &mut ws).expect("frame 1000");
+    for k in 1001..1030 {
+        let moved = m.inverse_kinematics(&trial.y[k], &mut q, &opts, &mut ws).expect("moving frame");
+        assert!(moved.iterations >= 1, "frame {k}: the arm moves between frames");
+        let skipped = k % 7 == 0;
+        if skipped {
+            let rep = m.inverse_kinematics(&trial.y[k], &mut q, &no_cond, &mut ws).expect("held frame without cond(W)");
+            assert!(rep.cond_w.is_nan(), "frame {k}: {rep:?}");
+        }
+        let before = q.clone();
+        let held = m.inverse_kinematics(&trial.y[k], &mut q, &opts, &mut ws).expect("held frame");
+        assert_eq!(held.iterations, 0, "frame {k}: {held:?}");
+        assert!(q.iter().zip(&before).all(|(a, b)| a.to_bits() == b.to_bits()), "frame {k}: q moved");
+        let mut q_fresh = q.clone();
+        let fresh = m.inverse_kinematics(&trial.y[k], &mut q_fresh, &opts, &mut m.ik_workspace()).expect("fresh solve");
+        assert_eq!(fresh.iterations, 0, "frame {k}");
+        assert!(held.cond_w.is_finite() && held.cond_w > 1.0, "frame {k}: {held:?}");
+        assert_eq!(held.cond_w.to_bits(), fresh.cond_w.to_bits(), "frame {k}");
+        if !skipped {
+            assert_eq!(held.cond_w.to_bits(), moved.cond_w.to_bits(), "frame {k}");
+        }
+    }
+}

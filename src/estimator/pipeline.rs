@@ -237,6 +237,12 @@ pub struct Estimator {
     f_ext: Vec<f64>,
     scalars: StepScalars,
     qp_solves: u32,
+    /// `ws` holds the evaluation at `geometry_q` (bit for bit), with the marker Hessians when
+    /// `Some(true)`; None: not known. See `evaluate_at_q`.
+    geometry_q: Vec<f64>,
+    geometry: Option<bool>,
+    /// Evaluations `evaluate_at_q` actually ran (the rest found `ws` already at q).
+    geometry_evaluations: u64,
     // Per-step scratch.
     q_trial: Vec<f64>,
     qd_in: Vec<f64>,
@@ -339,6 +345,9 @@ impl Estimator {
             f_ext: vec![0.0; ny],
             scalars: StepScalars { cond_w: f64::NAN, ..StepScalars::default() },
             qp_solves: 0,
+            geometry_q: vec![0.0; nq],
+            geometry: None,
+            geometry_evaluations: 0,
             q_trial: vec![0.0; nq],
             qd_in: vec![0.0; nq],
             qdd_in: vec![0.0; nq],
@@ -488,18 +497,29 @@ impl Estimator {
     /// y, W, x, B and H_m at the current q, and the marker Hessians when `marker_hessians` (only
     /// the importer's ÿ and a non-zero F_ext need them). `from_ik`: the inverse kinematics has just
     /// returned this q, and its workspace holds y and W there (the same values, not recomputed).
+    ///
+    /// All of it is a function of q alone, so a q equal bit for bit to the last evaluated one
+    /// (with the same `marker_hessians`) finds `ws` already holding it: held marker inputs (an
+    /// importer stepping finer than its marker stream, with a zero-order hold; a pose at rest)
+    /// skip the muscle paths and their Hessians, with the same values.
     fn evaluate_at_q(&mut self, from_ik: bool, marker_hessians: bool) -> Result<(), EstimatorError> {
-        if marker_hessians {
-            self.model.evaluate_with_marker_hessians(&self.q, &mut self.ws)?;
+        if self.geometry == Some(marker_hessians) && self.geometry_q.iter().zip(&self.q).all(|(a, b)| a.to_bits() == b.to_bits()) {
             return Ok(());
         }
-        if from_ik {
+        // Whatever fails below may leave `ws` part-way.
+        self.geometry = None;
+        if marker_hessians {
+            self.model.evaluate_with_marker_hessians(&self.q, &mut self.ws)?;
+        } else if from_ik {
             // Its forward kinematics too: the muscle paths need no second one at the same q.
             self.model.evaluate_muscles_from(&self.q, self.ik_ws.evaluation(), &mut self.ws)?;
         } else {
             self.model.evaluate_markers(&self.q, &mut self.ws)?;
             self.model.evaluate_muscles(&self.q, &mut self.ws)?;
         }
+        self.geometry_q.copy_from_slice(&self.q);
+        self.geometry = Some(marker_hessians);
+        self.geometry_evaluations += 1;
         Ok(())
     }
 
@@ -618,6 +638,53 @@ impl Estimator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and
+    /// skips the paths. What it holds must equal a fresh evaluation at that q, and every output
+    /// must equal, bit for bit, that of a twin estimator made to evaluate at every step. A step
+    /// that needs the marker Hessians (a non-zero F_ext) evaluates again, once, and a moved q
+    /// evaluates again.
+    #[test]
+    fn held_markers_reuse_the_evaluation_at_the_same_q_bit_for_bit() {
+        let trial = crate::trial::default_trial();
+        let model = crate::model::default::default_model();
+        let u = default_trial_excitations(&model, &trial);
+        let mut a = Estimator::new(model.clone(), EstimatorOptions::default()).unwrap();
+        let mut b = Estimator::new(model.clone(), EstimatorOptions::default()).unwrap();
+        let h = trial.time[1] - trial.time[0];
+        let push = [0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        assert_eq!(push.len(), a.ny());
+        // (marker frame, excitation frame, F_ext, evaluations the step must add).
+        let mut plan: Vec<(usize, usize, bool, u64)> = (1200..1204).map(|k| (k, k, false, 1)).collect();
+        plan.extend((1204..1208).map(|k| (1203, k, false, 0)));
+        plan.extend([(1203, 1208, true, 1), (1203, 1209, true, 0), (1203, 1210, false, 1), (1211, 1211, false, 1)]);
+        for (s, &(ky, ku, loaded, adds)) in plan.iter().enumerate() {
+            let input = StepInput { y: &trial.y[ky], u: &u[ku], f_ext: loaded.then_some(&push[..]), y_dot: None, y_ddot: None };
+            let dt = if s == 0 { 0.0 } else { h };
+            let before = a.geometry_evaluations;
+            let out_a = format!("{:?}", a.step(dt, &input).unwrap());
+            assert_eq!(a.geometry_evaluations - before, adds, "step {s} (markers {ky}, F_ext {loaded})");
+            b.geometry = None;
+            let out_b = format!("{:?}", b.step(dt, &input).unwrap());
+            assert_eq!(out_a, out_b, "step {s}: outputs differ from an estimator that evaluated again");
+            let mut fresh = model.workspace();
+            if loaded {
+                model.evaluate_with_marker_hessians(&a.q, &mut fresh).unwrap();
+                for (m, n) in a.ws.y_hessians.iter().zip(&fresh.y_hessians) {
+                    assert_eq!(format!("{m:?}"), format!("{n:?}"), "step {s}: marker Hessians");
+                }
+            } else {
+                model.evaluate_markers(&a.q, &mut fresh).unwrap();
+                model.evaluate_muscles(&a.q, &mut fresh).unwrap();
+            }
+            let same = |x: &[f64], y: &[f64]| x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+            assert!(same(a.ws.y.as_slice(), fresh.y.as_slice()) && same(a.ws.w.as_slice(), fresh.w.as_slice()), "step {s}: y, W");
+            assert!(same(a.ws.lengths.as_slice(), fresh.lengths.as_slice()) && same(a.ws.b.as_slice(), fresh.b.as_slice()), "step {s}: x, B");
+            for (m, (x, y)) in a.ws.length_hessians.iter().zip(&fresh.length_hessians).enumerate() {
+                assert!(same(x.as_slice(), y.as_slice()), "step {s}: H of muscle {m}");
+            }
+        }
+    }
 
     /// ẋ accumulated over B's columns equals, bit for bit, each muscle's row of B dotted with q̇
     /// by `Iterator::sum` (the formula it replaced), on frames of the default trial.

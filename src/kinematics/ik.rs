@@ -125,6 +125,9 @@ pub struct IkWorkspace {
     /// next solve's first iteration, warm-started there, needs the same Gram matrix.
     gram_at_last: DMatrix<f64>,
     gram_at_last_valid: bool,
+    /// cond(W) computed from `gram_at_last` (valid with it): a solve that returns the q it
+    /// started from unchanged (targets held between frames) reports it again.
+    cond_at_last: f64,
     /// Marker coordinates that are angles (orientation), whose residual is taken modulo 2π.
     angle: Vec<bool>,
 }
@@ -152,6 +155,7 @@ impl IkWorkspace {
             off: vec![0.0; 3 * nq],
             gram_at_last: DMatrix::zeros(nq, nq),
             gram_at_last_valid: false,
+            cond_at_last: f64::NAN,
             angle: model.marker_coordinates.iter().map(|c| matches!(c.kind, MarkerCoordinateKind::Orientation { .. })).collect(),
         }
     }
@@ -194,6 +198,9 @@ impl Model {
         ws.last_valid = false;
         // The first iteration's W is W at the last returned q only on a warm start.
         let mut gram_cached = warm && ws.gram_at_last_valid;
+        // With no iteration the returned q is this one, bit for bit: W, its Gram matrix and
+        // cond(W) are those of the last solve.
+        let held = gram_cached;
         ws.gram_at_last_valid = false;
         if !warm {
             self.evaluate_markers(q, &mut ws.model)?;
@@ -301,9 +308,12 @@ impl Model {
         ws.last_q.copy_from_slice(q);
         ws.last_valid = true;
         let cond_w = if opts.compute_condition {
-            gram(&ws.model.w, &mut ws.gram_at_last);
+            if !(held && iterations == 0) {
+                gram(&ws.model.w, &mut ws.gram_at_last);
+                ws.cond_at_last = condition_from_gram(&ws.gram_at_last, &mut ws.wtw, &mut ws.eig, &mut ws.off);
+            }
             ws.gram_at_last_valid = true;
-            condition_from_gram(&ws.gram_at_last, &mut ws.wtw, &mut ws.eig, &mut ws.off)
+            ws.cond_at_last
         } else {
             f64::NAN
         };
