@@ -19,6 +19,9 @@ use nalgebra::{DMatrix, DVector};
 #[derive(Clone, Debug)]
 pub struct ScalarScratch {
     pub(crate) rel: Vec<usize>,
+    /// Per body (index `bodies.len()` for ground), the motions that move it, ascending: what
+    /// `rel` becomes for a marker on that body (a copy instead of a test of every motion).
+    moving: Vec<Vec<usize>>,
     pub(crate) d0: Vec<V3>,
     pub(crate) d1: Vec<V3>,
     pub(crate) g: Vec<f64>,
@@ -32,7 +35,9 @@ pub struct ScalarScratch {
 impl ScalarScratch {
     pub fn new(model: &Model) -> ScalarScratch {
         let ne = model.elems.len();
-        ScalarScratch { rel: Vec::with_capacity(ne), d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne], cross: vec![V3::zeros(); ne * ne], cached: None }
+        let bodies = (0..model.bodies.len()).map(Some).chain([None]);
+        let moving = bodies.map(|b| (0..ne).filter(|&k| model.moves(k, b)).collect()).collect();
+        ScalarScratch { rel: Vec::with_capacity(ne), moving, d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne], cross: vec![V3::zeros(); ne * ne], cached: None }
     }
 }
 
@@ -55,7 +60,7 @@ pub(crate) fn marker_coordinates(
             MarkerCoordinateKind::Orientation { body, .. } => *body,
         };
         s.rel.clear();
-        s.rel.extend((0..model.elems.len()).filter(|&k| model.moves(k, body)));
+        s.rel.extend_from_slice(&s.moving[body.unwrap_or(model.bodies.len())]);
         let r = s.rel.len();
         let want_h = hy.is_some();
         match &mc.kind {
