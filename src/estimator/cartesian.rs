@@ -29,6 +29,10 @@ pub struct CartesianStiffness {
     tmp: DMatrix<f64>,
     k_y: DMatrix<f64>,
     condition: f64,
+    /// The W that `w_inv`, `w_inv_t` and `condition` belong to, when `inverse_of` is true: the
+    /// next W equal to it bit for bit (held markers, a pose at rest) needs no elimination.
+    inverted: Vec<f64>,
+    inverse_of: bool,
 }
 
 /// One step's data for [`CartesianStiffness::compute`].
@@ -64,6 +68,8 @@ impl CartesianStiffness {
             tmp: z(),
             k_y: z(),
             condition: f64::NAN,
+            inverted: vec![0.0; k * k],
+            inverse_of: false,
         }
     }
 
@@ -88,7 +94,19 @@ impl CartesianStiffness {
             }
         }
 
-        self.invert(inp.jacobian)?;
+        let w = inp.jacobian.as_slice();
+        if !(self.inverse_of && self.inverted.iter().zip(w).all(|(a, b)| a.to_bits() == b.to_bits())) {
+            self.inverse_of = false;
+            self.invert(inp.jacobian)?;
+            let (inv, inv_t) = (self.w_inv.as_slice(), self.w_inv_t.as_mut_slice());
+            for a in 0..k {
+                for b in 0..k {
+                    inv_t[b * k + a] = inv[a * k + b];
+                }
+            }
+            self.inverted.copy_from_slice(w);
+            self.inverse_of = true;
+        }
 
         // k × k both (checked above).
         self.reduced.as_mut_slice().copy_from_slice(inp.joint_stiffness.as_slice());
@@ -109,12 +127,7 @@ impl CartesianStiffness {
         // K_y[a, c] = Σ_b W⁻¹[b, a] tmp[b, c], as a sum of columns of W⁻ᵀ (contiguous axpys over
         // a that vectorise, instead of k² serial dot products), each entry from −0.0 and over b
         // ascending: bit for bit the `Iterator::sum` of the products.
-        let inv_t = self.w_inv_t.as_mut_slice();
-        for a in 0..k {
-            for b in 0..k {
-                inv_t[b * k + a] = inv[a * k + b];
-            }
-        }
+        let inv_t = self.w_inv_t.as_slice();
         let tmp = self.tmp.as_slice();
         let ky = self.k_y.as_mut_slice();
         ky.fill(-0.0);
@@ -377,6 +390,49 @@ mod tests {
             assert_eq!(k_y, k_y.transpose(), "case {index}: K_y not symmetric");
             let want_cond = w.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max) * inv.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max);
             assert!((c.condition() - want_cond).abs() <= 1e-9 * want_cond, "case {index}: cond {} against {want_cond}", c.condition());
+        }
+    }
+
+    /// A W equal bit for bit to the last inverted one reuses W⁻¹: K_y and cond₁(W) equal, bit for
+    /// bit, those of an instance that never saw a W, whatever came between (another R, an F_ext, a
+    /// singular W, which stays an error when it comes again).
+    #[test]
+    fn a_held_jacobian_gives_the_results_of_a_fresh_inversion_bit_for_bit() {
+        let model = crate::model::default::default_model();
+        let trial = crate::trial::default_trial();
+        let mut ws = model.ik_workspace();
+        let mut q = model.default_q();
+        let mut ws_at = |k: usize| {
+            model.inverse_kinematics(&trial.y[k], &mut q, &crate::kinematics::IkOptions::default(), &mut ws).expect("IK");
+            ws.evaluation().w.clone()
+        };
+        let (w1, w2) = (ws_at(1200), ws_at(1300));
+        let mut singular = w1.clone();
+        singular.set_column(3, &w1.column(2));
+        let r = |s: f64| DMatrix::from_fn(15, 15, |i, j| s / (1.0 + (i + j) as f64));
+        let hessians: Vec<DMatrix<f64>> = (0..15).map(|i| DMatrix::from_fn(15, 15, |a, b| 0.01 * (i + a + b) as f64)).collect();
+        let (none, pushed) = (vec![0.0; 15], {
+            let mut f = vec![0.0; 15];
+            f[4] = 7.0;
+            f
+        });
+        let mut held = CartesianStiffness::new(15);
+        let plan = [(&w1, 100.0, &none), (&w1, 140.0, &none), (&w1, 140.0, &pushed), (&singular, 90.0, &none), (&singular, 90.0, &none), (&w1, 80.0, &none), (&w2, 80.0, &pushed), (&w2, 60.0, &none)];
+        for (step, (w, scale, f)) in plan.into_iter().enumerate() {
+            let rs = r(scale);
+            let input = CartesianInput { joint_stiffness: &rs, jacobian: w, marker_hessians: &hessians, external_force: f };
+            let mut fresh = CartesianStiffness::new(15);
+            match (held.compute(&input).cloned(), fresh.compute(&input).cloned()) {
+                (Ok(a), Ok(b)) => {
+                    assert_eq!(format!("{a:?}"), format!("{b:?}"), "step {step}: K_y");
+                    assert_eq!(held.condition().to_bits(), fresh.condition().to_bits(), "step {step}: cond");
+                }
+                (Err(a), Err(b)) => {
+                    assert!(matches!(a, StiffnessError::SingularJacobian { .. }), "step {step}: {a:?}");
+                    assert_eq!(a, b, "step {step}");
+                }
+                (a, b) => panic!("step {step}: held {a:?}, fresh {b:?}"),
+            }
         }
     }
 
