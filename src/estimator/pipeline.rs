@@ -243,6 +243,8 @@ pub struct Estimator {
     geometry: Option<bool>,
     /// Evaluations `evaluate_at_q` actually ran (the rest found `ws` already at q).
     geometry_evaluations: u64,
+    /// `inertia` is the mass-matrix diagonal at `geometry_q` (a function of q alone, like `ws`).
+    inertia_at_geometry: bool,
     // Per-step scratch.
     q_trial: Vec<f64>,
     qd_in: Vec<f64>,
@@ -348,6 +350,7 @@ impl Estimator {
             geometry_q: vec![0.0; nq],
             geometry: None,
             geometry_evaluations: 0,
+            inertia_at_geometry: false,
             q_trial: vec![0.0; nq],
             qd_in: vec![0.0; nq],
             qdd_in: vec![0.0; nq],
@@ -508,6 +511,7 @@ impl Estimator {
         }
         // Whatever fails below may leave `ws` part-way.
         self.geometry = None;
+        self.inertia_at_geometry = false;
         if marker_hessians {
             self.model.evaluate_with_marker_hessians(&self.q, &mut self.ws)?;
         } else if from_ik {
@@ -558,7 +562,11 @@ impl Estimator {
         check_input("tau_ext", &self.tau_ext, nq)?;
         self.dyn_ws.fk.copy_from(&self.ws.fk);
         self.model.inverse_dynamics_at_fk(qd, qdd, Some(&self.tau_ext), &mut self.dyn_ws, &mut self.tau);
-        self.model.mass_matrix_diagonal_at_fk(&mut self.dyn_ws, &mut self.inertia);
+        if !self.inertia_at_geometry {
+            self.model.mass_matrix_diagonal_at_fk(&mut self.dyn_ws, &mut self.inertia);
+            // `evaluate_at_q` ran for this q: `ws`, and so the dynamics' copy of its kinematics, are there.
+            self.inertia_at_geometry = self.geometry.is_some();
+        }
         if self.contact_columns.ncols() > 0 {
             self.model.contact_columns(&self.ws.fk, &mut self.contact_columns, &mut self.contact_gaps)?;
         }
@@ -640,8 +648,9 @@ mod tests {
     use super::*;
 
     /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and
-    /// skips the paths. What it holds must equal a fresh evaluation at that q, and every output
-    /// must equal, bit for bit, that of a twin estimator made to evaluate at every step. A step
+    /// skips the paths and the joint inertias. What it holds must equal a fresh evaluation at that
+    /// q, and every output must equal, bit for bit, that of a twin estimator made to evaluate both
+    /// at every step. A step
     /// that needs the marker Hessians (a non-zero F_ext) evaluates again, once, and a moved q
     /// evaluates again.
     #[test]
@@ -664,7 +673,7 @@ mod tests {
             let before = a.geometry_evaluations;
             let out_a = format!("{:?}", a.step(dt, &input).unwrap());
             assert_eq!(a.geometry_evaluations - before, adds, "step {s} (markers {ky}, F_ext {loaded})");
-            b.geometry = None;
+            (b.geometry, b.inertia_at_geometry) = (None, false);
             let out_b = format!("{:?}", b.step(dt, &input).unwrap());
             assert_eq!(out_a, out_b, "step {s}: outputs differ from an estimator that evaluated again");
             let mut fresh = model.workspace();
