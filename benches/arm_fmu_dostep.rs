@@ -2,7 +2,8 @@
 //! 39 muscles) at the default trial's frame rate (h = 1.2 s / 2999 = 0.4 ms),
 //! through the exported C functions as an importer calls them. Each iteration
 //! sets the next frame of the reaching trial (y and the synthetic excitations u;
-//! the frames run forward then backward so consecutive inputs stay one frame apart).
+//! the frames run forward then backward so consecutive inputs stay one frame apart), and the
+//! same frames held for four steps of 0.1 ms each (a zero-order hold).
 use std::hint::black_box;
 
 use armstiff::arm_fmu::ArmStiffnessModel;
@@ -87,6 +88,51 @@ fn bench(c: &mut Criterion) {
             }
             fmi2FreeInstance(comp);
         }
+    }
+    // Frames 1201–1599 with each frame's markers and excitations held for HOLD communication
+    // steps of h/HOLD (a zero-order hold of the 2500 Hz stream by an importer stepping at 10 kHz),
+    // rewound at frame 1600: the held steps reuse the model evaluation at their q (README, "Held
+    // inputs"), the first step of each frame does not.
+    const HOLD: usize = 4;
+    unsafe {
+        let inst = common::instantiate(&guid);
+        let comp = inst.comp;
+        fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[0].as_ptr());
+        fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[0].as_ptr());
+        assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
+        let mut t = 0.0;
+        for (k, (y, u)) in trial.y.iter().zip(&excitations).enumerate().take(1201).skip(1) {
+            fmi2SetReal(comp, y_vrs.as_ptr(), 15, y.as_ptr());
+            fmi2SetReal(comp, u_vrs.as_ptr(), 39, u.as_ptr());
+            assert_eq!(fmi2DoStep(comp, t, h, 1), Fmi2Status::Ok, "approach frame {k}");
+            t += h;
+        }
+        let mut saved: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(comp, &mut saved), Fmi2Status::Ok);
+        let (t_lo, step) = (t, h / HOLD as f64);
+        let mut held = 0usize;
+        let mut r = [0.0];
+        c.bench_function("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.1ms, inputs held 4 steps, frames 1201-1599", |b| {
+            b.iter(|| {
+                if held == 399 * HOLD {
+                    assert_eq!(fmi2SetFMUstate(comp, saved), Fmi2Status::Ok);
+                    held = 0;
+                    t = t_lo;
+                }
+                let k = 1201 + held / HOLD;
+                fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[k].as_ptr());
+                fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[k].as_ptr());
+                let s = fmi2DoStep(comp, black_box(t), step, 1);
+                assert_eq!(s, Fmi2Status::Ok, "frame {k}, held step {}", held % HOLD);
+                t += step;
+                held += 1;
+                fmi2GetReal(comp, [r_elbow].as_ptr(), 1, r.as_mut_ptr());
+                black_box(r[0])
+            })
+        });
+        fmi2FreeFMUstate(comp, &mut saved);
+        fmi2FreeInstance(comp);
     }
 }
 
