@@ -237,6 +237,8 @@ pub struct Estimator {
     f_ext: Vec<f64>,
     scalars: StepScalars,
     qp_solves: u32,
+    /// Active-set iterations of the force QP's fast path in the last step (both forms).
+    qp_iterations: u32,
     /// `ws` holds the evaluation at `geometry_q` (bit for bit), with the marker Hessians when
     /// `Some(true)`; None: not known. See `evaluate_at_q`.
     geometry_q: Vec<f64>,
@@ -347,6 +349,7 @@ impl Estimator {
             f_ext: vec![0.0; ny],
             scalars: StepScalars { cond_w: f64::NAN, ..StepScalars::default() },
             qp_solves: 0,
+            qp_iterations: 0,
             geometry_q: vec![0.0; nq],
             geometry: None,
             geometry_evaluations: 0,
@@ -579,6 +582,7 @@ impl Estimator {
             contact_columns: (self.contact_columns.ncols() > 0).then_some(&self.contact_columns),
         })?;
         self.qp_solves = report.clarabel_solves;
+        self.qp_iterations = report.active_set_iterations;
         self.stiffness.assemble(&StiffnessInput {
             moment_arms: &self.r,
             hessians: &self.ws.length_hessians,
@@ -646,6 +650,34 @@ impl Estimator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Backwards along the default trial (frames 1599 → 1201 after the whole reach forward) the
+    /// torques are out of reach and the penalised answer's own residual does not prove it, so
+    /// every step runs the steep penalised form for its Farkas test. Started from its own working
+    /// set of the step before, the fast path takes 1.4 active-set iterations a step here (both
+    /// forms); started from the penalised form's working set, as it was before, 7.4.
+    #[test]
+    fn the_steep_farkas_solve_starts_from_its_own_last_working_set() {
+        let trial = crate::trial::default_trial();
+        let model = crate::model::default::default_model();
+        let u = default_trial_excitations(&model, &trial);
+        let mut est = Estimator::new(model, EstimatorOptions::default()).unwrap();
+        let h = trial.time[1] - trial.time[0];
+        let n = trial.time.len();
+        let frames: Vec<usize> = (0..n).chain((1201..n - 1).rev()).collect();
+        let (mut iterations, mut steps) = (0u32, 0u32);
+        for (s, &k) in frames.iter().enumerate() {
+            let out = est.step(if s == 0 { 0.0 } else { h }, &StepInput { y: &trial.y[k], u: &u[k], f_ext: None, y_dot: None, y_ddot: None }).unwrap();
+            if k < 1600 && s >= n {
+                assert_eq!((out.qp_status, out.qp_solves), (1, 0), "frame {k} backwards: penalised, by the fast path");
+                iterations += est.qp_iterations;
+                steps += 1;
+            }
+        }
+        assert_eq!(steps, 399);
+        let mean = f64::from(iterations) / f64::from(steps);
+        assert!(mean <= 2.5, "{mean} active-set iterations a step backwards over frames 1599-1201");
+    }
 
     /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and
     /// skips the paths and the joint inertias. What it holds must equal a fresh evaluation at that
