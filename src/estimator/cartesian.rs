@@ -7,7 +7,7 @@
 //! R = ∂(WᵀF)/∂q with dF = K_y dy the force needed to deflect the markers by dy:
 //! R = Wᵀ K_y W + Σ_i F_i ∂²y_i/∂q∂q (the geometric term K_g of Chen & Kao 2000), and therefore
 //! K_y = W⁻ᵀ (R − Σ_i F_i ∂²y_i/∂q∂q) W⁻¹.
-use crate::kinematics::linalg::one_norm;
+use crate::kinematics::linalg::{one_norm, same_bits};
 use super::stiffness::{check_mat, check_vec, mirror_lower, StiffnessError};
 use nalgebra::DMatrix;
 
@@ -95,7 +95,7 @@ impl CartesianStiffness {
         }
 
         let w = inp.jacobian.as_slice();
-        if !(self.inverse_of && self.inverted.iter().zip(w).all(|(a, b)| a.to_bits() == b.to_bits())) {
+        if !(self.inverse_of && same_bits(&self.inverted, w)) {
             self.inverse_of = false;
             self.invert(inp.jacobian)?;
             let (inv, inv_t) = (self.w_inv.as_slice(), self.w_inv_t.as_mut_slice());

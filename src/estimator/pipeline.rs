@@ -30,6 +30,7 @@ use crate::estimator::differentiator::{DerivativeSource, Differentiator};
 use crate::estimator::joint_pt::{CoordinateKind, JointPt, JointPtAnalyser, JointPtInput};
 use crate::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
 use crate::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use crate::kinematics::linalg::same_bits;
 use crate::kinematics::{IkOptions, IkWorkspace};
 use crate::model::error::check_input;
 use crate::model::format::CoordinateKind as ModelCoordinateKind;
@@ -509,7 +510,7 @@ impl Estimator {
     /// importer stepping finer than its marker stream, with a zero-order hold; a pose at rest)
     /// skip the muscle paths and their Hessians, with the same values.
     fn evaluate_at_q(&mut self, from_ik: bool, marker_hessians: bool) -> Result<(), EstimatorError> {
-        if self.geometry == Some(marker_hessians) && self.geometry_q.iter().zip(&self.q).all(|(a, b)| a.to_bits() == b.to_bits()) {
+        if self.geometry == Some(marker_hessians) && same_bits(&self.geometry_q, &self.q) {
             return Ok(());
         }
         // Whatever fails below may leave `ws` part-way.

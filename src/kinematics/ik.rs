@@ -5,7 +5,7 @@
 //! The residual r = y_target − y(q) mixes units: metres for position entries
 //! and radians for angle entries (1 mm weighs like 1 mrad); norms are the
 //! plain Euclidean norm of r in those units.
-use super::linalg::{cholesky_solve, condition_from_gram, condition_number, gram};
+use super::linalg::{cholesky_solve, condition_from_gram, condition_number, gram, same_bits};
 use crate::model::compile::{MarkerCoordinateKind, Model};
 use crate::model::error::{check_input, EvalError};
 use crate::model::workspace::ModelWorkspace;
@@ -194,7 +194,7 @@ impl Model {
                 start_clamped += 1;
             }
         }
-        let warm = ws.last_valid && ws.last_q.len() == nq && ws.last_q.iter().zip(q.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
+        let warm = ws.last_valid && same_bits(&ws.last_q, q);
         ws.last_valid = false;
         // The first iteration's W is W at the last returned q only on a warm start.
         let mut gram_cached = warm && ws.gram_at_last_valid;

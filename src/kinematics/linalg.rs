@@ -96,6 +96,13 @@ fn gram_fixed<const M: usize>(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     }
 }
 
+/// Whether `a` and `b` hold the same values bit for bit (same length; −0.0 and 0.0 differ, a NaN
+/// equals its own bits): the key under which a function of them, computed again, gives the same
+/// bits, so that a kept result may stand in for it (held inputs, warm starts).
+pub(crate) fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
 /// ‖A‖₁, the largest column sum of |a|, of a column-major n × n slice; each column summed from
 /// −0.0 in row order, as `Iterator::sum` does.
 pub(crate) fn one_norm(a: &[f64], n: usize) -> f64 {
@@ -435,6 +442,16 @@ fn condition_of_gram_in_place(wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, of
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn same_bits_tells_apart_what_equality_does_not() {
+        assert!(same_bits(&[1.5, -2.0], &[1.5, -2.0]));
+        assert!(same_bits(&[], &[]));
+        assert!(!same_bits(&[0.0], &[-0.0]), "0 == -0 but their bits differ");
+        assert!(same_bits(&[f64::NAN], &[f64::NAN]), "the same NaN bits are the same input");
+        assert!(!same_bits(&[1.0], &[1.0, 2.0]));
+        assert!(!same_bits(&[1.0], &[1.0 + f64::EPSILON]));
+    }
 
     /// The cyclic-Jacobi eigenvalues the estimator used before the QL rewrite: the reference.
     fn jacobi_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>) {
