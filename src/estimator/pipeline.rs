@@ -683,9 +683,8 @@ mod tests {
     /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and
     /// skips the paths and the joint inertias. What it holds must equal a fresh evaluation at that
     /// q, and every output must equal, bit for bit, that of a twin estimator made to evaluate both
-    /// at every step. A step
-    /// that needs the marker Hessians (a non-zero F_ext) evaluates again, once, and a moved q
-    /// evaluates again.
+    /// at every step. A step that needs the marker Hessians (a non-zero F_ext) evaluates again,
+    /// once, and a moved q evaluates again.
     #[test]
     fn held_markers_reuse_the_evaluation_at_the_same_q_bit_for_bit() {
         let trial = crate::trial::default_trial();
@@ -719,11 +718,10 @@ mod tests {
                 model.evaluate_markers(&a.q, &mut fresh).unwrap();
                 model.evaluate_muscles(&a.q, &mut fresh).unwrap();
             }
-            let same = |x: &[f64], y: &[f64]| x.len() == y.len() && x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
-            assert!(same(a.ws.y.as_slice(), fresh.y.as_slice()) && same(a.ws.w.as_slice(), fresh.w.as_slice()), "step {s}: y, W");
-            assert!(same(a.ws.lengths.as_slice(), fresh.lengths.as_slice()) && same(a.ws.b.as_slice(), fresh.b.as_slice()), "step {s}: x, B");
+            assert!(same_bits(a.ws.y.as_slice(), fresh.y.as_slice()) && same_bits(a.ws.w.as_slice(), fresh.w.as_slice()), "step {s}: y, W");
+            assert!(same_bits(a.ws.lengths.as_slice(), fresh.lengths.as_slice()) && same_bits(a.ws.b.as_slice(), fresh.b.as_slice()), "step {s}: x, B");
             for (m, (x, y)) in a.ws.length_hessians.iter().zip(&fresh.length_hessians).enumerate() {
-                assert!(same(x.as_slice(), y.as_slice()), "step {s}: H of muscle {m}");
+                assert!(same_bits(x.as_slice(), y.as_slice()), "step {s}: H of muscle {m}");
             }
         }
     }
