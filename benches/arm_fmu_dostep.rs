@@ -18,6 +18,42 @@ use criterion::{criterion_group, criterion_main, Criterion};
 
 mod common;
 
+/// The trial's inputs and where they go.
+struct Frames<'a> {
+    y: &'a [[f64; 15]],
+    u: &'a [Vec<f64>],
+    y_vrs: &'a [u32],
+    u_vrs: &'a [u32],
+    /// The trial's frame step, s.
+    h: f64,
+}
+
+impl Frames<'_> {
+    /// Sets frame k's y and u.
+    unsafe fn set(&self, comp: Fmi2Component, k: usize) {
+        fmi2SetReal(comp, self.y_vrs.as_ptr(), 15, self.y[k].as_ptr());
+        fmi2SetReal(comp, self.u_vrs.as_ptr(), 39, self.u[k].as_ptr());
+    }
+}
+
+/// An instance initialised at frame 0 and stepped through frames 1..=last at the trial's step;
+/// returns it with its time, s. NULL resource location: the embedded default model, found by
+/// its GUID.
+unsafe fn approach(guid: &str, frames: &Frames<'_>, last: usize) -> (common::Instance, f64) {
+    let inst = common::instantiate(guid);
+    let comp = inst.comp;
+    frames.set(comp, 0);
+    assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
+    assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
+    let mut t = 0.0;
+    for k in 1..=last {
+        frames.set(comp, k);
+        assert_eq!(fmi2DoStep(comp, t, frames.h, 1), Fmi2Status::Ok, "approach frame {k}");
+        t += frames.h;
+    }
+    (inst, t)
+}
+
 fn bench(c: &mut Criterion) {
     let trial = default_trial();
     let excitations = default_trial_excitations(&default_model(), &trial);
@@ -30,6 +66,7 @@ fn bench(c: &mut Criterion) {
     let elbow = default_model().coordinate_index("elbow_rz").expect("elbow_rz");
     let r_elbow = table.fmi2_vr(idx.r, elbow * 15 + elbow);
     let guid = token(ModelKind::ArmStiffness, &model);
+    let frames = Frames { y: &trial.y, u: &excitations, y_vrs: &y_vrs, u_vrs: &u_vrs, h };
     // The whole trial (forward then backward: the backward half is a different, time-reversed
     // motion), and frames 1201–1599 forward only, rewound by fmi2SetFMUstate as
     // `estimator_step` rewinds its estimator, so that the two benches compare like for like.
@@ -38,20 +75,8 @@ fn bench(c: &mut Criterion) {
         ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms frames 1201-1599", 1200, 1600),
     ] {
         unsafe {
-            // NULL resource location: the embedded default model, found by its GUID.
-            let inst = common::instantiate(&guid);
+            let (inst, mut t) = approach(&guid, &frames, lo);
             let comp = inst.comp;
-            fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[0].as_ptr());
-            fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[0].as_ptr());
-            assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
-            assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
-            let mut t = 0.0;
-            for (k, (y, u)) in trial.y.iter().zip(&excitations).enumerate().take(lo + 1).skip(1) {
-                fmi2SetReal(comp, y_vrs.as_ptr(), 15, y.as_ptr());
-                fmi2SetReal(comp, u_vrs.as_ptr(), 39, u.as_ptr());
-                assert_eq!(fmi2DoStep(comp, t, h, 1), Fmi2Status::Ok, "approach frame {k}");
-                t += h;
-            }
             let rewind = lo > 0;
             let mut saved: Fmi2FmuState = std::ptr::null_mut();
             if rewind {
@@ -74,8 +99,7 @@ fn bench(c: &mut Criterion) {
                         forward = true;
                     }
                     k = if forward { k + 1 } else { k - 1 };
-                    fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[k].as_ptr());
-                    fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[k].as_ptr());
+                    frames.set(comp, k);
                     let s = fmi2DoStep(comp, black_box(t), h, 1);
                     assert_eq!(s, Fmi2Status::Ok, "frame {k}");
                     t += h;
@@ -95,19 +119,8 @@ fn bench(c: &mut Criterion) {
     // inputs"), the first step of each frame does not.
     const HOLD: usize = 4;
     unsafe {
-        let inst = common::instantiate(&guid);
+        let (inst, mut t) = approach(&guid, &frames, 1200);
         let comp = inst.comp;
-        fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[0].as_ptr());
-        fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[0].as_ptr());
-        assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
-        let mut t = 0.0;
-        for (k, (y, u)) in trial.y.iter().zip(&excitations).enumerate().take(1201).skip(1) {
-            fmi2SetReal(comp, y_vrs.as_ptr(), 15, y.as_ptr());
-            fmi2SetReal(comp, u_vrs.as_ptr(), 39, u.as_ptr());
-            assert_eq!(fmi2DoStep(comp, t, h, 1), Fmi2Status::Ok, "approach frame {k}");
-            t += h;
-        }
         let mut saved: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(comp, &mut saved), Fmi2Status::Ok);
         let (t_lo, step) = (t, h / HOLD as f64);
@@ -121,8 +134,7 @@ fn bench(c: &mut Criterion) {
                     t = t_lo;
                 }
                 let k = 1201 + held / HOLD;
-                fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[k].as_ptr());
-                fmi2SetReal(comp, u_vrs.as_ptr(), 39, excitations[k].as_ptr());
+                frames.set(comp, k);
                 let s = fmi2DoStep(comp, black_box(t), step, 1);
                 assert_eq!(s, Fmi2Status::Ok, "frame {k}, held step {}", held % HOLD);
                 t += step;
