@@ -108,6 +108,12 @@ pub struct StiffnessAssembler {
     nonzero: Vec<usize>,
     /// One muscle's moment arms at its crossings (scratch, k).
     arms: Vec<f64>,
+    /// The three force sets' sums side by side (lanes EST, MIN, MAX and a zero pad), k×k
+    /// column-major: one muscle's term adds to all three in one vector operation, the same
+    /// products and sums lane by lane as three separate matrices.
+    lanes: Vec<Lanes>,
+    /// The lane sums run compiled for AVX2 (the CPU has it).
+    avx2: bool,
     /// Per muscle the coordinates it crosses (sorted), concatenated; `cross_start[i]..cross_start[i + 1]`.
     /// None: dense (every coordinate).
     crossings: Option<Crossings>,
@@ -212,6 +218,121 @@ pub(super) fn check_mat(what: &'static str, a: &DMatrix<f64>, rows: usize, cols:
     first_non_finite(what, a.as_slice())
 }
 
+/// An entry of the three force sets (EST, MIN, MAX) and a pad lane, aligned for one 256-bit
+/// vector.
+type Lanes = [f64; 4];
+
+/// acc += x·v lane by lane (x·v then the sum: no fused multiply-add, as in scalar Rust).
+#[inline(always)]
+fn add_scaled(acc: &mut Lanes, x: f64, v: &Lanes) {
+    for l in 0..4 {
+        acc[l] += x * v[l];
+    }
+}
+
+/// Γ's lower triangle for the three force sets (`sets`: Φ, Φ_min, Φ_max) into `acc` (zero on
+/// entry): Σ_m Φ_m H_m over each muscle's crossings block, or over the whole lower triangle
+/// without declared crossings.
+#[inline(always)]
+fn geometric_lanes(acc: &mut [Lanes], hessians: &[DMatrix<f64>], sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
+    for (i, h) in hessians.iter().enumerate() {
+        let p = [sets[0][i], sets[1][i], sets[2][i], 0.0];
+        let hs = h.as_slice();
+        // The lower triangle only (rows a ≥ b of column b), mirrored by the caller: H_m is
+        // symmetric, so the upper triangle would repeat the same sums.
+        match crossings {
+            None => {
+                for b in 0..k {
+                    let span = b * k + b..(b + 1) * k;
+                    for (c, &hv) in acc[span.clone()].iter_mut().zip(&hs[span]) {
+                        add_scaled(c, hv, &p);
+                    }
+                }
+            }
+            Some(c) => {
+                // Only the crossings' block of H_m is non-zero (declared, see `with_crossings`).
+                let cols = &c.coords[c.start[i]..c.start[i + 1]];
+                for (ib, &b) in cols.iter().enumerate() {
+                    let (h_col, acc_col) = (&hs[b * k..(b + 1) * k], &mut acc[b * k..(b + 1) * k]);
+                    // `cols` is sorted: from ib on, a ≥ b.
+                    for &a in &cols[ib..] {
+                        add_scaled(&mut acc_col[a], h_col[a], &p);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// [`geometric_lanes`] compiled for AVX2: one 256-bit multiply and add an entry.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn geometric_lanes_avx2(acc: &mut [Lanes], hessians: &[DMatrix<f64>], sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
+    geometric_lanes(acc, hessians, sets, crossings, k);
+}
+
+/// Adds rᵀK_M r = Σ_i K_i r_iᵀ r_i (`km`: K_M of the three force sets) to the lower triangle in
+/// `acc`, over each muscle's non-zero moment arms (few per muscle), gathered once per muscle into
+/// `arms` (slices: no index checks in the inner loops). `nonzero` and `arms` are scratch (k).
+#[inline(always)]
+fn muscle_lanes(acc: &mut [Lanes], r: &DMatrix<f64>, km: [&[f64]; 3], crossings: Option<&Crossings>, scratch: (&mut [usize], &mut [f64]), m: usize, k: usize) {
+    let (nonzero, arms) = scratch;
+    let rs = r.as_slice();
+    for i in 0..m {
+        let cols: &[usize] = match crossings {
+            Some(c) => &c.coords[c.start[i]..c.start[i + 1]],
+            None => {
+                let mut nnz = 0;
+                for j in 0..k {
+                    if rs[j * m + i] != 0.0 {
+                        nonzero[nnz] = j;
+                        nnz += 1;
+                    }
+                }
+                &nonzero[..nnz]
+            }
+        };
+        let arms = &mut arms[..cols.len()];
+        for (x, &c) in arms.iter_mut().zip(cols) {
+            *x = rs[c * m + i];
+        }
+        // The three force sets in one pass (each entry gets the same single term per muscle).
+        let km = [km[0][i], km[1][i], km[2][i], 0.0];
+        // Lower triangle (a ≥ c: `cols` is sorted), mirrored by the caller.
+        for (ic, (&c, &rc)) in cols.iter().zip(arms.iter()).enumerate() {
+            let kc = km.map(|x| x * rc);
+            let acc_col = &mut acc[c * k..(c + 1) * k];
+            for (&a, &ra) in cols[ic..].iter().zip(&arms[ic..]) {
+                add_scaled(&mut acc_col[a], ra, &kc);
+            }
+        }
+    }
+}
+
+/// [`muscle_lanes`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn muscle_lanes_avx2(acc: &mut [Lanes], r: &DMatrix<f64>, km: [&[f64]; 3], crossings: Option<&Crossings>, scratch: (&mut [usize], &mut [f64]), m: usize, k: usize) {
+    muscle_lanes(acc, r, km, crossings, scratch, m, k);
+}
+
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// Which of the three force sets.
 const EST: usize = 0;
 const MIN: usize = 1;
@@ -229,6 +350,8 @@ impl StiffnessAssembler {
             joint: [z(), z(), z()],
             nonzero: vec![0; k],
             arms: vec![0.0; k],
+            lanes: vec![[0.0; 4]; k * k],
+            avx2: avx2_available(),
             crossings: None,
         }
     }
@@ -322,45 +445,22 @@ impl StiffnessAssembler {
             }
         }
         // Γ for the three force sets in one pass over the Hessians.
-        let [g0, g1, g2] = &mut self.gamma_mat;
-        let (g0, g1, g2) = (g0.as_mut_slice(), g1.as_mut_slice(), g2.as_mut_slice());
-        g0.fill(0.0);
-        g1.fill(0.0);
-        g2.fill(0.0);
-        for (i, h) in inp.hessians.iter().enumerate() {
-            let (p0, p1, p2) = (inp.phi[i], inp.phi_min[i], inp.phi_max[i]);
-            let hs = h.as_slice();
-            // The lower triangle only (rows a ≥ b of column b), mirrored below: H_m is symmetric,
-            // so the upper triangle would repeat the same sums.
-            match &self.crossings {
-                None => {
-                    for b in 0..k {
-                        let span = b * k + b..(b + 1) * k;
-                        let (h_col, c0, c1, c2) = (&hs[span.clone()], &mut g0[span.clone()], &mut g1[span.clone()], &mut g2[span]);
-                        for (n, &hv) in h_col.iter().enumerate() {
-                            c0[n] += p0 * hv;
-                            c1[n] += p1 * hv;
-                            c2[n] += p2 * hv;
-                        }
-                    }
-                }
-                Some(c) => {
-                    // Only the crossings' block of H_m is non-zero (declared, see `with_crossings`).
-                    let cols = &c.coords[c.start[i]..c.start[i + 1]];
-                    for (ib, &b) in cols.iter().enumerate() {
-                        let (h_col, c0, c1, c2) = (&hs[b * k..(b + 1) * k], &mut g0[b * k..(b + 1) * k], &mut g1[b * k..(b + 1) * k], &mut g2[b * k..(b + 1) * k]);
-                        // `cols` is sorted: from ib on, a ≥ b.
-                        for &a in &cols[ib..] {
-                            let hv = h_col[a];
-                            c0[a] += p0 * hv;
-                            c1[a] += p1 * hv;
-                            c2[a] += p2 * hv;
-                        }
-                    }
-                }
-            }
+        let acc = &mut self.lanes[..];
+        acc.fill([0.0; 4]);
+        let sets = [inp.phi, inp.phi_min, inp.phi_max];
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is set only where the CPU has AVX2.
+            unsafe { geometric_lanes_avx2(acc, inp.hessians, sets, self.crossings.as_ref(), k) }
+        } else {
+            geometric_lanes(acc, inp.hessians, sets, self.crossings.as_ref(), k);
         }
-        for g in &mut self.gamma_mat {
+        #[cfg(not(target_arch = "x86_64"))]
+        geometric_lanes(acc, inp.hessians, sets, self.crossings.as_ref(), k);
+        for (s, g) in self.gamma_mat.iter_mut().enumerate() {
+            for (x, l) in g.as_mut_slice().iter_mut().zip(acc.iter()) {
+                *x = l[s];
+            }
             mirror_lower(g.as_mut_slice(), k);
         }
         // Finite Φ and finite H give a finite Γ (short of overflow, also worth refusing): so a
@@ -371,47 +471,24 @@ impl StiffnessAssembler {
                 first_non_finite("geometric stiffness (overflow)", g.as_slice())?;
             }
         }
-        for s in 0..3 {
-            self.joint[s].as_mut_slice().copy_from_slice(self.gamma_mat[s].as_slice());
+        // R = Γ + rᵀK_M r: the muscle terms go on in the lanes, after Γ's sums (the same order as
+        // adding them to a copy of Γ).
+        let acc = &mut self.lanes[..];
+        let km = [&self.k_m[EST][..], &self.k_m[MIN][..], &self.k_m[MAX][..]];
+        let scratch = (&mut self.nonzero[..], &mut self.arms[..]);
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: as above.
+            unsafe { muscle_lanes_avx2(acc, r, km, self.crossings.as_ref(), scratch, m, k) }
+        } else {
+            muscle_lanes(acc, r, km, self.crossings.as_ref(), scratch, m, k);
         }
-        // rᵀK_M r = Σ_i K_i r_iᵀ r_i over each muscle's non-zero moment arms (few per muscle),
-        // gathered once per muscle into `arms` (slices: no index checks in the inner loops).
-        let rs = r.as_slice();
-        for i in 0..m {
-            let cols: &[usize] = match &self.crossings {
-                Some(c) => &c.coords[c.start[i]..c.start[i + 1]],
-                None => {
-                    let mut nnz = 0;
-                    for j in 0..k {
-                        if rs[j * m + i] != 0.0 {
-                            self.nonzero[nnz] = j;
-                            nnz += 1;
-                        }
-                    }
-                    &self.nonzero[..nnz]
-                }
-            };
-            let arms = &mut self.arms[..cols.len()];
-            for (x, &c) in arms.iter_mut().zip(cols) {
-                *x = rs[c * m + i];
+        #[cfg(not(target_arch = "x86_64"))]
+        muscle_lanes(acc, r, km, self.crossings.as_ref(), scratch, m, k);
+        for (s, j) in self.joint.iter_mut().enumerate() {
+            for (x, l) in j.as_mut_slice().iter_mut().zip(acc.iter()) {
+                *x = l[s];
             }
-            // The three force sets in one pass (each entry gets the same single term per muscle).
-            let (km0, km1, km2) = (self.k_m[EST][i], self.k_m[MIN][i], self.k_m[MAX][i]);
-            let [j0, j1, j2] = &mut self.joint;
-            let (j0, j1, j2) = (j0.as_mut_slice(), j1.as_mut_slice(), j2.as_mut_slice());
-            // Lower triangle (a ≥ c: `cols` is sorted), mirrored below.
-            for (ic, (&c, &rc)) in cols.iter().zip(arms.iter()).enumerate() {
-                let (kc0, kc1, kc2) = (km0 * rc, km1 * rc, km2 * rc);
-                let range = c * k..(c + 1) * k;
-                let (c0, c1, c2) = (&mut j0[range.clone()], &mut j1[range.clone()], &mut j2[range]);
-                for (&a, &ra) in cols[ic..].iter().zip(&arms[ic..]) {
-                    c0[a] += ra * kc0;
-                    c1[a] += ra * kc1;
-                    c2[a] += ra * kc2;
-                }
-            }
-        }
-        for j in &mut self.joint {
             mirror_lower(j.as_mut_slice(), k);
         }
         Ok(())
@@ -789,6 +866,60 @@ mod tests {
                 assert_eq!(a, b);
             }
             assert_eq!(dense.muscle_stiffness(), sparse.muscle_stiffness());
+        }
+    }
+
+    /// The three force sets share one lane vector an entry: each set's Γ and R must be the sums of
+    /// one set alone, term by term in muscle order (here three scalar matrices, as before the
+    /// lanes), bit for bit, from the AVX2 build of the sums and from the baseline one.
+    #[test]
+    fn lane_sums_equal_each_force_set_summed_alone_bit_for_bit() {
+        let mut rng = TestRng::new(23);
+        let (m, k) = (39, 15);
+        for case in 0..4 {
+            let (crossings, r, h) = sparse_case(&mut rng, m, k);
+            let lo: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
+            let hi: Vec<f64> = lo.iter().map(|l| l + rng.uniform(0.0, 1000.0)).collect();
+            let phi: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let x0: Vec<f64> = (0..m).map(|_| rng.uniform(0.05, 0.3)).collect();
+            let gamma = 24.5;
+            let inp = input(&r, &h, &phi, &lo, &hi, &x0, gamma);
+            let sets = [&phi, &lo, &hi];
+            for avx2 in [false, avx2_available()] {
+                let mut asm = if case % 2 == 0 { StiffnessAssembler::new(m, k) } else { StiffnessAssembler::with_crossings(m, k, &crossings).expect("crossings") };
+                asm.avx2 = avx2;
+                asm.assemble(&inp).expect("assemble");
+                let got = [(asm.geometric(), asm.joint()), (asm.geometric_min(), asm.joint_min()), (asm.geometric_max(), asm.joint_max())];
+                for (s, (g_got, j_got)) in got.into_iter().enumerate() {
+                    let mut g = DMatrix::<f64>::zeros(k, k);
+                    for i in 0..m {
+                        for b in 0..k {
+                            for a in b..k {
+                                g[(a, b)] += sets[s][i] * h[i][(a, b)];
+                            }
+                        }
+                    }
+                    let mut j = g.clone();
+                    for i in 0..m {
+                        let km = gamma * sets[s][i] / x0[i];
+                        for c in 0..k {
+                            for a in c..k {
+                                if r[(i, c)] != 0.0 && r[(i, a)] != 0.0 {
+                                    j[(a, c)] += r[(i, a)] * (km * r[(i, c)]);
+                                }
+                            }
+                        }
+                    }
+                    for b in 0..k {
+                        for a in b..k {
+                            for (what, want, got) in [("geometric", g[(a, b)], g_got[(a, b)]), ("joint", j[(a, b)], j_got[(a, b)])] {
+                                assert_eq!(want.to_bits(), got.to_bits(), "case {case}, avx2 {avx2}, set {s}, {what} ({a}, {b}): {got} against {want}");
+                                assert_eq!(got.to_bits(), if what == "joint" { j_got[(b, a)] } else { g_got[(b, a)] }.to_bits(), "symmetric");
+                            }
+                        }
+                    }
+                }
+            }
         }
     }
 
