@@ -4,6 +4,7 @@
 //! thin and knows no physics (see `../shared/DESIGN.md` and the README).
 
 // Physics and data, no FFI.
+mod cpu;
 pub mod dynamics;
 pub mod estimator;
 pub mod geometry;

@@ -33,6 +33,8 @@ pub struct CartesianStiffness {
     /// next W equal to it bit for bit (held markers, a pose at rest) needs no elimination.
     inverted: Vec<f64>,
     inverse_of: bool,
+    /// The k = 15 kernels run compiled for AVX2 (the CPU has AVX2 and FMA).
+    avx2: bool,
 }
 
 /// One step's data for [`CartesianStiffness::compute`].
@@ -70,6 +72,7 @@ impl CartesianStiffness {
             condition: f64::NAN,
             inverted: vec![0.0; k * k],
             inverse_of: false,
+            avx2: crate::cpu::has_avx2_fma(),
         }
     }
 
@@ -123,7 +126,7 @@ impl CartesianStiffness {
         let tmp = self.tmp.as_mut_slice();
         tmp.fill(0.0);
         // tmp[:, c] = Σ_b reduced[:, b] · W⁻¹[b, c]
-        accumulate_product(red, inv, tmp, k);
+        accumulate_product(red, inv, tmp, k, self.avx2);
         // K_y[a, c] = Σ_b W⁻¹[b, a] tmp[b, c], as a sum of columns of W⁻ᵀ (contiguous axpys over
         // a that vectorise, instead of k² serial dot products), each entry from −0.0 and over b
         // ascending: bit for bit the `Iterator::sum` of the products.
@@ -131,7 +134,7 @@ impl CartesianStiffness {
         let tmp = self.tmp.as_slice();
         let ky = self.k_y.as_mut_slice();
         ky.fill(-0.0);
-        accumulate_product(inv_t, tmp, ky, k);
+        accumulate_product(inv_t, tmp, ky, k, self.avx2);
         // W⁻ᵀ(R W⁻¹) is symmetric, but its two triangles round differently: the lower one is kept.
         mirror_lower(ky, k);
         Ok(&self.k_y)
@@ -190,6 +193,14 @@ impl CartesianStiffness {
             m[c] = 0.0;
             column[c] = 1.0;
             if k == 15 {
+                #[cfg(target_arch = "x86_64")]
+                if self.avx2 {
+                    // SAFETY: `avx2` is set only where the CPU has AVX2 (`cpu::has_avx2_fma`).
+                    unsafe { eliminate_fixed_avx2(a, m, c, inv_pivot) }
+                } else {
+                    eliminate_fixed::<15>(a, m, c, inv_pivot);
+                }
+                #[cfg(not(target_arch = "x86_64"))]
                 eliminate_fixed::<15>(a, m, c, inv_pivot);
             } else {
                 for col in a.chunks_exact_mut(k) {
@@ -223,6 +234,7 @@ impl CartesianStiffness {
 /// One Gauss–Jordan elimination step of [`CartesianStiffness::invert`] for the default arm's
 /// k = 15, on fixed-size columns (the same operations in the same order, unrolled: the general
 /// loop costs a remainder and a bound per column).
+#[inline(always)]
 fn eliminate_fixed<const K: usize>(a: &mut [f64], m: &[f64], c: usize, inv_pivot: f64) {
     let (cols, _) = a.as_chunks_mut::<K>();
     let Some(m) = m.first_chunk::<K>() else { return };
@@ -235,8 +247,26 @@ fn eliminate_fixed<const K: usize>(a: &mut [f64], m: &[f64], c: usize, inv_pivot
     }
 }
 
-fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize) {
+/// [`eliminate_fixed`] for k = 15 compiled for AVX2: the column updates in 4-lane vectors, the
+/// same operations lane by lane.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn eliminate_fixed_avx2(a: &mut [f64], m: &[f64], c: usize, inv_pivot: f64) {
+    eliminate_fixed::<15>(a, m, c, inv_pivot);
+}
+
+/// out += a·b (k × k, column-major), compiled for AVX2 at k = 15 with `avx2`.
+fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize, avx2: bool) {
     if k == 15 {
+        #[cfg(target_arch = "x86_64")]
+        if avx2 {
+            // SAFETY: the caller passes `avx2` only where the CPU has AVX2 (`cpu::has_avx2_fma`).
+            return unsafe { accumulate_product_avx2(a, b, out) };
+        }
+        let _ = avx2;
         return accumulate_product_fixed::<15>(a, b, out);
     }
     for c in 0..k {
@@ -250,6 +280,15 @@ fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize) {
     }
 }
 
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn accumulate_product_avx2(a: &[f64], b: &[f64], out: &mut [f64]) {
+    accumulate_product_fixed::<15>(a, b, out);
+}
+
+#[inline(always)]
 fn accumulate_product_fixed<const K: usize>(a: &[f64], b: &[f64], out: &mut [f64]) {
     let (a_cols, _) = a.as_chunks::<K>();
     let (b_cols, _) = b.as_chunks::<K>();
@@ -390,6 +429,41 @@ mod tests {
             assert_eq!(k_y, k_y.transpose(), "case {index}: K_y not symmetric");
             let want_cond = w.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max) * inv.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max);
             assert!((c.condition() - want_cond).abs() <= 1e-9 * want_cond, "case {index}: cond {} against {want_cond}", c.condition());
+        }
+    }
+
+    /// The k = 15 kernels compiled for AVX2 give the baseline build's W⁻¹, cond₁(W) and K_y bit
+    /// for bit (the same operations lane by lane), on random W with small diagonals (row
+    /// interchanges) and symmetric R.
+    #[test]
+    fn the_avx2_kernels_give_the_baseline_results_bit_for_bit() {
+        use crate::estimator::test_rng::TestRng;
+        if !crate::cpu::has_avx2_fma() {
+            eprintln!("skipped: this CPU has no AVX2, so only the baseline kernels run");
+            return;
+        }
+        let mut rng = TestRng::new(0x6a56);
+        let n = 15;
+        let hessians = vec![DMatrix::zeros(n, n); n];
+        for case in 0..20 {
+            let mut w = DMatrix::from_fn(n, n, |_, _| rng.uniform(-1.0, 1.0));
+            for i in 0..n {
+                w[(i, i)] *= 1e-3;
+            }
+            let a = DMatrix::from_fn(n, n, |_, _| rng.uniform(-50.0, 50.0));
+            let r = &a + a.transpose();
+            let inp = CartesianInput { joint_stiffness: &r, jacobian: &w, marker_hessians: &hessians, external_force: &vec![0.0; n] };
+            let mut results = Vec::new();
+            for avx2 in [false, true] {
+                let mut c = CartesianStiffness::new(n);
+                c.avx2 = avx2;
+                let k_y = c.compute(&inp).expect("compute").clone();
+                results.push((c.w_inv.clone(), c.condition(), k_y));
+            }
+            let (base, fast) = (&results[0], &results[1]);
+            assert!(same_bits(base.0.as_slice(), fast.0.as_slice()), "case {case}: W⁻¹");
+            assert_eq!(base.1.to_bits(), fast.1.to_bits(), "case {case}: cond");
+            assert!(same_bits(base.2.as_slice(), fast.2.as_slice()), "case {case}: K_y");
         }
     }
 

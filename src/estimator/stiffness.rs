@@ -112,7 +112,7 @@ pub struct StiffnessAssembler {
     /// column-major: one muscle's term adds to all three in one vector operation, the same
     /// products and sums lane by lane as three separate matrices.
     lanes: Vec<Lanes>,
-    /// The lane sums run compiled for AVX2 (the CPU has it).
+    /// The lane sums run compiled for AVX2 (the CPU has AVX2 and FMA).
     avx2: bool,
     /// Per muscle the coordinates it crosses (sorted), concatenated; `cross_start[i]..cross_start[i + 1]`.
     /// None: dense (every coordinate).
@@ -322,17 +322,6 @@ unsafe fn muscle_lanes_avx2(acc: &mut [Lanes], r: &DMatrix<f64>, km: [&[f64]; 3]
     muscle_lanes(acc, r, km, crossings, scratch, m, k);
 }
 
-fn avx2_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 /// Which of the three force sets.
 const EST: usize = 0;
 const MIN: usize = 1;
@@ -351,7 +340,7 @@ impl StiffnessAssembler {
             nonzero: vec![0; k],
             arms: vec![0.0; k],
             lanes: vec![[0.0; 4]; k * k],
-            avx2: avx2_available(),
+            avx2: crate::cpu::has_avx2_fma(),
             crossings: None,
         }
     }
@@ -450,7 +439,7 @@ impl StiffnessAssembler {
         let sets = [inp.phi, inp.phi_min, inp.phi_max];
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
-            // SAFETY: `avx2` is set only where the CPU has AVX2.
+            // SAFETY: `avx2` is set only where the CPU has AVX2 (`cpu::has_avx2_fma`).
             unsafe { geometric_lanes_avx2(acc, inp.hessians, sets, self.crossings.as_ref(), k) }
         } else {
             geometric_lanes(acc, inp.hessians, sets, self.crossings.as_ref(), k);
@@ -885,7 +874,7 @@ mod tests {
             let gamma = 24.5;
             let inp = input(&r, &h, &phi, &lo, &hi, &x0, gamma);
             let sets = [&phi, &lo, &hi];
-            for avx2 in [false, avx2_available()] {
+            for avx2 in [false, crate::cpu::has_avx2_fma()] {
                 let mut asm = if case % 2 == 0 { StiffnessAssembler::new(m, k) } else { StiffnessAssembler::with_crossings(m, k, &crossings).expect("crossings") };
                 asm.avx2 = avx2;
                 asm.assemble(&inp).expect("assemble");

@@ -29,6 +29,27 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// when A is not positive definite. `inv_diag` (≥ n entries) is scratch for
 /// 1/L_ii, which keeps divisions out of the dependent chains.
 pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::has_avx2_fma() {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { cholesky_solve_avx2(a, b, x, inv_diag) };
+    }
+    cholesky_solve_body(a, b, x, inv_diag)
+}
+
+/// [`cholesky_solve`] compiled for AVX2: its dot products and updates in 4-lane vectors, the same
+/// operations in the same order (Rust fuses no multiply-add unasked).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn cholesky_solve_avx2(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
+    cholesky_solve_body(a, b, x, inv_diag)
+}
+
+#[inline(always)]
+fn cholesky_solve_body(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
     let n = a.nrows();
     let inv = &mut inv_diag[..n];
     // A is symmetric, so its column-major storage read row-major is A too.
@@ -65,7 +86,7 @@ pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f6
 }
 
 /// [`dot`] of two fixed-size columns: the same operations in the same order, unrolled.
-#[inline]
+#[inline(always)]
 fn dot_fixed<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     let mut acc = [0.0f64; 4];
     let full = N / 4 * 4;
@@ -81,6 +102,7 @@ fn dot_fixed<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     s
 }
 
+#[inline(always)]
 fn gram_fixed<const M: usize>(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let n = w.ncols();
     let (cols, _) = w.as_slice().as_chunks::<M>();
@@ -112,6 +134,26 @@ pub(crate) fn one_norm(a: &[f64], n: usize) -> f64 {
 /// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
 /// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
 pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::has_avx2_fma() {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { gram_avx2(w, out) };
+    }
+    gram_body(w, out)
+}
+
+/// [`gram`] compiled for AVX2 (the same operations in the same order).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn gram_avx2(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    gram_body(w, out)
+}
+
+#[inline(always)]
+fn gram_body(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let (m, n) = (w.nrows(), w.ncols());
     if m == 15 {
         return gram_fixed::<15>(w, out);
@@ -149,6 +191,7 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: 
 
 /// Householder reduction of the symmetric `a` (destroyed; both triangles are read) to the
 /// tridiagonal (d, e): diagonal d and e[i] coupling i−1 and i (e[0] = 0); n ≥ 1; `scratch` ≥ 2n.
+#[inline(always)]
 fn tridiagonalise(a: &mut DMatrix<f64>, d: &mut [f64], e: &mut [f64], scratch: &mut [f64]) {
     let n = a.nrows();
     let (u, p) = scratch[..2 * n].split_at_mut(n);
@@ -162,6 +205,7 @@ fn tridiagonalise(a: &mut DMatrix<f64>, d: &mut [f64], e: &mut [f64], scratch: &
 /// leaves the rows beyond l as they are: twice the flops of a one-triangle update, but in loops of
 /// one fixed length that vectorise, where the triangle's run over rows and columns of every
 /// length, some with a stride.
+#[inline(always)]
 fn tridiagonalise_columns(s: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64], u: &mut [f64], p: &mut [f64]) {
     for i in (1..n).rev() {
         let l = i - 1;
@@ -207,6 +251,7 @@ fn tridiagonalise_columns(s: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64],
     e[0] = 0.0;
 }
 /// p += A[:, ..cols] u[..cols] for the column-major n×n A (whole columns).
+#[inline(always)]
 fn columns_times(a: &[f64], n: usize, u: &[f64], cols: usize, p: &mut [f64]) {
     if n == 15 {
         return columns_times_fixed::<15>(a, u, cols, p);
@@ -219,6 +264,7 @@ fn columns_times(a: &[f64], n: usize, u: &[f64], cols: usize, p: &mut [f64]) {
 }
 
 /// [`columns_times`] on fixed-size columns (the default arm's n = 15): they vectorise.
+#[inline(always)]
 fn columns_times_fixed<const N: usize>(a: &[f64], u: &[f64], cols: usize, p: &mut [f64]) {
     let (columns, _) = a.as_chunks::<N>();
     let Some(p) = p.first_chunk_mut::<N>() else { return };
@@ -230,6 +276,7 @@ fn columns_times_fixed<const N: usize>(a: &[f64], u: &[f64], cols: usize, p: &mu
 }
 
 /// A[:, j] −= u q_j + q u_j for the columns j < cols of the column-major n×n A (whole columns).
+#[inline(always)]
 fn rank_two_update(a: &mut [f64], n: usize, u: &[f64], q: &[f64], cols: usize) {
     if n == 15 {
         return rank_two_update_fixed::<15>(a, u, q, cols);
@@ -243,6 +290,7 @@ fn rank_two_update(a: &mut [f64], n: usize, u: &[f64], q: &[f64], cols: usize) {
 }
 
 /// [`rank_two_update`] on fixed-size columns (the default arm's n = 15): they vectorise.
+#[inline(always)]
 fn rank_two_update_fixed<const N: usize>(a: &mut [f64], u: &[f64], q: &[f64], cols: usize) {
     let (columns, _) = a.as_chunks_mut::<N>();
     let (Some(u), Some(q)) = (u.first_chunk::<N>(), q.first_chunk::<N>()) else { return };
@@ -378,6 +426,7 @@ fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max:
 /// the tridiagonal QL of [`symmetric_eigenvalues`] as the fallback. Both ends come with an
 /// error of order ε‖a‖, as from QL (tests compare the two), for ≈ 2 n-term recurrences per
 /// iteration instead of QL's n²-ish rotations with a square root and divisions each.
+#[inline(always)]
 fn extreme_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64], positive_semidefinite: bool) -> (f64, f64) {
     let n = a.nrows();
     let d = &mut eig.as_mut_slice()[..n];
@@ -431,7 +480,29 @@ pub fn condition_from_gram(gram: &DMatrix<f64>, scratch: &mut DMatrix<f64>, eig:
 
 /// √(λ_max/λ_min) of WᵀW, destroying it (the eigen-solve works in place).
 fn condition_of_gram_in_place(wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::has_avx2_fma() {
+        // SAFETY: the CPU has AVX2.
+        let (lo, hi) = unsafe { extreme_eigenvalues_avx2(wtw, eig, off) };
+        return condition_of_extremes(lo, hi);
+    }
     let (lo, hi) = extreme_eigenvalues(wtw, eig, off, true);
+    condition_of_extremes(lo, hi)
+}
+
+/// [`extreme_eigenvalues`] of a Gram matrix compiled for AVX2: the Householder reduction's
+/// column operations in 4-lane vectors, the same operations in the same order.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn extreme_eigenvalues_avx2(wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [f64]) -> (f64, f64) {
+    extreme_eigenvalues(wtw, eig, off, true)
+}
+
+/// √(λ_max/λ_min) from the extreme eigenvalues of WᵀW.
+fn condition_of_extremes(lo: f64, hi: f64) -> f64 {
     if lo <= hi * 1e-300 || lo <= 0.0 {
         f64::INFINITY
     } else {
@@ -442,6 +513,44 @@ fn condition_of_gram_in_place(wtw: &mut DMatrix<f64>, eig: &mut DVector<f64>, of
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `gram`, `cholesky_solve` and cond(W) compiled for AVX2 give the baseline build's bits: the
+    /// same operations in the same order, lane by lane. W: random 15 × 15 with small diagonals, and
+    /// 15 × 9 for the general path.
+    #[test]
+    fn the_avx2_builds_give_the_baseline_results_bit_for_bit() {
+        if !crate::cpu::has_avx2_fma() {
+            eprintln!("skipped: this CPU has no AVX2, so only the baseline kernels run");
+            return;
+        }
+        let mut rng = crate::estimator::test_rng::TestRng::new(0x11a9);
+        for (case, (m, n)) in [(15, 15); 12].into_iter().chain([(15, 9), (7, 5)]).enumerate() {
+            let mut w = DMatrix::from_fn(m, n, |_, _| rng.uniform(-1.0, 1.0));
+            for i in 0..n.min(m) {
+                w[(i, i)] *= 1e-2;
+            }
+            let b = DVector::from_fn(n, |_, _| rng.uniform(-1.0, 1.0));
+            let (mut g0, mut g1) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            gram_body(&w, &mut g0);
+            // SAFETY: the CPU has AVX2 (checked above).
+            unsafe { gram_avx2(&w, &mut g1) };
+            assert!(same_bits(g0.as_slice(), g1.as_slice()), "case {case}: WᵀW");
+            let (mut a0, mut a1) = (g0.clone(), g0.clone());
+            let (mut x0, mut x1) = (DVector::zeros(n), DVector::zeros(n));
+            let (mut d0, mut d1) = (vec![0.0; n], vec![0.0; n]);
+            let ok0 = cholesky_solve_body(&mut a0, &b, &mut x0, &mut d0);
+            // SAFETY: as above.
+            let ok1 = unsafe { cholesky_solve_avx2(&mut a1, &b, &mut x1, &mut d1) };
+            assert!(ok0 && ok1, "case {case}: WᵀW is positive definite");
+            assert!(same_bits(x0.as_slice(), x1.as_slice()) && same_bits(a0.as_slice(), a1.as_slice()), "case {case}: Cholesky solve");
+            let (mut e0, mut e1) = (DVector::zeros(n), DVector::zeros(n));
+            let (mut o0, mut o1) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            let base = extreme_eigenvalues(&mut g0.clone(), &mut e0, &mut o0, true);
+            // SAFETY: as above.
+            let fast = unsafe { extreme_eigenvalues_avx2(&mut g0.clone(), &mut e1, &mut o1) };
+            assert_eq!((base.0.to_bits(), base.1.to_bits()), (fast.0.to_bits(), fast.1.to_bits()), "case {case}: extreme eigenvalues {base:?} against {fast:?}");
+        }
+    }
 
     #[test]
     fn same_bits_tells_apart_what_equality_does_not() {

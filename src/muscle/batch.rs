@@ -30,7 +30,7 @@ impl AfBatch {
     /// Room for `lanes` lanes, with the vector path when this CPU has AVX2 and FMA.
     pub fn new(lanes: usize) -> Self {
         let padded = lanes.div_ceil(4) * 4;
-        AfBatch { n: vec![2.0; padded], scale: vec![0.0; padded], f_eff: vec![0.0; padded], out: vec![0.0; padded], simd: simd_available() }
+        AfBatch { n: vec![2.0; padded], scale: vec![0.0; padded], f_eff: vec![0.0; padded], out: vec![0.0; padded], simd: crate::cpu::has_avx2_fma() }
     }
 
     /// Whether `eval` takes the AVX2+FMA path.
@@ -41,7 +41,7 @@ impl AfBatch {
     /// Chooses the scalar path even where the vector path is available (for tests
     /// and comparisons); `true` is ignored where the CPU lacks AVX2 or FMA.
     pub fn set_simd(&mut self, simd: bool) {
-        self.simd = simd && simd_available();
+        self.simd = simd && crate::cpu::has_avx2_fma();
     }
 
     /// Sets lane `i`: exponent n (> 0), scale (> 0) and f_eff (f₀.₅).
@@ -62,24 +62,13 @@ impl AfBatch {
     pub fn eval(&mut self) {
         #[cfg(target_arch = "x86_64")]
         if self.simd {
-            // SAFETY: `simd` is true only when `simd_available()` found AVX2 and FMA.
+            // SAFETY: `simd` is true only when `crate::cpu::has_avx2_fma()` found AVX2 and FMA.
             unsafe { avx2::eval(&self.n, &self.scale, &self.f_eff, &mut self.out) };
             return;
         }
         for (((o, &n), &s), &f) in self.out.iter_mut().zip(&self.n).zip(&self.scale).zip(&self.f_eff) {
             *o = activation_frequency_scaled(n, s, f);
         }
-    }
-}
-
-fn simd_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
     }
 }
 
