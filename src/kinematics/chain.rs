@@ -22,6 +22,7 @@ pub(crate) fn is_simple(model: &Model, rel: &[usize]) -> bool {
 const MAX_COPY: usize = 64;
 
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn add_to_q(
     model: &Model,
     fk: &FkState,

@@ -96,6 +96,42 @@ pub(crate) fn muscle_paths(
     s: &mut PathScratch,
     lengths: &mut DVector<f64>,
     b: &mut DMatrix<f64>,
+    hess: Option<&mut [DMatrix<f64>]>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::cpu::has_avx2_fma() {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { muscle_paths_avx2(model, q, fk, s, lengths, b, hess) };
+    }
+    muscle_paths_body(model, q, fk, s, lengths, b, hess)
+}
+
+/// [`muscle_paths`] compiled for AVX2 (the same operations in the same order).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn muscle_paths_avx2(
+    model: &Model,
+    q: &[f64],
+    fk: &FkState,
+    s: &mut PathScratch,
+    lengths: &mut DVector<f64>,
+    b: &mut DMatrix<f64>,
+    hess: Option<&mut [DMatrix<f64>]>,
+) {
+    muscle_paths_body(model, q, fk, s, lengths, b, hess)
+}
+
+#[inline(always)]
+fn muscle_paths_body(
+    model: &Model,
+    q: &[f64],
+    fk: &FkState,
+    s: &mut PathScratch,
+    lengths: &mut DVector<f64>,
+    b: &mut DMatrix<f64>,
     mut hess: Option<&mut [DMatrix<f64>]>,
 ) {
     b.as_mut_slice().fill(0.0);
@@ -249,6 +285,7 @@ pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s:
 
 /// Length (m) of muscle `m` at q; fills `s.g` (∂x/∂θ over its slots) and,
 /// with `want_h` (paths without wraps only), `s.h` (upper triangle).
+#[inline(always)]
 fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
     let rm = s.r_max;
     s.active.clear();
@@ -333,6 +370,47 @@ fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &
 #[cfg(test)]
 mod tests {
     use crate::model::compile::ElemKind;
+
+    /// The paths compiled for AVX2 give the baseline build's lengths, B and H_m bit for bit, on
+    /// the default arm along the reaching trial.
+    #[test]
+    fn the_avx2_build_gives_the_baseline_lengths_b_and_hessians_bit_for_bit() {
+        use super::*;
+        use crate::kinematics::linalg::same_bits;
+        if !crate::cpu::has_avx2_fma() {
+            eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+            return;
+        }
+        let model = crate::model::default::default_model();
+        let trial = crate::trial::default_trial();
+        let mut ik = model.ik_workspace();
+        let mut q = model.default_q();
+        let mut fk = FkState::new(&model);
+        let (nm, nq) = (model.nm(), model.nq());
+        for k in (0..trial.time.len()).step_by(150) {
+            model.inverse_kinematics(&trial.y[k], &mut q, &crate::kinematics::IkOptions::default(), &mut ik).expect("IK");
+            fk.update(&model, &q);
+            let mut out = Vec::new();
+            for avx2 in [false, true] {
+                let mut s = PathScratch::new(&model);
+                let (mut lengths, mut b) = (DVector::zeros(nm), DMatrix::zeros(nm, nq));
+                let mut h = vec![DMatrix::zeros(nq, nq); nm];
+                if avx2 {
+                    // SAFETY: the CPU has AVX2 (checked above).
+                    unsafe { muscle_paths_avx2(&model, &q, &fk, &mut s, &mut lengths, &mut b, Some(&mut h)) };
+                } else {
+                    muscle_paths_body(&model, &q, &fk, &mut s, &mut lengths, &mut b, Some(&mut h));
+                }
+                out.push((lengths, b, h));
+            }
+            let (base, fast) = (&out[0], &out[1]);
+            assert!(same_bits(base.0.as_slice(), fast.0.as_slice()), "frame {k}: lengths");
+            assert!(same_bits(base.1.as_slice(), fast.1.as_slice()), "frame {k}: B");
+            for (m, (x, y)) in base.2.iter().zip(&fast.2).enumerate() {
+                assert!(same_bits(x.as_slice(), y.as_slice()), "frame {k}: H of muscle {m}");
+            }
+        }
+    }
 
     #[test]
     fn rotation_flag_matches_elem_kind() {

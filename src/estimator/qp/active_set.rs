@@ -877,6 +877,11 @@ fn residual(qp: &BoxQp<'_>, x: &[f64], out: &mut [f64]) {
     let k = out.len();
     let g = qp.g.as_slice();
     if k == 15 {
+        #[cfg(target_arch = "x86_64")]
+        if crate::cpu::has_avx2_fma() {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { residual_avx2(g, x, out) };
+        }
         return residual_fixed::<15>(g, x, out);
     }
     for (i, &xi) in x.iter().enumerate() {
@@ -888,6 +893,18 @@ fn residual(qp: &BoxQp<'_>, x: &[f64], out: &mut [f64]) {
     }
 }
 
+/// [`residual_fixed`] for k = 15 compiled for AVX2: the column updates in 4-lane vectors, the
+/// same operations lane by lane.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn residual_avx2(g: &[f64], x: &[f64], out: &mut [f64]) {
+    residual_fixed::<15>(g, x, out);
+}
+
+#[inline(always)]
 fn residual_fixed<const K: usize>(g: &[f64], x: &[f64], out: &mut [f64]) {
     let (columns, _) = g.as_chunks::<K>();
     let Some(out) = out.first_chunk_mut::<K>() else { return };

@@ -427,3 +427,25 @@ fn no_direction_proves_a_reachable_equality_with_dense_unbounded_columns_infeasi
     }
     assert!(proofs_tested >= 100, "only {proofs_tested} directions had a finite margin");
 }
+
+/// G x − b compiled for AVX2 equals the baseline build's bit for bit (k = 15, random G and x with
+/// zeros, which both skip).
+#[test]
+fn the_avx2_residual_equals_the_baseline_one_bit_for_bit() {
+    if !crate::cpu::has_avx2_fma() {
+        eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+        return;
+    }
+    let mut rng = TestRng::new(0x2e51);
+    let (k, n) = (15, 54);
+    for case in 0..10 {
+        let g: Vec<f64> = (0..k * n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let x: Vec<f64> = (0..n).map(|i| if i % 5 == 0 { 0.0 } else { rng.uniform(-3.0, 3.0) }).collect();
+        let b: Vec<f64> = (0..k).map(|_| rng.uniform(-2.0, 2.0)).collect();
+        let (mut base, mut fast) = (b.iter().map(|v| -v).collect::<Vec<f64>>(), b.iter().map(|v| -v).collect::<Vec<f64>>());
+        residual_fixed::<15>(&g, &x, &mut base);
+        // SAFETY: the CPU has AVX2 (checked above).
+        unsafe { residual_avx2(&g, &x, &mut fast) };
+        assert!(crate::kinematics::linalg::same_bits(&base, &fast), "case {case}: {base:?} against {fast:?}");
+    }
+}
