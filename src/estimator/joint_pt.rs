@@ -265,6 +265,29 @@ impl JointPtAnalyser {
 
     /// Analyses every joint; no allocation.
     pub fn analyse(&mut self, inp: &JointPtInput<'_>) -> Result<&[JointPt], JointPtError> {
+        #[cfg(target_arch = "x86_64")]
+        if crate::cpu::has_avx2_fma() {
+            // SAFETY: the CPU has AVX2.
+            unsafe { self.analyse_avx2(inp)? };
+            return Ok(&self.results);
+        }
+        self.analyse_body(inp)?;
+        Ok(&self.results)
+    }
+
+    /// [`Self::analyse`] compiled for AVX2, the PT module's lumping, roots and interval inlined
+    /// into it: the same operations in the same order.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn analyse_avx2(&mut self, inp: &JointPtInput<'_>) -> Result<(), JointPtError> {
+        self.analyse_body(inp)
+    }
+
+    #[inline(always)]
+    fn analyse_body(&mut self, inp: &JointPtInput<'_>) -> Result<(), JointPtError> {
         let (m, k) = (self.m, self.thresholds.len());
         let r = inp.moment_arms;
         if r.nrows() != m {
@@ -317,7 +340,7 @@ impl JointPtAnalyser {
             }
             self.results[j] = JointPt { slack_units: slack, ..Self::joint(&self.pairs, c_p, inp.inertia[j]) };
         }
-        Ok(&self.results)
+        Ok(())
     }
 
     fn joint(pairs: &[(f64, f64)], c_p: f64, inertia: f64) -> JointPt {
@@ -538,6 +561,34 @@ mod tests {
         assert!(matches!(a.analyse(&JointPtInput { inertia: &[0.1, 0.2], ..base }), Err(JointPtError::Dimension { what: "inertia", .. })));
         assert!(matches!(a.set_threshold(0, -1.0), Err(JointPtError::BadThreshold(_))));
         assert!(a.analyse(&base).is_ok());
+    }
+
+    /// The analysis compiled for AVX2 gives the baseline build's results bit for bit (`Debug`
+    /// prints the shortest text that reads back to the same bits), over damping from far below to
+    /// far above the critical interval (complex pairs and three real roots).
+    #[test]
+    fn the_avx2_build_gives_the_baseline_results_bit_for_bit() {
+        if !crate::cpu::has_avx2_fma() {
+            eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+            return;
+        }
+        let all: Vec<(f64, f64, f64)> = units(&ELBOW).iter().chain(&units(&WRIST)).copied().collect();
+        let m = all.len();
+        let kinds = [CoordinateKind::Revolute, CoordinateKind::Prismatic, CoordinateKind::Revolute];
+        let r = DMatrix::from_fn(m, kinds.len(), |i, j| all[i].2 * (1.0 + 0.3 * j as f64) * if (i + j) % 3 == 0 { 0.0 } else { 1.0 });
+        let ks: Vec<f64> = all.iter().map(|u| u.0).collect();
+        let kp: Vec<f64> = all.iter().map(|u| u.1).collect();
+        let inertia = [0.08, 1.9, 0.004];
+        for scale in [1e-3, 0.1, 1.0, 10.0, 100.0, 1e4] {
+            let cp: Vec<f64> = (0..m).map(|i| scale * (1.5 + 0.1 * i as f64)).collect();
+            let inp = JointPtInput { moment_arms: &r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &inertia };
+            let mut a = JointPtAnalyser::new(m, &kinds);
+            a.analyse_body(&inp).expect("baseline");
+            let base = format!("{:?}", a.results());
+            // SAFETY: the CPU has AVX2 (checked above).
+            unsafe { a.analyse_avx2(&inp) }.expect("AVX2");
+            assert_eq!(base, format!("{:?}", a.results()), "c_p scale {scale}");
+        }
     }
 
     /// Declared crossings change which units each joint scans, never the results: with the

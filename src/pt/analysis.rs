@@ -58,6 +58,7 @@ pub struct PtResponse {
 }
 
 /// Roots, regime, ξ, ω_n and stability of validated parameters, as in [`analyse`].
+#[inline(always)]
 pub fn analyse_response(p: &PtParams) -> PtResponse {
     let cubic = solve_cubic(&p.char_poly());
     let [_, r2, r3] = cubic.roots;

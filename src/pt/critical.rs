@@ -35,6 +35,7 @@ pub fn kappa(k_s: f64, k_p: f64) -> Result<f64, PtError> {
 /// [C_low, C_high] (N·m·s/rad or N·s/m): the damping values for which the free
 /// response is not oscillatory (Δ ≤ 0); `None` when κ < 8. Inertia in kg·m²
 /// (or kg), stiffnesses in N·m/rad (or N/m).
+#[inline(always)]
 pub fn critical_damping(inertia: f64, k_p: f64, k_s: f64) -> Result<Option<(f64, f64)>, PtError> {
     let inertia = positive("inertia", inertia)?;
     let k = kappa(k_s, k_p)?;

@@ -115,6 +115,7 @@ pub struct LumpedJoint {
 /// in parallel, K = Σ K_i. The equivalent series pair with ratio κ and
 /// series stiffness K has 1/K = 1/K^S + κ/K^S, so K^S = K(1 + κ), K^P = K^S/κ.
 /// This reproduces the seed's wrist 50.1/18.9/2.64 and elbow 864.8/178/4.85.
+#[inline(always)]
 pub fn lump_stiffnesses(units: &[(f64, f64)]) -> Result<LumpedJoint, PtError> {
     if units.is_empty() {
         return Err(PtError::NoUnits);

@@ -37,6 +37,7 @@ const SCALE_LIMIT: f64 = 1e50;
 impl PtParams {
     /// Validates the parameters: each must be finite and > 0; the error names
     /// the first one that is not (`inertia`, `k_p`, `k_s`, `c_p`).
+    #[inline(always)]
     pub fn new(inertia: f64, k_p: f64, k_s: f64, c_p: f64) -> Result<Self, PtError> {
         let p = PtParams {
             inertia: positive("inertia", inertia)?,

@@ -62,6 +62,7 @@ impl CubicRoots {
 }
 
 /// Solves λ³ + a2·λ² + a1·λ + a0 = 0 for finite coefficients.
+#[inline(always)]
 pub fn solve_cubic(p: &CharPoly) -> CubicRoots {
     let s = p.scale();
     if s == 0.0 {
@@ -110,6 +111,7 @@ pub fn solve_cubic(p: &CharPoly) -> CubicRoots {
 
 /// A real root of the (scaled) cubic, polished: Cardano's r1 (Eq. 23) when
 /// Δ > 0, else the trigonometric root farthest from the other two.
+#[inline(always)]
 fn real_root(p: &CharPoly) -> f64 {
     let (q, r) = p.cardano_q_r();
     let d = q * q * q + r * r;
@@ -140,6 +142,7 @@ fn real_root(p: &CharPoly) -> f64 {
 /// the form with the smaller rounding error: p = a2 + r (Eq. 25a) loses
 /// digits when r ≈ −a2, p = (q − a1)/r when |r| is small; q = −a0/r keeps the
 /// relative accuracy of r (Eq. 25b's a1 + a2·r + r² cancels).
+#[inline(always)]
 fn deflate(p: &CharPoly, r: f64) -> (f64, f64) {
     if r == 0.0 {
         return (p.a2, p.a1);
@@ -153,6 +156,7 @@ fn deflate(p: &CharPoly, r: f64) -> (f64, f64) {
 }
 
 /// Newton steps on P, each kept only if it lowers |P|.
+#[inline(always)]
 fn polish(p: &CharPoly, mut z: Complex<f64>) -> Complex<f64> {
     // P(z) is kept from the step that accepted z (it is the same value re-evaluated). |P|² orders
     // the steps as |P| does, without a `hypot` call each: P is of the scaled cubic (roots of order
