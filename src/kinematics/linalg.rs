@@ -24,28 +24,12 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     s
 }
 
-/// Solves A·x = b for symmetric positive definite A (overwritten: its lower
-/// triangle, read row-major, becomes the Cholesky factor L). Returns false
-/// when A is not positive definite. `inv_diag` (≥ n entries) is scratch for
-/// 1/L_ii, which keeps divisions out of the dependent chains.
-pub fn cholesky_solve(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::has_avx2_fma() {
-        // SAFETY: the CPU has AVX2.
-        return unsafe { cholesky_solve_avx2(a, b, x, inv_diag) };
-    }
-    cholesky_solve_body(a, b, x, inv_diag)
-}
-
-/// [`cholesky_solve`] compiled for AVX2: its dot products and updates in 4-lane vectors, the same
-/// operations in the same order (Rust fuses no multiply-add unasked).
-///
-/// # Safety
-/// The CPU must have AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn cholesky_solve_avx2(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
-    cholesky_solve_body(a, b, x, inv_diag)
+crate::cpu::avx2_twin! {
+    /// Solves A·x = b for symmetric positive definite A (overwritten: its lower
+    /// triangle, read row-major, becomes the Cholesky factor L). Returns false
+    /// when A is not positive definite. `inv_diag` (≥ n entries) is scratch for
+    /// 1/L_ii, which keeps divisions out of the dependent chains.
+    pub fn cholesky_solve / cholesky_solve_avx2(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool => cholesky_solve_body
 }
 
 #[inline(always)]
@@ -131,25 +115,10 @@ pub(crate) fn one_norm(a: &[f64], n: usize) -> f64 {
     a.chunks_exact(n.max(1)).map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
 }
 
-/// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
-/// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
-pub fn gram(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::has_avx2_fma() {
-        // SAFETY: the CPU has AVX2.
-        return unsafe { gram_avx2(w, out) };
-    }
-    gram_body(w, out)
-}
-
-/// [`gram`] compiled for AVX2 (the same operations in the same order).
-///
-/// # Safety
-/// The CPU must have AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn gram_avx2(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
-    gram_body(w, out)
+crate::cpu::avx2_twin! {
+    /// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
+    /// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
+    pub fn gram / gram_avx2(w: &DMatrix<f64>, out: &mut DMatrix<f64>) => gram_body
 }
 
 #[inline(always)]

@@ -87,41 +87,18 @@ impl PathScratch {
     }
 }
 
-/// Lengths (m), B (zeroed and filled; m/rad or m/m) and, when given, the
-/// Hessians (filled).
-pub(crate) fn muscle_paths(
-    model: &Model,
-    q: &[f64],
-    fk: &FkState,
-    s: &mut PathScratch,
-    lengths: &mut DVector<f64>,
-    b: &mut DMatrix<f64>,
-    hess: Option<&mut [DMatrix<f64>]>,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::has_avx2_fma() {
-        // SAFETY: the CPU has AVX2.
-        return unsafe { muscle_paths_avx2(model, q, fk, s, lengths, b, hess) };
-    }
-    muscle_paths_body(model, q, fk, s, lengths, b, hess)
-}
-
-/// [`muscle_paths`] compiled for AVX2 (the same operations in the same order).
-///
-/// # Safety
-/// The CPU must have AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn muscle_paths_avx2(
-    model: &Model,
-    q: &[f64],
-    fk: &FkState,
-    s: &mut PathScratch,
-    lengths: &mut DVector<f64>,
-    b: &mut DMatrix<f64>,
-    hess: Option<&mut [DMatrix<f64>]>,
-) {
-    muscle_paths_body(model, q, fk, s, lengths, b, hess)
+crate::cpu::avx2_twin! {
+    /// Lengths (m), B (zeroed and filled; m/rad or m/m) and, when given, the
+    /// Hessians (filled).
+    pub(crate) fn muscle_paths / muscle_paths_avx2(
+        model: &Model,
+        q: &[f64],
+        fk: &FkState,
+        s: &mut PathScratch,
+        lengths: &mut DVector<f64>,
+        b: &mut DMatrix<f64>,
+        hess: Option<&mut [DMatrix<f64>]>,
+    ) => muscle_paths_body
 }
 
 #[inline(always)]
