@@ -343,6 +343,7 @@ impl JointPtAnalyser {
         Ok(())
     }
 
+    #[inline(always)]
     fn joint(pairs: &[(f64, f64)], c_p: f64, inertia: f64) -> JointPt {
         if pairs.is_empty() {
             return JointPt { inertia, ..JointPt::EMPTY };
