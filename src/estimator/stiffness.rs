@@ -218,7 +218,7 @@ pub(super) fn check_mat(what: &'static str, a: &DMatrix<f64>, rows: usize, cols:
     first_non_finite(what, a.as_slice())
 }
 
-/// An entry of the three force sets (EST, MIN, MAX) and a pad lane, aligned for one 256-bit
+/// An entry of the three force sets (EST, MIN, MAX) and a pad lane: the width of one 256-bit
 /// vector.
 type Lanes = [f64; 4];
 
