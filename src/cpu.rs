@@ -1,5 +1,6 @@
 //! What the CPU the process runs on can execute, for the kernels compiled twice: for the baseline
-//! target and with `#[target_feature(enable = "avx2,fma")]`.
+//! x86-64 target (which every importer's machine runs) and with AVX2 enabled (the muscle bank's
+//! with FMA too), the second chosen at run time.
 
 /// AVX2 and FMA are available (checked at run time; the answer is cached by std).
 pub(crate) fn has_avx2_fma() -> bool {

@@ -266,7 +266,7 @@ fn accumulate_product(a: &[f64], b: &[f64], out: &mut [f64], k: usize, avx2: boo
             // SAFETY: the caller passes `avx2` only where the CPU has AVX2 (`cpu::has_avx2_fma`).
             return unsafe { accumulate_product_avx2(a, b, out) };
         }
-        let _ = avx2;
+        let _ = avx2; // Read only on x86-64.
         return accumulate_product_fixed::<15>(a, b, out);
     }
     for c in 0..k {
