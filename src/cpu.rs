@@ -14,12 +14,12 @@ pub(crate) fn has_avx2_fma() -> bool {
     }
 }
 
-/// `fn $name(args) -> ret` that runs `$body(args)` compiled for AVX2 (the twin `$twin`) where the
-/// CPU has it, and the baseline build of `$body` elsewhere. `$body` should be
-/// `#[inline(always)]`, so that the twin's build is its own; Rust contracts no multiply-add
-/// unasked and LLVM does not reassociate floating-point sums, so both builds give the same bits.
+/// `fn $name / $twin / $body(args) -> ret { … }` defines `$body` (always inlined) with the block,
+/// `$twin`, the same compiled for AVX2, and `$name`, which runs `$twin` where the CPU has AVX2 and
+/// the baseline build of `$body` elsewhere. Rust contracts no multiply-add unasked and LLVM does
+/// not reassociate floating-point sums, so both builds give the same bits (each use has a test).
 macro_rules! avx2_twin {
-    ($(#[$meta:meta])* $vis:vis fn $name:ident / $twin:ident ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? => $body:ident) => {
+    ($(#[$meta:meta])* $vis:vis fn $name:ident / $twin:ident / $body:ident ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $block:block) => {
         $(#[$meta])*
         $vis fn $name($($arg: $ty),*) $(-> $ret)? {
             #[cfg(target_arch = "x86_64")]
@@ -39,6 +39,20 @@ macro_rules! avx2_twin {
         unsafe fn $twin($($arg: $ty),*) $(-> $ret)? {
             $body($($arg),*)
         }
+
+        #[inline(always)]
+        fn $body($($arg: $ty),*) $(-> $ret)? $block
     };
 }
 pub(crate) use avx2_twin;
+
+/// In a test of an AVX2 build against the baseline one: true, after saying so, when this CPU has
+/// no AVX2 (only the baseline build runs here, so there is nothing to compare).
+#[cfg(test)]
+pub(crate) fn skip_without_avx2() -> bool {
+    let skip = !has_avx2_fma();
+    if skip {
+        eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+    }
+    skip
+}

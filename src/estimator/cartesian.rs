@@ -438,8 +438,7 @@ mod tests {
     #[test]
     fn the_avx2_kernels_give_the_baseline_results_bit_for_bit() {
         use crate::estimator::test_rng::TestRng;
-        if !crate::cpu::has_avx2_fma() {
-            eprintln!("skipped: this CPU has no AVX2, so only the baseline kernels run");
+        if crate::cpu::skip_without_avx2() {
             return;
         }
         let mut rng = TestRng::new(0x6a56);

@@ -569,8 +569,7 @@ mod tests {
     /// far above the critical interval (complex pairs and three real roots).
     #[test]
     fn the_avx2_build_gives_the_baseline_results_bit_for_bit() {
-        if !crate::cpu::has_avx2_fma() {
-            eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+        if crate::cpu::skip_without_avx2() {
             return;
         }
         let all: Vec<(f64, f64, f64)> = units(&ELBOW).iter().chain(&units(&WRIST)).copied().collect();

@@ -652,6 +652,14 @@ impl Estimator {
 mod tests {
     use super::*;
 
+    /// The default trial, the default model and the trial's excitations.
+    fn default_trial_inputs() -> (crate::trial::Trial, Model, Vec<Vec<f64>>) {
+        let trial = crate::trial::default_trial();
+        let model = crate::model::default::default_model();
+        let u = default_trial_excitations(&model, &trial);
+        (trial, model, u)
+    }
+
     /// Backwards along the default trial (frames 1599 → 1201 after the whole reach forward) the
     /// torques are out of reach and the penalised answer's own residual does not prove it, so
     /// every step runs the steep penalised form for its Farkas test. Started from its own working
@@ -659,9 +667,7 @@ mod tests {
     /// forms); started from the penalised form's working set, as it was before, 7.4.
     #[test]
     fn the_steep_farkas_solve_starts_from_its_own_last_working_set() {
-        let trial = crate::trial::default_trial();
-        let model = crate::model::default::default_model();
-        let u = default_trial_excitations(&model, &trial);
+        let (trial, model, u) = default_trial_inputs();
         let mut est = Estimator::new(model, EstimatorOptions::default()).unwrap();
         let h = trial.time[1] - trial.time[0];
         let n = trial.time.len();
@@ -687,9 +693,7 @@ mod tests {
     /// once, and a moved q evaluates again.
     #[test]
     fn held_markers_reuse_the_evaluation_at_the_same_q_bit_for_bit() {
-        let trial = crate::trial::default_trial();
-        let model = crate::model::default::default_model();
-        let u = default_trial_excitations(&model, &trial);
+        let (trial, model, u) = default_trial_inputs();
         let mut a = Estimator::new(model.clone(), EstimatorOptions::default()).unwrap();
         let mut b = Estimator::new(model.clone(), EstimatorOptions::default()).unwrap();
         let h = trial.time[1] - trial.time[0];
@@ -730,9 +734,7 @@ mod tests {
     /// by `Iterator::sum` (the formula it replaced), on frames of the default trial.
     #[test]
     fn muscle_velocity_is_bit_identical_to_the_row_dot_products() {
-        let trial = crate::trial::default_trial();
-        let model = crate::model::default::default_model();
-        let u = default_trial_excitations(&model, &trial);
+        let (trial, model, u) = default_trial_inputs();
         let mut est = Estimator::new(model, EstimatorOptions::default()).unwrap();
         let mut moving = 0;
         // Mid-reach (the arm moves), from a first step at frame 1200.

@@ -665,9 +665,7 @@ mod tests {
                     a
                 })
                 .collect();
-            let lo: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
-            let hi: Vec<f64> = lo.iter().map(|l| l + rng.uniform(0.0, 1000.0)).collect();
-            let phi: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let (lo, hi, phi) = force_sets(&mut rng, m);
             let mut a = StiffnessAssembler::new(m, k);
             a.assemble(&input(&r, &h, &phi, &lo, &hi, &x0, gamma)).expect("assemble");
             for j in 0..k {
@@ -830,15 +828,21 @@ mod tests {
         (crossings, r, h)
     }
 
+    /// Random Φ_min, Φ_max and Φ between them for m muscles (N).
+    fn force_sets(rng: &mut TestRng, m: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let lo: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
+        let hi: Vec<f64> = lo.iter().map(|l| l + rng.uniform(0.0, 1000.0)).collect();
+        let phi: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+        (lo, hi, phi)
+    }
+
     #[test]
     fn crossing_pattern_assembly_equals_the_dense_assembly() {
         let mut rng = TestRng::new(21);
         let (m, k) = (39, 15);
         for _ in 0..5 {
             let (crossings, r, h) = sparse_case(&mut rng, m, k);
-            let lo: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
-            let hi: Vec<f64> = lo.iter().map(|l| l + rng.uniform(0.0, 1000.0)).collect();
-            let phi: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let (lo, hi, phi) = force_sets(&mut rng, m);
             let x0: Vec<f64> = (0..m).map(|_| rng.uniform(0.05, 0.3)).collect();
             let mut dense = StiffnessAssembler::new(m, k);
             let mut sparse = StiffnessAssembler::with_crossings(m, k, &crossings).expect("crossings");
@@ -867,9 +871,7 @@ mod tests {
         let (m, k) = (39, 15);
         for case in 0..4 {
             let (crossings, r, h) = sparse_case(&mut rng, m, k);
-            let lo: Vec<f64> = (0..m).map(|_| rng.uniform(0.0, 50.0)).collect();
-            let hi: Vec<f64> = lo.iter().map(|l| l + rng.uniform(0.0, 1000.0)).collect();
-            let phi: Vec<f64> = (0..m).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let (lo, hi, phi) = force_sets(&mut rng, m);
             let x0: Vec<f64> = (0..m).map(|_| rng.uniform(0.05, 0.3)).collect();
             let gamma = 24.5;
             let inp = input(&r, &h, &phi, &lo, &hi, &x0, gamma);

@@ -29,45 +29,43 @@ crate::cpu::avx2_twin! {
     /// triangle, read row-major, becomes the Cholesky factor L). Returns false
     /// when A is not positive definite. `inv_diag` (≥ n entries) is scratch for
     /// 1/L_ii, which keeps divisions out of the dependent chains.
-    pub fn cholesky_solve / cholesky_solve_avx2(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool => cholesky_solve_body
+    pub fn cholesky_solve / cholesky_solve_avx2 / cholesky_solve_body(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
+        let n = a.nrows();
+        let inv = &mut inv_diag[..n];
+        // A is symmetric, so its column-major storage read row-major is A too.
+        let s = a.as_mut_slice();
+        for i in 0..n {
+            let (head, tail) = s.split_at_mut(i * n);
+            let row_i = &mut tail[..n];
+            for j in 0..i {
+                let row_j = &head[j * n..j * n + n];
+                row_i[j] = (row_i[j] - dot(&row_i[..j], &row_j[..j])) * inv[j];
+            }
+            let d = row_i[i] - dot(&row_i[..i], &row_i[..i]);
+            if d.is_nan() || d <= 0.0 || d.is_infinite() {
+                return false;
+            }
+            row_i[i] = d.sqrt();
+            inv[i] = 1.0 / row_i[i];
+        }
+        let x = x.as_mut_slice();
+        for i in 0..n {
+            let row_i = &s[i * n..i * n + n];
+            x[i] = (b[i] - dot(&row_i[..i], &x[..i])) * inv[i];
+        }
+        // Lᵀ x = y, eliminating with the rows of L (contiguous).
+        for i in (0..n).rev() {
+            let row_i = &s[i * n..i * n + n];
+            x[i] *= inv[i];
+            let xi = x[i];
+            for (xk, lik) in x[..i].iter_mut().zip(&row_i[..i]) {
+                *xk -= lik * xi;
+            }
+        }
+        true
+    }
 }
 
-#[inline(always)]
-fn cholesky_solve_body(a: &mut DMatrix<f64>, b: &DVector<f64>, x: &mut DVector<f64>, inv_diag: &mut [f64]) -> bool {
-    let n = a.nrows();
-    let inv = &mut inv_diag[..n];
-    // A is symmetric, so its column-major storage read row-major is A too.
-    let s = a.as_mut_slice();
-    for i in 0..n {
-        let (head, tail) = s.split_at_mut(i * n);
-        let row_i = &mut tail[..n];
-        for j in 0..i {
-            let row_j = &head[j * n..j * n + n];
-            row_i[j] = (row_i[j] - dot(&row_i[..j], &row_j[..j])) * inv[j];
-        }
-        let d = row_i[i] - dot(&row_i[..i], &row_i[..i]);
-        if d.is_nan() || d <= 0.0 || d.is_infinite() {
-            return false;
-        }
-        row_i[i] = d.sqrt();
-        inv[i] = 1.0 / row_i[i];
-    }
-    let x = x.as_mut_slice();
-    for i in 0..n {
-        let row_i = &s[i * n..i * n + n];
-        x[i] = (b[i] - dot(&row_i[..i], &x[..i])) * inv[i];
-    }
-    // Lᵀ x = y, eliminating with the rows of L (contiguous).
-    for i in (0..n).rev() {
-        let row_i = &s[i * n..i * n + n];
-        x[i] *= inv[i];
-        let xi = x[i];
-        for (xk, lik) in x[..i].iter_mut().zip(&row_i[..i]) {
-            *xk -= lik * xi;
-        }
-    }
-    true
-}
 
 /// [`dot`] of two fixed-size columns: the same operations in the same order, unrolled.
 #[inline(always)]
@@ -118,25 +116,23 @@ pub(crate) fn one_norm(a: &[f64], n: usize) -> f64 {
 crate::cpu::avx2_twin! {
     /// Upper and lower triangles of WᵀW (columns of W dotted), into `out`. For the default arm's
     /// 15 marker coordinates with fixed-size columns (the same sums, unrolled).
-    pub fn gram / gram_avx2(w: &DMatrix<f64>, out: &mut DMatrix<f64>) => gram_body
-}
-
-#[inline(always)]
-fn gram_body(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
-    let (m, n) = (w.nrows(), w.ncols());
-    if m == 15 {
-        return gram_fixed::<15>(w, out);
-    }
-    let ws = w.as_slice();
-    for i in 0..n {
-        let ci = &ws[i * m..(i + 1) * m];
-        for j in i..n {
-            let v = dot(ci, &ws[j * m..(j + 1) * m]);
-            out[(i, j)] = v;
-            out[(j, i)] = v;
+    pub fn gram / gram_avx2 / gram_body(w: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+        let (m, n) = (w.nrows(), w.ncols());
+        if m == 15 {
+            return gram_fixed::<15>(w, out);
+        }
+        let ws = w.as_slice();
+        for i in 0..n {
+            let ci = &ws[i * m..(i + 1) * m];
+            for j in i..n {
+                let v = dot(ci, &ws[j * m..(j + 1) * m]);
+                out[(i, j)] = v;
+                out[(j, i)] = v;
+            }
         }
     }
 }
+
 
 /// Eigenvalues of the symmetric matrix `a` (destroyed; one triangle is read) into `eig`;
 /// `off` (≥ 3n entries) is scratch. Householder reduction to tridiagonal form, then the implicit
@@ -488,8 +484,7 @@ mod tests {
     /// 15 × 9 for the general path.
     #[test]
     fn the_avx2_builds_give_the_baseline_results_bit_for_bit() {
-        if !crate::cpu::has_avx2_fma() {
-            eprintln!("skipped: this CPU has no AVX2, so only the baseline kernels run");
+        if crate::cpu::skip_without_avx2() {
             return;
         }
         let mut rng = crate::estimator::test_rng::TestRng::new(0x11a9);

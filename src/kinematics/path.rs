@@ -90,7 +90,7 @@ impl PathScratch {
 crate::cpu::avx2_twin! {
     /// Lengths (m), B (zeroed and filled; m/rad or m/m) and, when given, the
     /// Hessians (filled).
-    pub(crate) fn muscle_paths / muscle_paths_avx2(
+    pub(crate) fn muscle_paths / muscle_paths_avx2 / muscle_paths_body(
         model: &Model,
         q: &[f64],
         fk: &FkState,
@@ -98,48 +98,39 @@ crate::cpu::avx2_twin! {
         lengths: &mut DVector<f64>,
         b: &mut DMatrix<f64>,
         hess: Option<&mut [DMatrix<f64>]>,
-    ) => muscle_paths_body
-}
-
-#[inline(always)]
-fn muscle_paths_body(
-    model: &Model,
-    q: &[f64],
-    fk: &FkState,
-    s: &mut PathScratch,
-    lengths: &mut DVector<f64>,
-    b: &mut DMatrix<f64>,
-    mut hess: Option<&mut [DMatrix<f64>]>,
-) {
-    b.as_mut_slice().fill(0.0);
-    let want_h = hess.is_some();
-    for (mi, m) in model.muscles.iter().enumerate() {
-        let wrapped = !m.wraps.is_empty();
-        let c = &mut s.core;
-        let len = one_muscle(model, m, q, fk, c, want_h && !wrapped);
-        lengths[mi] = len;
-        let r = m.elems.len();
-        let h_out = hess.as_deref_mut().map(|h| &mut h[mi]);
-        if wrapped {
-            if m.envelope_b {
-                super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, m.simple);
+    ) {
+        let mut hess = hess;
+        b.as_mut_slice().fill(0.0);
+        let want_h = hess.is_some();
+        for (mi, m) in model.muscles.iter().enumerate() {
+            let wrapped = !m.wraps.is_empty();
+            let c = &mut s.core;
+            let len = one_muscle(model, m, q, fk, c, want_h && !wrapped);
+            lengths[mi] = len;
+            let r = m.elems.len();
+            let h_out = hess.as_deref_mut().map(|h| &mut h[mi]);
+            if wrapped {
+                if m.envelope_b {
+                    super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, m.simple);
+                }
+                continue;
             }
-            continue;
-        }
-        if want_h {
-            for t in 0..r {
-                for v in 0..t {
-                    c.h[t * r + v] = c.h[v * r + t];
+            if want_h {
+                for t in 0..r {
+                    for v in 0..t {
+                        c.h[t * r + v] = c.h[v * r + t];
+                    }
                 }
             }
+            let hs = if want_h { Some(&c.h[..r * r]) } else { None };
+            super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], hs, b, mi, h_out, m.simple);
         }
-        let hs = if want_h { Some(&c.h[..r * r]) } else { None };
-        super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], hs, b, mi, h_out, m.simple);
-    }
-    if s.any_wraps {
-        wrapped_derivatives(model, q, s, lengths, b, hess);
+        if s.any_wraps {
+            wrapped_derivatives(model, q, s, lengths, b, hess);
+        }
     }
 }
+
 
 /// Derivatives of the wrapped paths, with the second kinematic state in `s`
 /// (allocation-free). Envelope paths (`Muscle::envelope_b`): H_m =
@@ -354,8 +345,7 @@ mod tests {
     fn the_avx2_build_gives_the_baseline_lengths_b_and_hessians_bit_for_bit() {
         use super::*;
         use crate::kinematics::linalg::same_bits;
-        if !crate::cpu::has_avx2_fma() {
-            eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+        if crate::cpu::skip_without_avx2() {
             return;
         }
         let model = crate::model::default::default_model();

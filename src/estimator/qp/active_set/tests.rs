@@ -432,8 +432,7 @@ fn no_direction_proves_a_reachable_equality_with_dense_unbounded_columns_infeasi
 /// zeros, which both skip).
 #[test]
 fn the_avx2_residual_equals_the_baseline_one_bit_for_bit() {
-    if !crate::cpu::has_avx2_fma() {
-        eprintln!("skipped: this CPU has no AVX2, so only the baseline build runs");
+    if crate::cpu::skip_without_avx2() {
         return;
     }
     let mut rng = TestRng::new(0x2e51);
