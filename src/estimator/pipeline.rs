@@ -260,8 +260,10 @@ pub struct Estimator {
     inertia: Vec<f64>,
     x0: Vec<f64>,
     snapshot: Vec<f64>,
-    /// The muscle bank's state at the last snapshot (a clone of `bank`, see `take_snapshot`).
+    /// The muscle bank's whole state at the last snapshot when it was taken before a first step
+    /// (`bank_copied`; a clone of `bank`, see `take_snapshot`).
     snapshot_bank: MuscleBank,
+    bank_copied: bool,
     /// Point-contact columns J_pᵀn (nq × point contacts; N·m/N, N/N) and gaps (m) of this step.
     contact_columns: DMatrix<f64>,
     contact_gaps: Vec<f64>,
@@ -367,6 +369,7 @@ impl Estimator {
             x0,
             snapshot: Vec::new(),
             snapshot_bank,
+            bank_copied: false,
             contact_columns: DMatrix::zeros(nq, npoint),
             contact_gaps: vec![0.0; npoint],
             out,

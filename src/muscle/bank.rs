@@ -102,6 +102,8 @@ pub struct MuscleBank {
     prev_length_m: Vec<f64>,
     prev_velocity_m_s: Vec<f64>,
     initialised: bool,
+    /// The advancing states as they were before the last `step`, for [`undo_step`](Self::undo_step).
+    before: Before,
     options: MuscleOptions,
     out: [CaseOutputs; 3],
     lin: Vec<Linearisation>,
@@ -114,6 +116,22 @@ pub struct MuscleBank {
     /// whole vectors, which the batch skips): lane case·stride + 2·muscle + fibre type.
     af_batch: AfBatch,
     af_stride: usize,
+}
+
+/// The states a step advances, as they were before it. `step` swaps `cases` (most of the bank's
+/// bytes) with `before.cases` and copies each muscle's three cases across just before it
+/// advances them, where they are read anyway: keeping the old states costs no pass of its own
+/// (a transaction's copy of them before every step was ~2.5 % of an estimator step's wall time,
+/// and read them from memory a third time). The small arrays are copied.
+#[derive(Clone, Debug)]
+struct Before {
+    cases: Vec<[CaseState; 3]>,
+    shared: Vec<SharedState>,
+    prev_length_m: Vec<f64>,
+    prev_velocity_m_s: Vec<f64>,
+    initialised: bool,
+    /// These are the states before the last step, and it has not been committed or undone.
+    undoable: bool,
 }
 
 /// A_f lanes per case: slow and fast of every muscle, padded to the vector width.
@@ -147,11 +165,21 @@ impl MuscleBank {
             .collect::<Result<Vec<_>, _>>()?;
         let n = units.len();
         let case_out = || CaseOutputs { raw_force_n: vec![0.0; n], force_n: vec![0.0; n], fascicle_length_m: vec![0.0; n], k_m_n_per_m: vec![0.0; n] };
+        let cases = vec![[CaseState::default(); 3]; n];
+        let shared = vec![SharedState { yield_: 1.0, sag: 1.0, l_eff: 1.0 }; n];
         Ok(MuscleBank {
             names: muscles.iter().map(|(name, _)| name.to_string()).collect(),
             units,
-            cases: vec![[CaseState::default(); 3]; n],
-            shared: vec![SharedState { yield_: 1.0, sag: 1.0, l_eff: 1.0 }; n],
+            before: Before {
+                cases: cases.clone(),
+                shared: shared.clone(),
+                prev_length_m: vec![0.0; n],
+                prev_velocity_m_s: vec![0.0; n],
+                initialised: false,
+                undoable: false,
+            },
+            cases,
+            shared,
             prev_length_m: vec![0.0; n],
             prev_velocity_m_s: vec![0.0; n],
             initialised: false,
@@ -192,6 +220,12 @@ impl MuscleBank {
     /// Forgets the state: the next `step` sets a new initial equilibrium.
     pub fn reset(&mut self) {
         self.initialised = false;
+        self.before.undoable = false;
+    }
+
+    /// Whether the bank holds a state (an initial equilibrium or a step since).
+    pub fn is_initialised(&self) -> bool {
+        self.initialised
     }
 
     /// Advances every muscle by `h` seconds to path lengths `lengths_m` (m) and
@@ -202,38 +236,93 @@ impl MuscleBank {
     /// solved for the fascicle length, activation per `steady_initial_activation`).
     /// Between two calls the path follows the cubic Hermite curve through both
     /// lengths and velocities. Inputs are checked before any state changes; if a
-    /// state leaves the model's range mid-step the error says so and the bank
-    /// should be `reset`.
+    /// state leaves the model's range mid-step the error says so and the bank is
+    /// left as it was before the call. A successful step can be taken back once
+    /// with [`undo_step`](Self::undo_step) until [`commit`](Self::commit).
     pub fn step(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64], h: f64) -> Result<StepReport, MuscleError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(MuscleError::InvalidStep { h });
         }
         let mut report = self.check_inputs(lengths_m, velocities_m_s, excitations)?;
-        if !self.initialised {
-            self.set_equilibrium(lengths_m, velocities_m_s, excitations)?;
+        self.keep_before();
+        let advanced = if !self.initialised {
             report.initialised = true;
+            self.set_equilibrium(lengths_m, velocities_m_s, excitations)
         } else {
             let substeps = (h / self.options.max_substep_s).ceil().max(1.0);
             report.substeps = substeps as usize;
-            #[cfg(target_arch = "x86_64")]
-            if self.af_batch.simd() {
-                // SAFETY: `simd()` is true only where AVX2 and FMA were detected.
-                unsafe { self.advance_avx2(lengths_m, velocities_m_s, excitations, h, report.substeps) }?;
-            } else {
-                self.advance::<false>(lengths_m, velocities_m_s, excitations, h, report.substeps)?;
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            self.advance::<false>(lengths_m, velocities_m_s, excitations, h, report.substeps)?;
+            self.advance_dispatch(lengths_m, velocities_m_s, excitations, h, report.substeps)
+        };
+        if let Err(e) = advanced {
+            self.put_back_before();
+            return Err(e);
         }
         self.finish(lengths_m, velocities_m_s, &mut report);
         Ok(report)
+    }
+
+    fn advance_dispatch(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64], h: f64, substeps: usize) -> Result<(), MuscleError> {
+        #[cfg(target_arch = "x86_64")]
+        if self.af_batch.simd() {
+            // SAFETY: `simd()` is true only where AVX2 and FMA were detected.
+            return unsafe { self.advance_avx2(lengths_m, velocities_m_s, excitations, h, substeps) };
+        }
+        self.advance::<false>(lengths_m, velocities_m_s, excitations, h, substeps)
+    }
+
+    /// Moves the current states into `before` (the cases by a swap: `advance` and
+    /// `set_equilibrium` write every muscle's cases before reading them).
+    fn keep_before(&mut self) {
+        let b = &mut self.before;
+        std::mem::swap(&mut self.cases, &mut b.cases);
+        b.shared.copy_from_slice(&self.shared);
+        b.prev_length_m.copy_from_slice(&self.prev_length_m);
+        b.prev_velocity_m_s.copy_from_slice(&self.prev_velocity_m_s);
+        b.initialised = self.initialised;
+        b.undoable = false;
+    }
+
+    /// The states `keep_before` kept become current again (the outputs are not touched).
+    fn put_back_before(&mut self) {
+        let b = &mut self.before;
+        std::mem::swap(&mut self.cases, &mut b.cases);
+        self.shared.copy_from_slice(&b.shared);
+        self.prev_length_m.copy_from_slice(&b.prev_length_m);
+        self.prev_velocity_m_s.copy_from_slice(&b.prev_velocity_m_s);
+        self.initialised = b.initialised;
+        b.undoable = false;
+    }
+
+    /// Takes back the last successful `step` or `initialise` (once, and only before `commit`,
+    /// `reset` or a state read): the states as they were before it and the outputs derived from
+    /// them by the same code as after a step, bit for bit what the bank was. Before the first
+    /// step there are no outputs to derive (they stay those of the undone step); the estimator
+    /// copies the whole bank then. Returns whether there was a step to undo.
+    pub(crate) fn undo_step(&mut self) -> bool {
+        if !self.before.undoable {
+            return false;
+        }
+        self.put_back_before();
+        if self.initialised {
+            self.update_outputs(&mut StepReport::default());
+        }
+        true
+    }
+
+    /// Makes the last step final: `undo_step` does nothing until the next step.
+    pub(crate) fn commit(&mut self) {
+        self.before.undoable = false;
     }
 
     /// Sets the initial equilibrium at these inputs now (what the first `step` does),
     /// e.g. when an FMU leaves initialisation mode; later `step`s advance from here.
     pub fn initialise(&mut self, lengths_m: &[f64], velocities_m_s: &[f64], excitations: &[f64]) -> Result<StepReport, MuscleError> {
         let mut report = self.check_inputs(lengths_m, velocities_m_s, excitations)?;
-        self.set_equilibrium(lengths_m, velocities_m_s, excitations)?;
+        self.keep_before();
+        if let Err(e) = self.set_equilibrium(lengths_m, velocities_m_s, excitations) {
+            self.put_back_before();
+            return Err(e);
+        }
         report.initialised = true;
         self.finish(lengths_m, velocities_m_s, &mut report);
         Ok(report)
@@ -244,6 +333,7 @@ impl MuscleBank {
         self.prev_velocity_m_s.copy_from_slice(velocities_m_s);
         self.initialised = true;
         self.update_outputs(report);
+        self.before.undoable = true;
     }
 
     /// Checks every input before any state changes; counts excitations to clamp.
@@ -305,6 +395,10 @@ impl MuscleBank {
         for j in 1..=substeps {
             let t = j as f64 / substeps as f64;
             for i in 0..self.len() {
+                if j == 1 {
+                    // The states before the step (`keep_before`).
+                    self.cases[i] = self.before.cases[i];
+                }
                 self.substep_states::<FMA>(i, lengths_m[i], velocities_m_s[i], excitations[i].clamp(0.0, 1.0), h, t, dt)?;
             }
             self.af_batch.eval();

@@ -68,19 +68,23 @@ impl Estimator {
         };
     }
 
-    /// The step's transaction: the head and the differentiator as values, the muscle bank
-    /// (most of the state) by a plain copy of its advancing states into its twin. The bank's
-    /// derived outputs are not copied (a quarter of its bytes, on every step): the rare restore
-    /// derives them again, bit for bit.
+    /// The step's transaction: the head and the differentiator as values. The muscle bank (most
+    /// of the state) keeps the states before its step itself, without a copy, and undoes that
+    /// step on a restore (`MuscleBank::undo_step`). Before a first step there are no states to
+    /// derive its outputs from again, so then the whole bank is copied into its twin.
     pub(super) fn take_snapshot(&mut self) {
         let mut buf = std::mem::take(&mut self.snapshot);
         buf.clear();
         self.write_head(&mut buf);
         self.diff.write_state(&mut buf);
         self.snapshot = buf;
-        // A clone of `bank` made with it: the sizes match.
-        let ok = self.snapshot_bank.copy_dynamics_from(&self.bank);
-        debug_assert!(ok, "snapshot bank size");
+        self.bank.commit();
+        self.bank_copied = !self.bank.is_initialised();
+        if self.bank_copied {
+            // A clone of `bank` made with it: the sizes match.
+            let ok = self.snapshot_bank.copy_state_from(&self.bank);
+            debug_assert!(ok, "snapshot bank size");
+        }
     }
 
     pub(super) fn restore_snapshot(&mut self) {
@@ -88,8 +92,16 @@ impl Estimator {
         // Written by `take_snapshot` from this estimator: the layout matches.
         let off = self.head_len();
         self.read_head(&buf[..off]);
-        let ok = self.diff.read_state(&buf[off..]) && self.bank.restore_dynamics_from(&self.snapshot_bank);
+        let ok = self.diff.read_state(&buf[off..]);
         debug_assert!(ok, "snapshot layout");
+        if self.bank_copied {
+            let ok = self.bank.copy_state_from(&self.snapshot_bank);
+            debug_assert!(ok, "snapshot bank size");
+        } else {
+            // False when the step failed before the bank's step (or in it, which puts its
+            // states back itself): the bank is then as it was.
+            self.bank.undo_step();
+        }
         self.snapshot = buf;
     }
 

@@ -73,13 +73,20 @@ impl MuscleBank {
     }
 
     /// Copies the state [`write_state`](Self::write_state) covers from `src`, a bank of the same
-    /// size (a clone of this one): a transaction's snapshot at memory-copy speed, where the flat
-    /// list took ~17k instructions a step. Returns false (state unchanged) on a size mismatch.
+    /// size (a clone of this one), at memory-copy speed (the flat list took ~17k instructions).
+    /// Returns false (state unchanged) on a size mismatch. The estimator's transaction takes
+    /// this copy only before a first step, when there are no states to derive the outputs
+    /// from; otherwise it undoes a step with [`undo_step`](Self::undo_step).
     pub fn copy_state_from(&mut self, src: &MuscleBank) -> bool {
         if src.len() != self.len() {
             return false;
         }
-        self.copy_advancing_states(src);
+        self.initialised = src.initialised;
+        self.before.undoable = false;
+        self.cases.copy_from_slice(&src.cases);
+        self.shared.copy_from_slice(&src.shared);
+        self.prev_length_m.copy_from_slice(&src.prev_length_m);
+        self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
         for (o, so) in self.out.iter_mut().zip(&src.out) {
             o.raw_force_n.copy_from_slice(&so.raw_force_n);
             o.force_n.copy_from_slice(&so.force_n);
@@ -95,44 +102,6 @@ impl MuscleBank {
         true
     }
 
-    /// What a snapshot before a step needs of `src` (same size; false otherwise, nothing
-    /// copied): the states that the step advances. The outputs derived from them (forces,
-    /// linearisation) are left out; [`restore_dynamics_from`](Self::restore_dynamics_from)
-    /// derives them again. Before the first step there is nothing to derive them from, so then
-    /// everything is copied.
-    pub(crate) fn copy_dynamics_from(&mut self, src: &MuscleBank) -> bool {
-        if src.len() != self.len() {
-            return false;
-        }
-        if !src.initialised {
-            return self.copy_state_from(src);
-        }
-        self.copy_advancing_states(src);
-        true
-    }
-
-    /// The states a step advances, from a bank of the same size (the callers check it).
-    fn copy_advancing_states(&mut self, src: &MuscleBank) {
-        self.initialised = src.initialised;
-        self.cases.copy_from_slice(&src.cases);
-        self.shared.copy_from_slice(&src.shared);
-        self.prev_length_m.copy_from_slice(&src.prev_length_m);
-        self.prev_velocity_m_s.copy_from_slice(&src.prev_velocity_m_s);
-    }
-
-    /// Undoes a step from a snapshot taken by [`copy_dynamics_from`](Self::copy_dynamics_from):
-    /// the states, then the outputs derived from them by the same code as after a step, so that
-    /// the bank equals, bit for bit, what it was when the snapshot was taken.
-    pub(crate) fn restore_dynamics_from(&mut self, snapshot: &MuscleBank) -> bool {
-        if !self.copy_dynamics_from(snapshot) {
-            return false;
-        }
-        if snapshot.initialised {
-            self.update_outputs(&mut super::StepReport::default());
-        }
-        true
-    }
-
     /// Sets the state from `src` as written by [`write_state`](Self::write_state) for a bank
     /// of the same size. Returns false (state unchanged) when `src` has the wrong length.
     pub fn read_state(&mut self, src: &[f64]) -> bool {
@@ -142,6 +111,7 @@ impl MuscleBank {
         let mut s = src.iter();
         let n = |s: &mut std::slice::Iter<'_, f64>| s.next().copied().unwrap_or(0.0);
         self.initialised = n(&mut s) != 0.0;
+        self.before.undoable = false;
         for i in 0..self.len() {
             for c in &mut self.cases[i] {
                 read_case(&mut s, c);
@@ -171,10 +141,10 @@ impl MuscleBank {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use crate::muscle::{MuscleBank, MuscleOptions, MuscleParams};
 
-    fn params() -> MuscleParams {
+    pub(super) fn params() -> MuscleParams {
         MuscleParams {
             mass_kg: 0.1,
             tendon_length_m: 0.2,
@@ -190,19 +160,19 @@ mod tests {
         }
     }
 
-    fn two_muscles() -> MuscleBank {
+    pub(super) fn two_muscles() -> MuscleBank {
         MuscleBank::new(&[params(), params()], MuscleOptions::default()).expect("bank")
     }
 
     /// Frame k of a short stretch of muscle 0 (frame 0 initialises the bank at rest).
-    fn step_frame(bank: &mut MuscleBank, k: usize) {
+    pub(super) fn step_frame(bank: &mut MuscleBank, k: usize) {
         let x = 0.3 + 1e-4 * k as f64;
         let v = if k == 0 { [0.0, 0.0] } else { [0.25, 0.0] };
         bank.step(&[x, 0.31], &v, &[0.2, 0.4], 4e-4).expect("bank step");
     }
 
     /// Frames 4–7 from equal states give equal outputs, bit for bit.
-    fn continue_alike(a: &mut MuscleBank, b: &mut MuscleBank) {
+    pub(super) fn continue_alike(a: &mut MuscleBank, b: &mut MuscleBank) {
         for k in 4..8 {
             step_frame(a, k);
             step_frame(b, k);
@@ -213,7 +183,7 @@ mod tests {
         }
     }
 
-    fn written(bank: &MuscleBank) -> Vec<u64> {
+    pub(super) fn written(bank: &MuscleBank) -> Vec<u64> {
         let mut w = Vec::new();
         bank.write_state(&mut w);
         w.iter().map(|v| v.to_bits()).collect()
@@ -252,5 +222,49 @@ mod tests {
         let before = written(&one);
         assert!(!one.copy_state_from(&a));
         assert_eq!(before, written(&one), "a refused copy leaves the state unchanged");
+    }
+}
+
+#[cfg(test)]
+mod undo_tests {
+    use super::tests::*;
+
+    #[test]
+    fn undo_step_takes_back_one_step_bit_for_bit_and_commit_makes_it_final() {
+        let mut a = two_muscles();
+        for k in 0..4 {
+            step_frame(&mut a, k);
+        }
+        let mut twin = a.clone();
+        let before = written(&a);
+        step_frame(&mut a, 4);
+        assert_ne!(written(&a), before, "the step changed the state");
+        assert!(a.undo_step(), "a step to undo");
+        assert_eq!(written(&a), before, "undone bit for bit, outputs included");
+        assert!(!a.undo_step(), "only once");
+        assert_eq!(written(&a), before);
+        continue_alike(&mut a, &mut twin);
+        a.commit();
+        let after = written(&a);
+        assert!(!a.undo_step(), "nothing to undo after commit");
+        assert_eq!(written(&a), after);
+    }
+
+    #[test]
+    fn a_step_that_fails_inside_leaves_the_bank_as_it_was() {
+        let mut a = two_muscles();
+        for k in 0..4 {
+            step_frame(&mut a, k);
+        }
+        let before = written(&a);
+        // Pulled to 3 m over 1 s: muscle 0's L_eff leaves its range some sub-steps in, after
+        // muscle 1 and the earlier sub-steps have advanced.
+        let e = a.step(&[3.0, 0.31], &[0.0, 0.0], &[0.2, 0.4], 1.0).expect_err("L_eff out of range");
+        assert!(e.to_string().contains("muscle[0]") && e.to_string().contains("L_eff"), "{e}");
+        assert_eq!(written(&a), before, "state unchanged by the failed step");
+        assert!(!a.undo_step(), "a failed step is nothing to undo");
+        let mut twin = two_muscles();
+        assert!(twin.read_state(&before.iter().map(|&b| f64::from_bits(b)).collect::<Vec<_>>()));
+        continue_alike(&mut a, &mut twin);
     }
 }
