@@ -4,7 +4,7 @@ use armstiff::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem,
 use armstiff::estimator::differentiator::{DerivativeSource, Differentiator};
 use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
 use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
-use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::stiffness::{Hessians, StiffnessAssembler, StiffnessInput};
 use nalgebra::DMatrix;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -46,7 +46,7 @@ fn stiffness(c: &mut Criterion) {
     let mut asm = StiffnessAssembler::new(arm_sized::MUSCLES, arm_sized::COORDS);
     let inp = StiffnessInput {
         moment_arms: &s.r,
-        hessians: &s.h,
+        hessians: Hessians::Dense(&s.h),
         phi: &s.emg,
         phi_min: &s.lo,
         phi_max: &s.hi,

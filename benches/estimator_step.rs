@@ -7,7 +7,7 @@ use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
 use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
 use armstiff::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
-use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::stiffness::{Hessians, StiffnessAssembler, StiffnessInput};
 use armstiff::model::format::CoordinateKind as Kind;
 use armstiff::trial::default_trial;
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -106,11 +106,15 @@ fn bench(c: &mut Criterion) {
     model.mass_matrix(&o.q, &mut dws, &mut mass).expect("mass");
     let inertia: Vec<f64> = (0..nq).map(|j| mass[(j, j)]).collect();
     let f0 = vec![0.0; ny];
+    // H_m packed, as the estimator's workspace holds them.
+    let mut packed_ws = model.packed_workspace();
+    model.evaluate(&o.q, &mut packed_ws).expect("evaluate");
+    let packed = packed_ws.packed_hessians.as_ref().expect("a packed workspace");
     c.bench_function("estimator_stage_stiffness", |b| {
         b.iter(|| {
             asm.assemble(&StiffnessInput {
                 moment_arms: &r,
-                hessians: &ws.length_hessians,
+                hessians: Hessians::Packed(packed),
                 phi: &o.phi,
                 phi_min: &o.phi_min,
                 phi_max: &o.phi_max,

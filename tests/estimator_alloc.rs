@@ -1,7 +1,7 @@
 //! The stiffness assembly, the Cartesian congruence, the differentiator and the per-joint PT
 //! analysis allocate nothing per step.
 use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
-use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::stiffness::{Hessians, StiffnessAssembler, StiffnessInput};
 use armstiff::estimator::differentiator::{DerivativeSource, Differentiator};
 use armstiff::estimator::joint_pt::{CoordinateKind, JointPtAnalyser, JointPtInput};
 use nalgebra::DMatrix;
@@ -22,7 +22,7 @@ fn estimator_steps_do_not_allocate() {
     let mut asm = StiffnessAssembler::new(arm_sized::MUSCLES, k);
     let inp = StiffnessInput {
         moment_arms: &s.r,
-        hessians: &s.h,
+        hessians: Hessians::Dense(&s.h),
         phi: &s.emg,
         phi_min: &s.lo,
         phi_max: &s.hi,

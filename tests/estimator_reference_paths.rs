@@ -9,7 +9,7 @@
 //!   tridiagonal QL) against ‖y − y(q)‖ and nalgebra's SVD.
 use armstiff::estimator::cartesian::{CartesianInput, CartesianStiffness};
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
-use armstiff::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use armstiff::estimator::stiffness::{Hessians, StiffnessAssembler, StiffnessInput};
 use armstiff::model::default::default_model;
 use armstiff::trial::default_trial;
 use nalgebra::DMatrix;
@@ -61,7 +61,7 @@ fn fast_paths_equal_the_straightforward_computation() {
         dense
             .assemble(&StiffnessInput {
                 moment_arms: &r,
-                hessians: &ws.length_hessians,
+                hessians: Hessians::Dense(&ws.length_hessians),
                 phi: &o.phi,
                 phi_min: &o.phi_min,
                 phi_max: &o.phi_max,

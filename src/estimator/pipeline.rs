@@ -29,7 +29,7 @@ use crate::estimator::cartesian::{CartesianInput, CartesianStiffness};
 use crate::estimator::differentiator::{DerivativeSource, Differentiator};
 use crate::estimator::joint_pt::{CoordinateKind, JointPt, JointPtAnalyser, JointPtInput};
 use crate::estimator::qp::{ForceSolver, ForceSolverConfig, QpMode, QpProblem};
-use crate::estimator::stiffness::{StiffnessAssembler, StiffnessInput};
+use crate::estimator::stiffness::{Hessians, StiffnessAssembler, StiffnessInput};
 use crate::kinematics::linalg::same_bits;
 use crate::kinematics::{IkOptions, IkWorkspace};
 use crate::model::error::check_input;
@@ -338,7 +338,8 @@ impl Estimator {
         let snapshot_bank = bank.clone();
         let mut est = Estimator {
             ik_ws: model.ik_workspace(),
-            ws: model.workspace(),
+            // H_m as the crossings' blocks: the stiffness assembler reads nothing else.
+            ws: model.packed_workspace(),
             dyn_ws: model.dynamics_workspace(),
             bank,
             diff,
@@ -589,7 +590,10 @@ impl Estimator {
         self.qp_iterations = report.active_set_iterations;
         self.stiffness.assemble(&StiffnessInput {
             moment_arms: &self.r,
-            hessians: &self.ws.length_hessians,
+            hessians: match &self.ws.packed_hessians {
+                Some(p) => Hessians::Packed(p),
+                None => Hessians::Dense(&self.ws.length_hessians),
+            },
             phi: self.qp.forces(),
             phi_min: self.bank.force_min(),
             phi_max: self.bank.force_max(),
@@ -715,7 +719,7 @@ mod tests {
             (b.geometry, b.inertia_at_geometry) = (None, false);
             let out_b = format!("{:?}", b.step(dt, &input).unwrap());
             assert_eq!(out_a, out_b, "step {s}: outputs differ from an estimator that evaluated again");
-            let mut fresh = model.workspace();
+            let mut fresh = model.packed_workspace();
             if loaded {
                 model.evaluate_with_marker_hessians(&a.q, &mut fresh).unwrap();
                 for (m, n) in a.ws.y_hessians.iter().zip(&fresh.y_hessians) {
@@ -727,9 +731,8 @@ mod tests {
             }
             assert!(same_bits(a.ws.y.as_slice(), fresh.y.as_slice()) && same_bits(a.ws.w.as_slice(), fresh.w.as_slice()), "step {s}: y, W");
             assert!(same_bits(a.ws.lengths.as_slice(), fresh.lengths.as_slice()) && same_bits(a.ws.b.as_slice(), fresh.b.as_slice()), "step {s}: x, B");
-            for (m, (x, y)) in a.ws.length_hessians.iter().zip(&fresh.length_hessians).enumerate() {
-                assert!(same_bits(x.as_slice(), y.as_slice()), "step {s}: H of muscle {m}");
-            }
+            let (x, y) = (a.ws.packed_hessians.as_ref().unwrap(), fresh.packed_hessians.as_ref().unwrap());
+            assert!(same_bits(&x.values, &y.values), "step {s}: H_m");
         }
     }
 

@@ -16,6 +16,7 @@
 //! Seed 001 writes B = ∂x/∂q = −r and T = BᵀΦ = −τ: BᵀK_M B = rᵀK_M r and dT/dq = R, the same
 //! matrix. R_min and R_max are the same formula with Φ_min and Φ_max, the muscle model at
 //! u = 0 and u = 1 (seed 001 §2.3, Fig. 6).
+use crate::model::PackedHessians;
 use nalgebra::DMatrix;
 use std::fmt;
 
@@ -37,6 +38,8 @@ pub enum StiffnessError {
     OutsideCrossings { what: &'static str, muscle: usize, coordinate: usize, value: f64 },
     /// A crossing list names a coordinate ≥ k, or repeats one.
     BadCrossings { muscle: usize, coordinate: usize },
+    /// Packed Hessians need an assembler with declared crossings, in the same layout.
+    PackedLayout { expected_blocks: usize, got_blocks: usize },
     /// W is singular or too ill-conditioned to invert (1-norm condition number; ∞ when a pivot
     /// vanished).
     SingularJacobian { condition: f64, limit: f64 },
@@ -66,6 +69,10 @@ impl fmt::Display for StiffnessError {
                 f,
                 "crossings of muscle {muscle}: coordinate {coordinate} is out of range or repeated"
             ),
+            StiffnessError::PackedLayout { expected_blocks, got_blocks } => write!(
+                f,
+                "packed hessians: {got_blocks} blocks do not match the assembler's {expected_blocks} muscles' declared crossings (an assembler with crossings, on the model's muscle coordinates, is needed)"
+            ),
             StiffnessError::SingularJacobian { condition, limit } => write!(
                 f,
                 "marker Jacobian W is singular: 1-norm condition number {condition:e} exceeds {limit:e}"
@@ -81,10 +88,8 @@ impl std::error::Error for StiffnessError {}
 pub struct StiffnessInput<'a> {
     /// Moment arms r = −∂x/∂q (m×k; m revolute, dimensionless prismatic).
     pub moment_arms: &'a DMatrix<f64>,
-    /// H_m = ∂²x_m/∂q∂q, m matrices k×k (m/rad² revolute, 1/m prismatic, mixed off-diagonal).
-    /// Symmetric: Γ is summed over the lower triangle (all entries are still checked finite
-    /// unless crossings are declared).
-    pub hessians: &'a [DMatrix<f64>],
+    /// H_m = ∂²x_m/∂q∂q of the m muscles (m/rad² revolute, 1/m prismatic, mixed off-diagonal).
+    pub hessians: Hessians<'a>,
     /// Estimated tensions Φ (m; N).
     pub phi: &'a [f64],
     /// Tensions at zero excitation Φ_min (m; N).
@@ -95,6 +100,18 @@ pub struct StiffnessInput<'a> {
     pub x0: &'a [f64],
     /// Short-range stiffness factor γ (dimensionless; seed 000 Eq. 29 uses 24.5).
     pub gamma: f64,
+}
+
+/// The H_m as [`StiffnessInput`] takes them.
+#[derive(Clone, Copy, Debug)]
+pub enum Hessians<'a> {
+    /// m matrices k×k. Symmetric: Γ is summed over the lower triangle (all entries are still
+    /// checked finite unless crossings are declared).
+    Dense(&'a [DMatrix<f64>]),
+    /// The lower triangles of the crossings' blocks ([`PackedHessians`], e.g. a packed model
+    /// workspace's), for an assembler built [`with_crossings`](StiffnessAssembler::with_crossings)
+    /// on the same crossings (checked). The same sums as `Dense`, bit for bit.
+    Packed(&'a PackedHessians),
 }
 
 /// Preallocated assembly of K_M, Γ and R for an estimate and its two bounds.
@@ -126,6 +143,8 @@ struct Crossings {
     start: Vec<usize>,
     /// The same pattern as an m×k mask, column-major like the moment arms ([`outside_mask`]).
     outside: Vec<u64>,
+    /// The block starts of [`PackedHessians`] in this pattern.
+    packed_start: Vec<usize>,
 }
 
 /// Whether some `v[i]` is non-zero where `outside[i]` (from [`outside_mask`]) marks a value
@@ -234,7 +253,27 @@ fn add_scaled(acc: &mut Lanes, x: f64, v: &Lanes) {
 /// entry): Σ_m Φ_m H_m over each muscle's crossings block, or over the whole lower triangle
 /// without declared crossings.
 #[inline(always)]
-fn geometric_lanes(acc: &mut [Lanes], hessians: &[DMatrix<f64>], sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
+fn geometric_lanes(acc: &mut [Lanes], hessians: Hessians<'_>, sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
+    let hessians = match (hessians, crossings) {
+        (Hessians::Dense(hs), _) => hs,
+        (Hessians::Packed(packed), Some(c)) => {
+            // The same terms in the same order per entry as the dense crossings' blocks below.
+            for (i, start) in packed.start.windows(2).enumerate() {
+                let p = [sets[0][i], sets[1][i], sets[2][i], 0.0];
+                let cols = &c.coords[c.start[i]..c.start[i + 1]];
+                let mut block = packed.values[start[0]..start[1]].iter();
+                for (ib, &b) in cols.iter().enumerate() {
+                    let acc_col = &mut acc[b * k..(b + 1) * k];
+                    for (&a, &hv) in cols[ib..].iter().zip(&mut block) {
+                        add_scaled(&mut acc_col[a], hv, &p);
+                    }
+                }
+            }
+            return;
+        }
+        // `assemble` refuses packed Hessians without crossings.
+        (Hessians::Packed(_), None) => return,
+    };
     for (i, h) in hessians.iter().enumerate() {
         let p = [sets[0][i], sets[1][i], sets[2][i], 0.0];
         let hs = h.as_slice();
@@ -270,7 +309,7 @@ fn geometric_lanes(acc: &mut [Lanes], hessians: &[DMatrix<f64>], sets: [&[f64]; 
 /// The CPU must have AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn geometric_lanes_avx2(acc: &mut [Lanes], hessians: &[DMatrix<f64>], sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
+unsafe fn geometric_lanes_avx2(acc: &mut [Lanes], hessians: Hessians<'_>, sets: [&[f64]; 3], crossings: Option<&Crossings>, k: usize) {
     geometric_lanes(acc, hessians, sets, crossings, k);
 }
 
@@ -381,8 +420,13 @@ impl StiffnessAssembler {
                 inside[j * m + i] = true;
             }
         }
+        let mut packed_start = vec![0];
+        for i in 0..m {
+            let c = start[i + 1] - start[i];
+            packed_start.push(packed_start[i] + c * (c + 1) / 2);
+        }
         let mut asm = Self::new(m, k);
-        asm.crossings = Some(Crossings { coords, start, outside: outside_mask(&inside) });
+        asm.crossings = Some(Crossings { coords, start, outside: outside_mask(&inside), packed_start });
         Ok(asm)
     }
 
@@ -390,11 +434,21 @@ impl StiffnessAssembler {
     pub fn assemble(&mut self, inp: &StiffnessInput<'_>) -> Result<(), StiffnessError> {
         let (m, k) = (self.m, self.k);
         check_mat("moment_arms", inp.moment_arms, m, k)?;
-        if inp.hessians.len() != m {
-            return Err(StiffnessError::Dimension { what: "hessians", expected: m, got: inp.hessians.len() });
-        }
-        for h in inp.hessians {
-            self.check_hessian(h)?;
+        match inp.hessians {
+            Hessians::Dense(hs) => {
+                if hs.len() != m {
+                    return Err(StiffnessError::Dimension { what: "hessians", expected: m, got: hs.len() });
+                }
+                for h in hs {
+                    self.check_hessian(h)?;
+                }
+            }
+            Hessians::Packed(p) => {
+                let fits = self.crossings.as_ref().is_some_and(|c| c.packed_start == p.start && p.values.len() == p.start[m]);
+                if !fits {
+                    return Err(StiffnessError::PackedLayout { expected_blocks: m, got_blocks: p.start.len().saturating_sub(1) });
+                }
+            }
         }
         let sets = [("phi", inp.phi), ("phi_min", inp.phi_min), ("phi_max", inp.phi_max)];
         for (what, v) in sets {
@@ -493,16 +547,27 @@ impl StiffnessAssembler {
         check_mat("hessian", h, k, k)
     }
 
-    /// The first non-finite entry in some muscle's crossing block (column-major index).
-    fn find_bad_hessian(&self, hessians: &[DMatrix<f64>]) -> Result<(), StiffnessError> {
+    /// The first non-finite entry in some muscle's crossing block (column-major index; packed:
+    /// of the lower triangle).
+    fn find_bad_hessian(&self, hessians: Hessians<'_>) -> Result<(), StiffnessError> {
         let Some(c) = &self.crossings else { return Ok(()) };
-        for (i, h) in hessians.iter().enumerate() {
+        for i in 0..self.m {
             let cols = &c.coords[c.start[i]..c.start[i + 1]];
-            for &b in cols {
-                for &a in cols {
-                    let value = h[(a, b)];
-                    if !value.is_finite() {
-                        return Err(StiffnessError::NonFinite { what: "hessian", index: b * self.k + a, value });
+            let bad = |value: f64, a: usize, b: usize| if value.is_finite() { Ok(()) } else { Err(StiffnessError::NonFinite { what: "hessian", index: b * self.k + a, value }) };
+            match hessians {
+                Hessians::Dense(hs) => {
+                    for &b in cols {
+                        for &a in cols {
+                            bad(hs[i][(a, b)], a, b)?;
+                        }
+                    }
+                }
+                Hessians::Packed(p) => {
+                    let mut block = p.block(i).iter();
+                    for (ib, &b) in cols.iter().enumerate() {
+                        for (&a, &value) in cols[ib..].iter().zip(&mut block) {
+                            bad(value, a, b)?;
+                        }
                     }
                 }
             }
@@ -564,7 +629,7 @@ mod tests {
         x0: &'a [f64],
         gamma: f64,
     ) -> StiffnessInput<'a> {
-        StiffnessInput { moment_arms: r, hessians: h, phi, phi_min: lo, phi_max: hi, x0, gamma }
+        StiffnessInput { moment_arms: r, hessians: Hessians::Dense(h), phi, phi_min: lo, phi_max: hi, x0, gamma }
     }
 
     #[test]
@@ -912,6 +977,76 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The crossings' blocks of `h` packed (lower triangles, column by column, crossings sorted).
+    fn packed_from(crossings: &[Vec<usize>], h: &[DMatrix<f64>]) -> PackedHessians {
+        let (mut values, mut start) = (Vec::new(), vec![0]);
+        for (c, hm) in crossings.iter().zip(h) {
+            let mut c = c.clone();
+            c.sort_unstable();
+            for (jb, &b) in c.iter().enumerate() {
+                for &a in &c[jb..] {
+                    values.push(hm[(a, b)]);
+                }
+            }
+            start.push(values.len());
+        }
+        PackedHessians { values, start }
+    }
+
+    #[test]
+    fn packed_hessians_give_the_dense_blocks_sums_bit_for_bit_and_their_layout_is_checked() {
+        let mut rng = TestRng::new(24);
+        let (m, k) = (39, 15);
+        let bits = |a: &DMatrix<f64>| a.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for case in 0..4 {
+            let (crossings, r, h) = sparse_case(&mut rng, m, k);
+            let (lo, hi, phi) = force_sets(&mut rng, m);
+            let x0: Vec<f64> = (0..m).map(|_| rng.uniform(0.05, 0.3)).collect();
+            let packed = packed_from(&crossings, &h);
+            let inp = input(&r, &h, &phi, &lo, &hi, &x0, 24.5);
+            for avx2 in [false, crate::cpu::has_avx2_fma()] {
+                let mut dense = StiffnessAssembler::with_crossings(m, k, &crossings).expect("crossings");
+                let mut blocks = dense.clone();
+                (dense.avx2, blocks.avx2) = (avx2, avx2);
+                dense.assemble(&inp).expect("dense");
+                blocks.assemble(&StiffnessInput { hessians: Hessians::Packed(&packed), ..inp }).expect("packed");
+                let pairs = [
+                    (dense.joint(), blocks.joint()),
+                    (dense.joint_min(), blocks.joint_min()),
+                    (dense.joint_max(), blocks.joint_max()),
+                    (dense.geometric(), blocks.geometric()),
+                    (dense.geometric_min(), blocks.geometric_min()),
+                    (dense.geometric_max(), blocks.geometric_max()),
+                ];
+                for (n, (a, b)) in pairs.into_iter().enumerate() {
+                    assert_eq!(bits(a), bits(b), "case {case}, avx2 {avx2}, matrix {n}");
+                }
+            }
+        }
+        let (crossings, r, h) = sparse_case(&mut rng, m, k);
+        let ok = vec![10.0; m];
+        let packed = packed_from(&crossings, &h);
+        let inp = input(&r, &h, &ok, &ok, &ok, &ok, 24.5);
+        let with = |p: &PackedHessians, asm: &mut StiffnessAssembler| asm.assemble(&StiffnessInput { hessians: Hessians::Packed(p), ..inp });
+        let mut asm = StiffnessAssembler::with_crossings(m, k, &crossings).expect("crossings");
+        with(&packed, &mut asm).expect("the layout of these crossings");
+        let e = with(&packed, &mut StiffnessAssembler::new(m, k)).unwrap_err();
+        assert!(matches!(e, StiffnessError::PackedLayout { expected_blocks: 39, got_blocks: 39 }), "{e:?}");
+        assert!(e.to_string().contains("declared crossings"), "{e}");
+        let mut short = packed.clone();
+        short.start.pop();
+        assert!(matches!(with(&short, &mut asm), Err(StiffnessError::PackedLayout { got_blocks: 38, .. })));
+        let mut cut = packed.clone();
+        cut.values.pop();
+        assert!(matches!(with(&cut, &mut asm), Err(StiffnessError::PackedLayout { .. })));
+        // A NaN in a block is named by its place in the k×k matrix: muscle 2's first diagonal entry.
+        let mut bad = packed.clone();
+        bad.values[bad.start[2]] = f64::NAN;
+        let c0 = *crossings[2].iter().min().expect("muscle 2 crosses something");
+        let e = with(&bad, &mut asm).unwrap_err();
+        assert!(matches!(e, StiffnessError::NonFinite { what: "hessian", index, .. } if index == c0 * k + c0), "{e:?}");
     }
 
     #[test]

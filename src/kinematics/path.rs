@@ -16,7 +16,17 @@
 use super::fk::FkState;
 use super::wrap_path::WrapScratch;
 use crate::model::compile::{Model, V3};
+use crate::model::packed_hessians::PackedHessians;
 use nalgebra::{DMatrix, DVector};
+
+/// Where [`muscle_paths`] puts the Hessians H_m, if anywhere.
+pub(crate) enum HessianOut<'a> {
+    None,
+    /// One dense nq × nq matrix per muscle.
+    Dense(&'a mut [DMatrix<f64>]),
+    /// The crossings' blocks only ([`PackedHessians`]).
+    Packed(&'a mut PackedHessians),
+}
 
 /// Step of the central differences on wrapped paths, rad or m: OpenSim's
 /// reference tables use the same (their `_fd_` moment arms and ∂²L/∂q²), and
@@ -54,6 +64,26 @@ pub struct PathScratch {
     l_minus: Vec<f64>,
     corner: Vec<f64>,
     any_wraps: bool,
+    /// For packed Hessians: the dense H_m of the muscles whose H_m is not a copy of their θ-space
+    /// block (not `simple`, or wrapped), nq × nq (0 × 0 for the others), packed from there.
+    dense: Vec<DMatrix<f64>>,
+    /// For packed Hessians of `simple` muscles: the slot of each crossing (`Muscle::coordinates`
+    /// order), muscle m's at `crossing_slot[crossing_start[m]..crossing_start[m + 1]]`.
+    crossing_slot: Vec<usize>,
+    crossing_start: Vec<usize>,
+}
+
+/// A `simple` muscle's H_m is its θ-space block h (slots × slots, upper triangle as
+/// `one_muscle` leaves it) with slots renamed as coordinates: packed straight from h.
+#[inline(always)]
+fn pack_simple(out: &mut [f64], slots: &[usize], h: &[f64], r: usize) {
+    let mut p = 0;
+    for (jb, &sb) in slots.iter().enumerate() {
+        for &sa in &slots[jb..] {
+            out[p] = h[sa.min(sb) * r + sa.max(sb)];
+            p += 1;
+        }
+    }
 }
 
 impl PathScratch {
@@ -62,6 +92,21 @@ impl PathScratch {
         let p_max = model.muscles.iter().map(|m| m.path.len()).max().unwrap_or(0).max(2);
         let any_wraps = model.muscles.iter().any(|m| !m.wraps.is_empty());
         let (nm, nq) = if any_wraps { (model.nm(), model.nq()) } else { (0, 0) };
+        let dense = model
+            .muscles
+            .iter()
+            .map(|m| if m.simple && m.wraps.is_empty() { DMatrix::zeros(0, 0) } else { DMatrix::zeros(model.nq(), model.nq()) })
+            .collect();
+        let (mut crossing_slot, mut crossing_start) = (Vec::new(), vec![0]);
+        for m in &model.muscles {
+            if m.simple {
+                // `simple`: one slot per crossing, each with a coordinate.
+                for &c in &m.coordinates {
+                    crossing_slot.push(m.elems.iter().position(|&k| model.elem_coordinate[k] == Some(c)).unwrap_or(0));
+                }
+            }
+            crossing_start.push(crossing_slot.len());
+        }
         PathScratch {
             core: MuscleScratch {
                 r_max,
@@ -83,12 +128,15 @@ impl PathScratch {
             l_minus: vec![0.0; nm],
             corner: vec![0.0; nm],
             any_wraps,
+            dense,
+            crossing_slot,
+            crossing_start,
         }
     }
 }
 
 crate::cpu::avx2_twin! {
-    /// Lengths (m), B (zeroed and filled; m/rad or m/m) and, when given, the
+    /// Lengths (m), B (zeroed and filled; m/rad or m/m) and, unless `HessianOut::None`, the
     /// Hessians (filled).
     pub(crate) fn muscle_paths / muscle_paths_avx2 / muscle_paths_body(
         model: &Model,
@@ -97,23 +145,30 @@ crate::cpu::avx2_twin! {
         s: &mut PathScratch,
         lengths: &mut DVector<f64>,
         b: &mut DMatrix<f64>,
-        hess: Option<&mut [DMatrix<f64>]>,
+        hess: HessianOut<'_>,
     ) {
         let mut hess = hess;
         b.as_mut_slice().fill(0.0);
-        let want_h = hess.is_some();
+        let want_h = !matches!(hess, HessianOut::None);
         for (mi, m) in model.muscles.iter().enumerate() {
             let wrapped = !m.wraps.is_empty();
             let c = &mut s.core;
             let len = one_muscle(model, m, q, fk, c, want_h && !wrapped);
             lengths[mi] = len;
             let r = m.elems.len();
-            let h_out = hess.as_deref_mut().map(|h| &mut h[mi]);
             if wrapped {
                 if m.envelope_b {
                     super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, m.simple);
                 }
                 continue;
+            }
+            if let HessianOut::Packed(p) = &mut hess {
+                if m.simple {
+                    super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, true);
+                    let out = &mut p.values[p.start[mi]..p.start[mi + 1]];
+                    pack_simple(out, &s.crossing_slot[s.crossing_start[mi]..s.crossing_start[mi + 1]], &c.h, r);
+                    continue;
+                }
             }
             if want_h {
                 for t in 0..r {
@@ -123,10 +178,32 @@ crate::cpu::avx2_twin! {
                 }
             }
             let hs = if want_h { Some(&c.h[..r * r]) } else { None };
+            let h_out = match &mut hess {
+                HessianOut::None => None,
+                HessianOut::Dense(h) => Some(&mut h[mi]),
+                HessianOut::Packed(_) => Some(&mut s.dense[mi]),
+            };
             super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], hs, b, mi, h_out, m.simple);
+            if let HessianOut::Packed(p) = &mut hess {
+                p.pack_from_dense(mi, &m.coordinates, &s.dense[mi]);
+            }
         }
         if s.any_wraps {
-            wrapped_derivatives(model, q, s, lengths, b, hess);
+            match hess {
+                HessianOut::None => wrapped_derivatives(model, q, s, lengths, b, None),
+                HessianOut::Dense(h) => wrapped_derivatives(model, q, s, lengths, b, Some(h)),
+                HessianOut::Packed(p) => {
+                    // Out of `s` for the call (a move, no allocation), then back.
+                    let mut dense = std::mem::take(&mut s.dense);
+                    wrapped_derivatives(model, q, s, lengths, b, Some(&mut dense));
+                    for (mi, m) in model.muscles.iter().enumerate() {
+                        if !m.wraps.is_empty() {
+                            p.pack_from_dense(mi, &m.coordinates, &dense[mi]);
+                        }
+                    }
+                    s.dense = dense;
+                }
+            }
         }
     }
 }
@@ -342,7 +419,7 @@ mod tests {
     /// The paths compiled for AVX2 give the baseline build's lengths, B and H_m bit for bit, on
     /// the default arm along the reaching trial.
     #[test]
-    fn the_avx2_build_gives_the_baseline_lengths_b_and_hessians_bit_for_bit() {
+    fn the_avx2_build_gives_the_baseline_lengths_b_and_hessians_bit_for_bit_dense_and_packed() {
         use super::*;
         use crate::kinematics::linalg::same_bits;
         if crate::cpu::skip_without_avx2() {
@@ -362,11 +439,25 @@ mod tests {
                 let mut s = PathScratch::new(&model);
                 let (mut lengths, mut b) = (DVector::zeros(nm), DMatrix::zeros(nm, nq));
                 let mut h = vec![DMatrix::zeros(nq, nq); nm];
+                let mut packed = PackedHessians::new(&model);
+                let (mut lengths_p, mut b_p) = (DVector::zeros(nm), DMatrix::zeros(nm, nq));
                 if avx2 {
                     // SAFETY: the CPU has AVX2 (checked above).
-                    unsafe { muscle_paths_avx2(&model, &q, &fk, &mut s, &mut lengths, &mut b, Some(&mut h)) };
+                    unsafe { muscle_paths_avx2(&model, &q, &fk, &mut s, &mut lengths, &mut b, HessianOut::Dense(&mut h)) };
+                    unsafe { muscle_paths_avx2(&model, &q, &fk, &mut s, &mut lengths_p, &mut b_p, HessianOut::Packed(&mut packed)) };
                 } else {
-                    muscle_paths_body(&model, &q, &fk, &mut s, &mut lengths, &mut b, Some(&mut h));
+                    muscle_paths_body(&model, &q, &fk, &mut s, &mut lengths, &mut b, HessianOut::Dense(&mut h));
+                    muscle_paths_body(&model, &q, &fk, &mut s, &mut lengths_p, &mut b_p, HessianOut::Packed(&mut packed));
+                }
+                // The packed form holds the dense crossings' blocks, bit for bit, and the same x and B.
+                assert!(same_bits(lengths.as_slice(), lengths_p.as_slice()) && same_bits(b.as_slice(), b_p.as_slice()), "frame {k}: x, B packed");
+                let mut from_dense = PackedHessians::new(&model);
+                for (mi, m) in model.muscles.iter().enumerate() {
+                    from_dense.pack_from_dense(mi, &m.coordinates, &h[mi]);
+                }
+                assert!(same_bits(&packed.values, &from_dense.values), "frame {k}: packed H_m");
+                for (mi, hm) in h.iter().enumerate() {
+                    assert!(same_bits(packed.dense(&model, mi).as_slice(), hm.as_slice()), "frame {k}: muscle {mi} unpacked");
                 }
                 out.push((lengths, b, h));
             }

@@ -2,7 +2,17 @@
 use super::compile::Model;
 use super::error::{check_input, EvalError};
 use super::workspace::ModelWorkspace;
+use super::packed_hessians::PackedHessians;
 use crate::kinematics::{markers, path};
+use nalgebra::DMatrix;
+
+/// The Hessians go where the workspace keeps them: packed ([`Model::packed_workspace`]) or dense.
+fn hessian_out<'a>(dense: &'a mut [DMatrix<f64>], packed: &'a mut Option<PackedHessians>) -> path::HessianOut<'a> {
+    match packed {
+        Some(p) => path::HessianOut::Packed(p),
+        None => path::HessianOut::Dense(dense),
+    }
+}
 
 /// A point of a current (wrapped) path: ground position (m) and the name of
 /// the wrap object it is a tangent point of (None for a path point).
@@ -12,6 +22,16 @@ impl Model {
     /// Preallocated buffers sized for this model.
     pub fn workspace(&self) -> ModelWorkspace {
         ModelWorkspace::new(self)
+    }
+
+    /// A workspace whose evaluations put the H_m in `packed_hessians` (the crossings' blocks)
+    /// and leave `length_hessians` empty: what the joint-stiffness estimator reads, in a
+    /// thirteenth of the bytes on the default arm.
+    pub fn packed_workspace(&self) -> ModelWorkspace {
+        let mut ws = ModelWorkspace::new(self);
+        ws.length_hessians = Vec::new();
+        ws.packed_hessians = Some(PackedHessians::new(self));
+        ws
     }
 
     /// Forward kinematics only (body poses in `ws.fk`).
@@ -26,7 +46,7 @@ impl Model {
     pub fn evaluate(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
         markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), None)?;
-        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, hessian_out(&mut ws.length_hessians, &mut ws.packed_hessians));
         Ok(())
     }
 
@@ -41,7 +61,7 @@ impl Model {
     /// caller that already has y and W at q, e.g. from inverse kinematics).
     pub fn evaluate_muscles(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
-        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, hessian_out(&mut ws.length_hessians, &mut ws.packed_hessians));
         Ok(())
     }
 
@@ -54,14 +74,14 @@ impl Model {
         // Same shapes (workspaces of this model): slice copies, not nalgebra's element iterators.
         ws.y.as_mut_slice().copy_from_slice(from.y.as_slice());
         ws.w.as_mut_slice().copy_from_slice(from.w.as_slice());
-        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, hessian_out(&mut ws.length_hessians, &mut ws.packed_hessians));
         Ok(())
     }
 
     /// Muscle lengths and B only (no Hessians).
     pub fn evaluate_lengths(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
-        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, None);
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, path::HessianOut::None);
         Ok(())
     }
 
@@ -69,7 +89,7 @@ impl Model {
     pub fn evaluate_with_marker_hessians(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
         self.forward_kinematics(q, ws)?;
         markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, Some(&mut ws.w), Some(&mut ws.y_hessians))?;
-        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, Some(&mut ws.length_hessians));
+        path::muscle_paths(self, q, &ws.fk, &mut ws.path, &mut ws.lengths, &mut ws.b, hessian_out(&mut ws.length_hessians, &mut ws.packed_hessians));
         Ok(())
     }
 

@@ -1,6 +1,7 @@
 //! Preallocated buffers for evaluating a model: after [`Model::workspace`]
 //! nothing on the evaluation paths allocates.
 use super::compile::Model;
+use super::packed_hessians::PackedHessians;
 use crate::kinematics::markers::ScalarScratch;
 use crate::kinematics::path::PathScratch;
 use crate::kinematics::FkState;
@@ -21,8 +22,11 @@ pub struct ModelWorkspace {
     pub lengths: DVector<f64>,
     /// B = ∂x/∂q (nm × nq; m/rad or m/m). Moment arms are r = −B.
     pub b: DMatrix<f64>,
-    /// H_m = ∂²x_m/∂q∂q (nq × nq each).
+    /// H_m = ∂²x_m/∂q∂q (nq × nq each); empty in a packed workspace.
     pub length_hessians: Vec<DMatrix<f64>>,
+    /// The H_m as their crossings' blocks instead, in a workspace from
+    /// [`Model::packed_workspace`](super::Model::packed_workspace) (None otherwise).
+    pub packed_hessians: Option<PackedHessians>,
     pub(crate) scalar: ScalarScratch,
     pub(crate) path: PathScratch,
 }
@@ -38,6 +42,7 @@ impl ModelWorkspace {
             lengths: DVector::zeros(nm),
             b: DMatrix::zeros(nm, nq),
             length_hessians: vec![DMatrix::zeros(nq, nq); nm],
+            packed_hessians: None,
             scalar: ScalarScratch::new(model),
             path: PathScratch::new(model),
         }

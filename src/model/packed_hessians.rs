@@ -1,0 +1,63 @@
+//! Every muscle's H_m = ∂²x_m/∂q∂q as the lower triangle of its crossings' block only: the
+//! form the joint-stiffness assembler reads. H_m is zero outside the coordinates the muscle
+//! crosses (`Muscle::coordinates`), so the default arm's 39 dense 15 × 15 matrices (70 KB, twice
+//! the L1 cache) hold 686 values that matter (5.5 KB). Writing and then reading the dense form
+//! took a cache miss per column touched; the sampled hot spot of the muscle paths was its store.
+use super::compile::Model;
+use nalgebra::DMatrix;
+
+/// The blocks, muscle after muscle. Muscle m's block is `values[start[m]..start[m + 1]]`: with
+/// c = `Muscle::coordinates` (sorted), column b = c[jb] from row a = c[jb] down, jb ascending,
+/// i.e. H_m[(c[ja], c[jb])] for ja ≥ jb in that order (units as H_m: m/rad², 1/m, mixed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PackedHessians {
+    pub values: Vec<f64>,
+    pub start: Vec<usize>,
+}
+
+impl PackedHessians {
+    /// Zeros in the layout of `model`'s crossings.
+    pub fn new(model: &Model) -> PackedHessians {
+        let mut start = Vec::with_capacity(model.nm() + 1);
+        start.push(0);
+        for m in &model.muscles {
+            let c = m.coordinates.len();
+            start.push(start[start.len() - 1] + c * (c + 1) / 2);
+        }
+        PackedHessians { values: vec![0.0; start[start.len() - 1]], start }
+    }
+
+    /// Muscle m's block (see the type).
+    pub fn block(&self, m: usize) -> &[f64] {
+        &self.values[self.start[m]..self.start[m + 1]]
+    }
+
+    /// Copies muscle m's crossing block out of its dense H_m (`cols` its crossings).
+    pub(crate) fn pack_from_dense(&mut self, m: usize, cols: &[usize], dense: &DMatrix<f64>) {
+        let out = &mut self.values[self.start[m]..self.start[m + 1]];
+        let mut p = 0;
+        for (jb, &b) in cols.iter().enumerate() {
+            for &a in &cols[jb..] {
+                out[p] = dense[(a, b)];
+                p += 1;
+            }
+        }
+    }
+
+    /// H_m as a dense nq × nq matrix (both triangles; zero outside the crossings), for checks
+    /// and diagnostics; allocates.
+    pub fn dense(&self, model: &Model, m: usize) -> DMatrix<f64> {
+        let nq = model.nq();
+        let cols = &model.muscles[m].coordinates;
+        let mut h = DMatrix::zeros(nq, nq);
+        let mut v = self.block(m).iter();
+        for (jb, &b) in cols.iter().enumerate() {
+            for &a in &cols[jb..] {
+                let x = v.next().copied().unwrap_or(0.0);
+                h[(a, b)] = x;
+                h[(b, a)] = x;
+            }
+        }
+        h
+    }
+}
