@@ -377,7 +377,7 @@ impl Estimator {
             model,
             options,
         };
-        // The snapshot holds the state without the bank (copied into `snapshot_bank`).
+        // The snapshot holds the state without the bank (which keeps its own, see `take_snapshot`).
         est.snapshot = Vec::with_capacity(est.state_len() - est.bank.state_len());
         Ok(est)
     }
