@@ -5,6 +5,9 @@
 use armstiff::model::Model;
 use std::path::PathBuf;
 
+#[path = "support/packed.rs"]
+mod packed;
+
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/model_fixtures").join(name)
 }
@@ -85,6 +88,8 @@ fn check_model(model: &Model, q_list: &[Vec<f64>]) {
         assert_eq!(w2.length_hessians, ws.length_hessians);
         model.evaluate_lengths(q, &mut w2).unwrap();
         assert_eq!(w2.b, ws.b);
+        // Coupled and multi-motion paths (the test model's) go through the dense scratch.
+        packed::assert_packed_matches_dense(model, q);
     }
 }
 

@@ -5,6 +5,8 @@
 //! allocation-free.
 #[path = "support/counting_alloc.rs"]
 mod counting_alloc;
+#[path = "support/packed.rs"]
+mod packed;
 
 #[global_allocator]
 static GLOBAL: counting_alloc::Counting = counting_alloc::Counting;
@@ -137,19 +139,30 @@ fn wrapped_hessians_match_second_differences_of_the_length() {
     assert!(worst.iter().all(|&w| w < 1e-4), "{worst:?}");
 }
 
+/// Wrapped paths (envelope B, difference B and H_m) and a straight one, packed.
+#[test]
+fn packed_hessians_of_wrapped_paths_are_the_dense_blocks_bit_for_bit() {
+    let m = model();
+    for q in POSES {
+        packed::assert_packed_matches_dense(&m, &q);
+    }
+}
+
 #[test]
 fn evaluating_wrapped_paths_does_not_allocate() {
     let m = model();
-    let mut ws = m.workspace();
-    m.evaluate(&POSES[0], &mut ws).unwrap();
-    let (n, bytes) = counting_alloc::count(|| {
-        for q in POSES {
-            m.evaluate(&q, &mut ws).unwrap();
-            m.evaluate_lengths(&q, &mut ws).unwrap();
-            m.evaluate_muscles(&q, &mut ws).unwrap();
-        }
-    });
-    assert_eq!((n, bytes), (0, 0), "allocations on the per-step path");
+    // Dense and packed H_m (the packed form takes the wrapped paths' dense scratch out and back).
+    for mut ws in [m.workspace(), m.packed_workspace()] {
+        m.evaluate(&POSES[0], &mut ws).unwrap();
+        let (n, bytes) = counting_alloc::count(|| {
+            for q in POSES {
+                m.evaluate(&q, &mut ws).unwrap();
+                m.evaluate_lengths(&q, &mut ws).unwrap();
+                m.evaluate_muscles(&q, &mut ws).unwrap();
+            }
+        });
+        assert_eq!((n, bytes), (0, 0), "allocations on the per-step path");
+    }
 }
 
 #[test]

@@ -44,8 +44,8 @@ impl PackedHessians {
         }
     }
 
-    /// H_m as a dense nq × nq matrix (both triangles; zero outside the crossings), for checks
-    /// and diagnostics; allocates.
+    /// H_m as a dense nq × nq matrix (both triangles from the block's lower one; zero outside the
+    /// crossings), for checks and diagnostics; allocates.
     pub fn dense(&self, model: &Model, m: usize) -> DMatrix<f64> {
         let nq = model.nq();
         let cols = &model.muscles[m].coordinates;
