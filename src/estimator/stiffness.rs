@@ -38,7 +38,7 @@ pub enum StiffnessError {
     OutsideCrossings { what: &'static str, muscle: usize, coordinate: usize, value: f64 },
     /// A crossing list names a coordinate ≥ k, or repeats one.
     BadCrossings { muscle: usize, coordinate: usize },
-    /// Packed Hessians need an assembler with declared crossings, in the same layout.
+    /// Packed Hessians need an assembler with declared crossings, the same as theirs.
     PackedLayout { expected_blocks: usize, got_blocks: usize },
     /// W is singular or too ill-conditioned to invert (1-norm condition number; ∞ when a pivot
     /// vanished).
@@ -71,7 +71,7 @@ impl fmt::Display for StiffnessError {
             ),
             StiffnessError::PackedLayout { expected_blocks, got_blocks } => write!(
                 f,
-                "packed hessians: {got_blocks} blocks do not match the assembler's {expected_blocks} muscles' declared crossings (an assembler with crossings, on the model's muscle coordinates, is needed)"
+                "packed hessians: their {got_blocks} blocks do not match the crossings declared for the assembler's {expected_blocks} muscles (an assembler with crossings, on the same muscles' coordinates, is needed)"
             ),
             StiffnessError::SingularJacobian { condition, limit } => write!(
                 f,
@@ -110,7 +110,8 @@ pub enum Hessians<'a> {
     Dense(&'a [DMatrix<f64>]),
     /// The lower triangles of the crossings' blocks ([`PackedHessians`], e.g. a packed model
     /// workspace's), for an assembler built [`with_crossings`](StiffnessAssembler::with_crossings)
-    /// on the same crossings (checked). The same sums as `Dense`, bit for bit.
+    /// on the same crossings (checked, coordinates and block sizes). The same sums as `Dense`,
+    /// bit for bit.
     Packed(&'a PackedHessians),
 }
 
@@ -444,7 +445,9 @@ impl StiffnessAssembler {
                 }
             }
             Hessians::Packed(p) => {
-                let fits = self.crossings.as_ref().is_some_and(|c| c.packed_start == p.start && p.values.len() == p.start[m]);
+                let fits = self.crossings.as_ref().is_some_and(|c| {
+                    c.packed_start == p.start && p.start.last() == Some(&p.values.len()) && c.start == p.crossing_start && c.coords == p.coordinates
+                });
                 if !fits {
                     return Err(StiffnessError::PackedLayout { expected_blocks: m, got_blocks: p.start.len().saturating_sub(1) });
                 }
@@ -981,7 +984,7 @@ mod tests {
 
     /// The crossings' blocks of `h` packed (lower triangles, column by column, crossings sorted).
     fn packed_from(crossings: &[Vec<usize>], h: &[DMatrix<f64>]) -> PackedHessians {
-        let (mut values, mut start) = (Vec::new(), vec![0]);
+        let (mut values, mut start, mut coordinates, mut crossing_start) = (Vec::new(), vec![0], Vec::new(), vec![0]);
         for (c, hm) in crossings.iter().zip(h) {
             let mut c = c.clone();
             c.sort_unstable();
@@ -991,8 +994,10 @@ mod tests {
                 }
             }
             start.push(values.len());
+            coordinates.extend_from_slice(&c);
+            crossing_start.push(coordinates.len());
         }
-        PackedHessians { values, start }
+        PackedHessians { values, start, coordinates, crossing_start }
     }
 
     #[test]
@@ -1034,13 +1039,18 @@ mod tests {
         with(&packed, &mut asm).expect("the layout of these crossings");
         let e = with(&packed, &mut StiffnessAssembler::new(m, k)).unwrap_err();
         assert!(matches!(e, StiffnessError::PackedLayout { expected_blocks: 39, got_blocks: 39 }), "{e:?}");
-        assert!(e.to_string().contains("declared crossings"), "{e}");
+        assert!(e.to_string().contains("crossings declared for the assembler"), "{e}");
         let mut short = packed.clone();
         short.start.pop();
         assert!(matches!(with(&short, &mut asm), Err(StiffnessError::PackedLayout { got_blocks: 38, .. })));
         let mut cut = packed.clone();
         cut.values.pop();
         assert!(matches!(with(&cut, &mut asm), Err(StiffnessError::PackedLayout { .. })));
+        // Blocks of the same sizes over other coordinates are refused too.
+        let mut moved = packed.clone();
+        let first = moved.crossing_start[0];
+        moved.coordinates[first] = (moved.coordinates[first] + 1) % k;
+        assert!(matches!(with(&moved, &mut asm), Err(StiffnessError::PackedLayout { .. })));
         // A NaN in a block is named by its place in the k×k matrix: muscle 2's first diagonal entry.
         let mut bad = packed.clone();
         bad.values[bad.start[2]] = f64::NAN;

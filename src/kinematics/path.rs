@@ -185,7 +185,7 @@ crate::cpu::avx2_twin! {
             };
             super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], hs, b, mi, h_out, m.simple);
             if let HessianOut::Packed(p) = &mut hess {
-                p.pack_from_dense(mi, &m.coordinates, &s.dense[mi]);
+                p.pack_from_dense(mi, &s.dense[mi]);
             }
         }
         if s.any_wraps {
@@ -198,7 +198,7 @@ crate::cpu::avx2_twin! {
                     wrapped_derivatives(model, q, s, lengths, b, Some(&mut dense));
                     for (mi, m) in model.muscles.iter().enumerate() {
                         if !m.wraps.is_empty() {
-                            p.pack_from_dense(mi, &m.coordinates, &dense[mi]);
+                            p.pack_from_dense(mi, &dense[mi]);
                         }
                     }
                     s.dense = dense;
@@ -452,12 +452,12 @@ mod tests {
                 // The packed form holds the dense crossings' blocks, bit for bit, and the same x and B.
                 assert!(same_bits(lengths.as_slice(), lengths_p.as_slice()) && same_bits(b.as_slice(), b_p.as_slice()), "frame {k}: x, B packed");
                 let mut from_dense = PackedHessians::new(&model);
-                for (mi, m) in model.muscles.iter().enumerate() {
-                    from_dense.pack_from_dense(mi, &m.coordinates, &h[mi]);
+                for (mi, hm) in h.iter().enumerate() {
+                    from_dense.pack_from_dense(mi, hm);
                 }
                 assert!(same_bits(&packed.values, &from_dense.values), "frame {k}: packed H_m");
                 for (mi, hm) in h.iter().enumerate() {
-                    assert!(same_bits(packed.dense(&model, mi).as_slice(), hm.as_slice()), "frame {k}: muscle {mi} unpacked");
+                    assert!(same_bits(packed.dense(nq, mi).as_slice(), hm.as_slice()), "frame {k}: muscle {mi} unpacked");
                 }
                 out.push((lengths, b, h));
             }

@@ -7,24 +7,33 @@ use super::compile::Model;
 use nalgebra::DMatrix;
 
 /// The blocks, muscle after muscle. Muscle m's block is `values[start[m]..start[m + 1]]`: with
-/// c = `Muscle::coordinates` (sorted), column b = c[jb] from row a = c[jb] down, jb ascending,
-/// i.e. H_m[(c[ja], c[jb])] for ja ≥ jb in that order (units as H_m: m/rad², 1/m, mixed).
+/// c = its crossings `coordinates[crossing_start[m]..crossing_start[m + 1]]` (`Muscle::coordinates`,
+/// sorted), column b = c[jb] from row a = c[jb] down, jb ascending, i.e. H_m[(c[ja], c[jb])] for
+/// ja ≥ jb in that order (units as H_m: m/rad², 1/m, mixed).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PackedHessians {
     pub values: Vec<f64>,
     pub start: Vec<usize>,
+    pub coordinates: Vec<usize>,
+    pub crossing_start: Vec<usize>,
 }
 
 impl PackedHessians {
     /// Zeros in the layout of `model`'s crossings.
     pub fn new(model: &Model) -> PackedHessians {
-        let mut start = Vec::with_capacity(model.nm() + 1);
-        start.push(0);
+        let (mut start, mut coordinates, mut crossing_start) = (vec![0], Vec::new(), vec![0]);
         for m in &model.muscles {
             let c = m.coordinates.len();
             start.push(start[start.len() - 1] + c * (c + 1) / 2);
+            coordinates.extend_from_slice(&m.coordinates);
+            crossing_start.push(coordinates.len());
         }
-        PackedHessians { values: vec![0.0; start[start.len() - 1]], start }
+        PackedHessians { values: vec![0.0; start[start.len() - 1]], start, coordinates, crossing_start }
+    }
+
+    /// The coordinates muscle m crosses (sorted).
+    pub fn crossings(&self, m: usize) -> &[usize] {
+        &self.coordinates[self.crossing_start[m]..self.crossing_start[m + 1]]
     }
 
     /// Muscle m's block (see the type).
@@ -32,8 +41,9 @@ impl PackedHessians {
         &self.values[self.start[m]..self.start[m + 1]]
     }
 
-    /// Copies muscle m's crossing block out of its dense H_m (`cols` its crossings).
-    pub(crate) fn pack_from_dense(&mut self, m: usize, cols: &[usize], dense: &DMatrix<f64>) {
+    /// Copies muscle m's crossing block out of its dense H_m.
+    pub(crate) fn pack_from_dense(&mut self, m: usize, dense: &DMatrix<f64>) {
+        let cols = &self.coordinates[self.crossing_start[m]..self.crossing_start[m + 1]];
         let out = &mut self.values[self.start[m]..self.start[m + 1]];
         let mut p = 0;
         for (jb, &b) in cols.iter().enumerate() {
@@ -46,9 +56,8 @@ impl PackedHessians {
 
     /// H_m as a dense nq × nq matrix (both triangles from the block's lower one; zero outside the
     /// crossings), for checks and diagnostics; allocates.
-    pub fn dense(&self, model: &Model, m: usize) -> DMatrix<f64> {
-        let nq = model.nq();
-        let cols = &model.muscles[m].coordinates;
+    pub fn dense(&self, nq: usize, m: usize) -> DMatrix<f64> {
+        let cols = self.crossings(m);
         let mut h = DMatrix::zeros(nq, nq);
         let mut v = self.block(m).iter();
         for (jb, &b) in cols.iter().enumerate() {
