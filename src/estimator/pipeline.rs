@@ -732,7 +732,7 @@ mod tests {
             assert!(same_bits(a.ws.y.as_slice(), fresh.y.as_slice()) && same_bits(a.ws.w.as_slice(), fresh.w.as_slice()), "step {s}: y, W");
             assert!(same_bits(a.ws.lengths.as_slice(), fresh.lengths.as_slice()) && same_bits(a.ws.b.as_slice(), fresh.b.as_slice()), "step {s}: x, B");
             let (x, y) = (a.ws.packed_hessians.as_ref().unwrap(), fresh.packed_hessians.as_ref().unwrap());
-            assert!(same_bits(&x.values, &y.values), "step {s}: H_m");
+            assert!(same_bits(x.values(), y.values()), "step {s}: H_m");
         }
     }
 

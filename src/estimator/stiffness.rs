@@ -110,8 +110,7 @@ pub enum Hessians<'a> {
     Dense(&'a [DMatrix<f64>]),
     /// The lower triangles of the crossings' blocks ([`PackedHessians`], e.g. a packed model
     /// workspace's), for an assembler built [`with_crossings`](StiffnessAssembler::with_crossings)
-    /// on the same crossings (checked, coordinates and block sizes). The same sums as `Dense`,
-    /// bit for bit.
+    /// on the same crossings (checked). The same sums as `Dense`, bit for bit.
     Packed(&'a PackedHessians),
 }
 
@@ -144,8 +143,6 @@ struct Crossings {
     start: Vec<usize>,
     /// The same pattern as an m×k mask, column-major like the moment arms ([`outside_mask`]).
     outside: Vec<u64>,
-    /// The block starts of [`PackedHessians`] in this pattern.
-    packed_start: Vec<usize>,
 }
 
 /// Whether some `v[i]` is non-zero where `outside[i]` (from [`outside_mask`]) marks a value
@@ -259,10 +256,11 @@ fn geometric_lanes(acc: &mut [Lanes], hessians: Hessians<'_>, sets: [&[f64]; 3],
         (Hessians::Dense(hs), _) => hs,
         (Hessians::Packed(packed), Some(c)) => {
             // The same terms in the same order per entry as the dense crossings' blocks below.
-            for (i, start) in packed.start.windows(2).enumerate() {
-                let p = [sets[0][i], sets[1][i], sets[2][i], 0.0];
+            // `assemble` has checked the sets' lengths and the blocks' count (m).
+            for (i, ((&est, &min), &max)) in sets[0].iter().zip(sets[1]).zip(sets[2]).enumerate() {
+                let p = [est, min, max, 0.0];
                 let cols = &c.coords[c.start[i]..c.start[i + 1]];
-                let mut block = packed.values[start[0]..start[1]].iter();
+                let mut block = packed.block(i).iter();
                 for (ib, &b) in cols.iter().enumerate() {
                     let acc_col = &mut acc[b * k..(b + 1) * k];
                     for (&a, &hv) in cols[ib..].iter().zip(&mut block) {
@@ -421,13 +419,8 @@ impl StiffnessAssembler {
                 inside[j * m + i] = true;
             }
         }
-        let mut packed_start = vec![0];
-        for i in 0..m {
-            let c = start[i + 1] - start[i];
-            packed_start.push(packed_start[i] + c * (c + 1) / 2);
-        }
         let mut asm = Self::new(m, k);
-        asm.crossings = Some(Crossings { coords, start, outside: outside_mask(&inside), packed_start });
+        asm.crossings = Some(Crossings { coords, start, outside: outside_mask(&inside) });
         Ok(asm)
     }
 
@@ -445,11 +438,9 @@ impl StiffnessAssembler {
                 }
             }
             Hessians::Packed(p) => {
-                let fits = self.crossings.as_ref().is_some_and(|c| {
-                    c.packed_start == p.start && p.start.last() == Some(&p.values.len()) && c.start == p.crossing_start && c.coords == p.coordinates
-                });
-                if !fits {
-                    return Err(StiffnessError::PackedLayout { expected_blocks: m, got_blocks: p.start.len().saturating_sub(1) });
+                // Their layout follows from their crossings.
+                if !self.crossings.as_ref().is_some_and(|c| p.has_crossings(&c.coords, &c.start)) {
+                    return Err(StiffnessError::PackedLayout { expected_blocks: m, got_blocks: p.len() });
                 }
             }
         }
@@ -984,20 +975,11 @@ mod tests {
 
     /// The crossings' blocks of `h` packed (lower triangles, column by column, crossings sorted).
     fn packed_from(crossings: &[Vec<usize>], h: &[DMatrix<f64>]) -> PackedHessians {
-        let (mut values, mut start, mut coordinates, mut crossing_start) = (Vec::new(), vec![0], Vec::new(), vec![0]);
-        for (c, hm) in crossings.iter().zip(h) {
-            let mut c = c.clone();
-            c.sort_unstable();
-            for (jb, &b) in c.iter().enumerate() {
-                for &a in &c[jb..] {
-                    values.push(hm[(a, b)]);
-                }
-            }
-            start.push(values.len());
-            coordinates.extend_from_slice(&c);
-            crossing_start.push(coordinates.len());
+        let mut packed = PackedHessians::from_crossings(crossings.iter().map(Vec::as_slice));
+        for (i, hm) in h.iter().enumerate() {
+            packed.pack_from_dense(i, hm);
         }
-        PackedHessians { values, start, coordinates, crossing_start }
+        packed
     }
 
     #[test]
@@ -1040,20 +1022,17 @@ mod tests {
         let e = with(&packed, &mut StiffnessAssembler::new(m, k)).unwrap_err();
         assert!(matches!(e, StiffnessError::PackedLayout { expected_blocks: 39, got_blocks: 39 }), "{e:?}");
         assert!(e.to_string().contains("crossings declared for the assembler"), "{e}");
-        let mut short = packed.clone();
-        short.start.pop();
+        let short = PackedHessians::from_crossings(crossings[..m - 1].iter().map(Vec::as_slice));
         assert!(matches!(with(&short, &mut asm), Err(StiffnessError::PackedLayout { got_blocks: 38, .. })));
-        let mut cut = packed.clone();
-        cut.values.pop();
-        assert!(matches!(with(&cut, &mut asm), Err(StiffnessError::PackedLayout { .. })));
         // Blocks of the same sizes over other coordinates are refused too.
-        let mut moved = packed.clone();
-        let first = moved.crossing_start[0];
-        moved.coordinates[first] = (moved.coordinates[first] + 1) % k;
+        let mut other = crossings.clone();
+        let spare = (0..k).find(|j| !other[0].contains(j)).expect("a coordinate muscle 0 does not cross");
+        other[0][0] = spare;
+        let moved = PackedHessians::from_crossings(other.iter().map(Vec::as_slice));
         assert!(matches!(with(&moved, &mut asm), Err(StiffnessError::PackedLayout { .. })));
         // A NaN in a block is named by its place in the k×k matrix: muscle 2's first diagonal entry.
         let mut bad = packed.clone();
-        bad.values[bad.start[2]] = f64::NAN;
+        bad.block_mut(2)[0] = f64::NAN;
         let c0 = *crossings[2].iter().min().expect("muscle 2 crosses something");
         let e = with(&bad, &mut asm).unwrap_err();
         assert!(matches!(e, StiffnessError::NonFinite { what: "hessian", index, .. } if index == c0 * k + c0), "{e:?}");

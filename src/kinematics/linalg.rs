@@ -66,7 +66,6 @@ crate::cpu::avx2_twin! {
     }
 }
 
-
 /// [`dot`] of two fixed-size columns: the same operations in the same order, unrolled.
 #[inline(always)]
 fn dot_fixed<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
@@ -132,7 +131,6 @@ crate::cpu::avx2_twin! {
         }
     }
 }
-
 
 /// Eigenvalues of the symmetric matrix `a` (destroyed; one triangle is read) into `eig`;
 /// `off` (≥ 3n entries) is scratch. Householder reduction to tridiagonal form, then the implicit

@@ -165,8 +165,7 @@ crate::cpu::avx2_twin! {
             if let HessianOut::Packed(p) = &mut hess {
                 if m.simple {
                     super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, true);
-                    let out = &mut p.values[p.start[mi]..p.start[mi + 1]];
-                    pack_simple(out, &s.crossing_slot[s.crossing_start[mi]..s.crossing_start[mi + 1]], &c.h, r);
+                    pack_simple(p.block_mut(mi), &s.crossing_slot[s.crossing_start[mi]..s.crossing_start[mi + 1]], &c.h, r);
                     continue;
                 }
             }
@@ -207,7 +206,6 @@ crate::cpu::avx2_twin! {
         }
     }
 }
-
 
 /// Derivatives of the wrapped paths, with the second kinematic state in `s`
 /// (allocation-free). Envelope paths (`Muscle::envelope_b`): H_m =
@@ -455,7 +453,7 @@ mod tests {
                 for (mi, hm) in h.iter().enumerate() {
                     from_dense.pack_from_dense(mi, hm);
                 }
-                assert!(same_bits(&packed.values, &from_dense.values), "frame {k}: packed H_m");
+                assert!(same_bits(packed.values(), from_dense.values()), "frame {k}: packed H_m");
                 for (mi, hm) in h.iter().enumerate() {
                     assert!(same_bits(packed.dense(nq, mi).as_slice(), hm.as_slice()), "frame {k}: muscle {mi} unpacked");
                 }

@@ -6,29 +6,45 @@
 use super::compile::Model;
 use nalgebra::DMatrix;
 
-/// The blocks, muscle after muscle. Muscle m's block is `values[start[m]..start[m + 1]]`: with
-/// c = its crossings `coordinates[crossing_start[m]..crossing_start[m + 1]]` (`Muscle::coordinates`,
-/// sorted), column b = c[jb] from row a = c[jb] down, jb ascending, i.e. H_m[(c[ja], c[jb])] for
-/// ja ≥ jb in that order (units as H_m: m/rad², 1/m, mixed).
+/// The blocks, muscle after muscle. With c = muscle m's crossings (sorted), its block holds
+/// column b = c[jb] from row a = c[jb] down, jb ascending, i.e. H_m[(c[ja], c[jb])] for ja ≥ jb
+/// in that order (units as H_m: m/rad², 1/m, mixed). The layout follows from the crossings alone.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PackedHessians {
-    pub values: Vec<f64>,
-    pub start: Vec<usize>,
-    pub coordinates: Vec<usize>,
-    pub crossing_start: Vec<usize>,
+    values: Vec<f64>,
+    /// Muscle m's block is `values[start[m]..start[m + 1]]`, its crossings
+    /// `coordinates[crossing_start[m]..crossing_start[m + 1]]`.
+    start: Vec<usize>,
+    coordinates: Vec<usize>,
+    crossing_start: Vec<usize>,
 }
 
 impl PackedHessians {
     /// Zeros in the layout of `model`'s crossings.
     pub fn new(model: &Model) -> PackedHessians {
+        Self::from_crossings(model.muscles.iter().map(|m| m.coordinates.as_slice()))
+    }
+
+    /// Zeros in the layout of these crossings, one list per muscle (sorted here).
+    pub fn from_crossings<'a>(crossings: impl IntoIterator<Item = &'a [usize]>) -> PackedHessians {
         let (mut start, mut coordinates, mut crossing_start) = (vec![0], Vec::new(), vec![0]);
-        for m in &model.muscles {
-            let c = m.coordinates.len();
-            start.push(start[start.len() - 1] + c * (c + 1) / 2);
-            coordinates.extend_from_slice(&m.coordinates);
+        for c in crossings {
+            let first = coordinates.len();
+            coordinates.extend_from_slice(c);
+            coordinates[first..].sort_unstable();
             crossing_start.push(coordinates.len());
+            start.push(start[start.len() - 1] + c.len() * (c.len() + 1) / 2);
         }
         PackedHessians { values: vec![0.0; start[start.len() - 1]], start, coordinates, crossing_start }
+    }
+
+    /// Number of muscles.
+    pub fn len(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// The coordinates muscle m crosses (sorted).
@@ -36,12 +52,27 @@ impl PackedHessians {
         &self.coordinates[self.crossing_start[m]..self.crossing_start[m + 1]]
     }
 
+    /// Whether the crossings are these: `coordinates` concatenated, sorted per muscle, muscle i's
+    /// at `start[i]..start[i + 1]`.
+    pub fn has_crossings(&self, coordinates: &[usize], start: &[usize]) -> bool {
+        self.coordinates == coordinates && self.crossing_start == start
+    }
+
     /// Muscle m's block (see the type).
     pub fn block(&self, m: usize) -> &[f64] {
         &self.values[self.start[m]..self.start[m + 1]]
     }
 
-    /// Copies muscle m's crossing block out of its dense H_m.
+    pub fn block_mut(&mut self, m: usize) -> &mut [f64] {
+        &mut self.values[self.start[m]..self.start[m + 1]]
+    }
+
+    /// Every block, muscle after muscle.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Copies muscle m's crossing block out of its dense H_m (lower triangle).
     pub(crate) fn pack_from_dense(&mut self, m: usize, dense: &DMatrix<f64>) {
         let cols = &self.coordinates[self.crossing_start[m]..self.crossing_start[m + 1]];
         let out = &mut self.values[self.start[m]..self.start[m + 1]];
