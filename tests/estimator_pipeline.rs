@@ -23,6 +23,8 @@ struct Frame {
     qp_status: i32,
     torque_residual: f64,
     torque_norm: f64,
+    ik_iterations: u32,
+    ik_residual: f64,
 }
 
 struct Run {
@@ -46,6 +48,8 @@ fn keep(t: f64, o: &StepOutput) -> Frame {
         qp_status: o.qp_status,
         torque_residual: o.torque_residual,
         torque_norm: o.torque_norm,
+        ik_iterations: o.ik_iterations,
+        ik_residual: o.ik_residual,
     }
 }
 
@@ -84,6 +88,7 @@ fn default_trial_properties() {
     shoulder_stiffness_is_of_seed_001_order();
     wrist_stiffness_is_of_seed_001_order();
     stiffness_bounds_enclose_the_estimate_on_the_diagonal();
+    ik_takes_one_iteration_where_the_markers_moved_and_none_where_held();
 }
 
 /// The full trial, once.
@@ -100,6 +105,30 @@ fn full_run() -> &'static Run {
             .collect();
         Run { model: default_model(), frames }
     })
+}
+
+/// From the third frame on, the IK starts from the last two solutions extrapolated (the
+/// differentiator's samples): one iteration per frame whose markers moved by more than the
+/// 1e-10 tolerance (by less, the last solution may meet it already), none where they repeat
+/// (the rest before the reach), and the tolerance met in every frame.
+fn ik_takes_one_iteration_where_the_markers_moved_and_none_where_held() {
+    let (trial, _) = inputs();
+    let run = full_run();
+    let (mut moved, mut held) = (0, 0);
+    for (k, f) in run.frames.iter().enumerate().skip(2) {
+        assert!(f.ik_residual <= 1e-10, "frame {k}: IK residual {:e}", f.ik_residual);
+        let dy = trial.y[k].iter().zip(&trial.y[k - 1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        if dy == 0.0 {
+            assert_eq!(f.ik_iterations, 0, "frame {k}: held markers");
+            held += 1;
+        } else if dy > 1e-9 {
+            assert_eq!(f.ik_iterations, 1, "frame {k}: markers moved by {dy:e}");
+            moved += 1;
+        } else {
+            assert!(f.ik_iterations <= 1, "frame {k}: markers moved by {dy:e}, {} iterations", f.ik_iterations);
+        }
+    }
+    assert!(moved > 1000 && held > 500, "{moved} moving and {held} held frames");
 }
 
 fn coord(model: &Model, name: &str) -> usize {

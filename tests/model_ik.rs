@@ -193,3 +193,103 @@ fn a_held_target_reports_the_cond_w_of_a_fresh_solve_bit_for_bit() {
         }
     }
 }
+
+/// The last two solutions extrapolated to the next frame (what the estimator passes, from its
+/// differentiator's samples), for equal frame steps.
+fn extrapolated(q_last: &[f64], q_before: &[f64]) -> Vec<f64> {
+    q_last.iter().zip(q_before).map(|(a, b)| a + (a - b)).collect()
+}
+
+/// Along the reach (frames 1201–1599 of the default trial, those of the step benchmarks) the
+/// last frame's q needs two Gauss–Newton iterations, the extrapolated start one: the same
+/// tolerance met (1e-10), the same q to 1e-9, and cond(W) that of a fresh solve at the
+/// returned q, bit for bit (the prediction moves q, so the kept WᵀW must not be reused).
+#[test]
+fn a_predicted_start_meets_the_target_in_one_iteration_along_the_reach() {
+    let m = armstiff::model::default::default_model();
+    let trial = armstiff::trial::default_trial();
+    let opts = IkOptions::default();
+    let (mut plain_ws, mut predicted_ws) = (m.ik_workspace(), m.ik_workspace());
+    let mut q_plain = m.default_q();
+    m.inverse_kinematics(&trial.y[1199], &mut q_plain, &opts, &mut plain_ws).expect("frame 1199");
+    let mut before = q_plain.clone();
+    m.inverse_kinematics(&trial.y[1200], &mut q_plain, &opts, &mut plain_ws).expect("frame 1200");
+    let mut q = q_plain.clone();
+    m.inverse_kinematics(&trial.y[1200], &mut q, &opts, &mut predicted_ws).expect("frame 1200");
+    let (mut plain_iterations, mut predicted_iterations) = (0, 0);
+    for k in 1201..1600 {
+        let plain = m.inverse_kinematics(&trial.y[k], &mut q_plain, &opts, &mut plain_ws).expect("plain solve");
+        let start = extrapolated(&q, &before);
+        before.copy_from_slice(&q);
+        let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(&start), &opts, &mut predicted_ws).expect("predicted solve");
+        assert!(rep.converged && rep.residual_norm <= opts.residual_tolerance, "frame {k}: {rep:?}");
+        assert_eq!(rep.iterations, 1, "frame {k}: {rep:?}");
+        plain_iterations += plain.iterations;
+        predicted_iterations += rep.iterations;
+        for (a, b) in q.iter().zip(&q_plain) {
+            assert!((a - b).abs() < 1e-9, "frame {k}: {q:?} vs {q_plain:?}");
+        }
+        let mut q_fresh = q.clone();
+        let fresh = m.inverse_kinematics(&trial.y[k], &mut q_fresh, &opts, &mut m.ik_workspace()).expect("fresh solve");
+        assert_eq!(fresh.iterations, 0, "frame {k}: the returned q meets the target");
+        assert_eq!(rep.cond_w.to_bits(), fresh.cond_w.to_bits(), "frame {k}");
+    }
+    assert_eq!((plain_iterations, predicted_iterations), (2 * 399, 399));
+}
+
+/// A prediction that is not finite, has the wrong length, lies beyond a clamped coordinate's
+/// range or fits worse than the last solution is not taken: the solve is the one without it, bit
+/// for bit (q, iterations, residual, cond(W)). One that already meets the target is returned
+/// with no iteration and the cond(W) of a fresh solve there.
+#[test]
+fn an_unusable_or_worse_prediction_changes_nothing_and_an_exact_one_needs_no_iteration() {
+    let m = armstiff::model::default::default_model();
+    let trial = armstiff::trial::default_trial();
+    let opts = IkOptions::default();
+    let elbow = m.coordinate_index("elbow_rz").unwrap();
+    assert!(m.coordinates[elbow].clamped);
+    let warmed = |k: usize| {
+        let mut ws = m.ik_workspace();
+        let mut q = m.default_q();
+        m.inverse_kinematics(&trial.y[k - 2], &mut q, &opts, &mut ws).expect("frame k − 2");
+        let before = q.clone();
+        m.inverse_kinematics(&trial.y[k - 1], &mut q, &opts, &mut ws).expect("frame k − 1");
+        (ws, q, before)
+    };
+    let k = 1300;
+    let (mut ws, q0, before) = warmed(k);
+    let mut q_plain = q0.clone();
+    let plain = m.inverse_kinematics(&trial.y[k], &mut q_plain, &opts, &mut ws).expect("plain");
+    assert_eq!(plain.iterations, 2);
+    let good = extrapolated(&q0, &before);
+    let mut nan = good.clone();
+    nan[3] = f64::NAN;
+    let mut beyond = good.clone();
+    beyond[elbow] = m.coordinates[elbow].max + 0.1;
+    // The other way along the motion, ten frames' worth: farther from the target than q0.
+    let worse: Vec<f64> = q0.iter().zip(&before).map(|(a, b)| a - 10.0 * (a - b)).collect();
+    for (what, p) in [("NaN", &nan[..]), ("beyond the elbow's range", &beyond[..]), ("worse", &worse[..]), ("short", &good[..5])] {
+        let (mut ws, mut q, _) = warmed(k);
+        let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(p), &opts, &mut ws).expect(what);
+        assert_eq!(rep, plain, "{what}");
+        assert!(q.iter().zip(&q_plain).all(|(a, b)| a.to_bits() == b.to_bits()), "{what}: {q:?} vs {q_plain:?}");
+        assert_eq!(rep.start_clamped, 0, "{what}: a prediction is not an input to report");
+    }
+    // The trial's own q at frame k fits to rounding: no iteration, and cond(W) computed there.
+    let (mut ws, mut q, _) = warmed(k);
+    let exact = trial.q[k].to_vec();
+    let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(&exact), &opts, &mut ws).expect("exact");
+    assert_eq!(rep.iterations, 0, "{rep:?}");
+    assert!(q.iter().zip(&exact).all(|(a, b)| a.to_bits() == b.to_bits()));
+    let mut q_fresh = exact.clone();
+    let fresh = m.inverse_kinematics(&trial.y[k], &mut q_fresh, &opts, &mut m.ik_workspace()).expect("fresh");
+    assert_eq!(rep.cond_w.to_bits(), fresh.cond_w.to_bits());
+    assert_ne!(rep.cond_w.to_bits(), plain.cond_w.to_bits(), "cond(W) of the new q, not the last solve's");
+    // …and the next frame, warm-started at it, still sees the W of that q.
+    let mut q_next = q.clone();
+    let next = m.inverse_kinematics(&trial.y[k + 1], &mut q_next, &opts, &mut ws).expect("next");
+    let mut q_next_fresh = q.clone();
+    let next_fresh = m.inverse_kinematics(&trial.y[k + 1], &mut q_next_fresh, &opts, &mut m.ik_workspace()).expect("next fresh");
+    assert_eq!(next, next_fresh);
+    assert!(q_next.iter().zip(&q_next_fresh).all(|(a, b)| a.to_bits() == b.to_bits()));
+}

@@ -207,6 +207,20 @@ impl Differentiator {
         Ok(())
     }
 
+    /// The last two samples extrapolated linearly to `h` (s) after the last,
+    /// q_k + (q_k − q_{k−1})·h/h_prev, into `out` (rad or m): where a smooth motion will be, to
+    /// O(q̈h²), the inverse kinematics' start. False (and `out` untouched) before two samples.
+    pub fn predict(&self, h: f64, out: &mut [f64]) -> bool {
+        if self.samples < 2 || out.len() != self.len() {
+            return false;
+        }
+        let ratio = h / self.h_prev;
+        for ((o, &c), &p) in out.iter_mut().zip(&self.u_curr).zip(&self.u_prev) {
+            *o = c + (c - p) * ratio;
+        }
+        true
+    }
+
     /// q̇ of the last step (rad/s or m/s): the filter's or the supplied one.
     pub fn velocity(&self) -> &[f64] {
         &self.qd_out
@@ -381,5 +395,37 @@ mod tests {
         d.step(1e-3, &[0.0, 0.0], DerivativeSource::Filter).expect("step");
         assert!(matches!(d.step(-1e-3, &[0.0, 0.0], DerivativeSource::Filter), Err(DifferentiatorError::BadStep(_))));
         assert!(DifferentiatorError::BadStep(-1e-3).to_string().contains("-0.001"));
+    }
+
+    /// The prediction is the line through the last two samples, at the new step's own length,
+    /// exact for a linear motion (uneven steps too) and off by ½q̈h(h + h_prev) otherwise;
+    /// none before two samples, after `reset`, or into a slice of the wrong length.
+    #[test]
+    fn predict_extrapolates_the_last_two_samples_linearly() {
+        let mut d = Differentiator::new(2, 10.0).expect("new");
+        let mut out = [7.0, 7.0];
+        assert!(!d.predict(1e-3, &mut out));
+        d.step(0.0, &[0.5, -1.0], DerivativeSource::Filter).expect("step");
+        assert!(!d.predict(1e-3, &mut out), "one sample has no slope");
+        assert_eq!(out, [7.0, 7.0], "untouched without a prediction");
+        // q = 0.5 + 2t and −1 − 3t, sampled at t = 2 ms, then predicted for t = 2 ms + 0.5 ms.
+        d.step(2e-3, &[0.5 + 2.0 * 2e-3, -1.0 - 3.0 * 2e-3], DerivativeSource::Filter).expect("step");
+        assert!(d.predict(0.5e-3, &mut out));
+        for (got, want) in out.iter().zip([0.5 + 2.0 * 2.5e-3, -1.0 - 3.0 * 2.5e-3]) {
+            assert!((got - want).abs() <= 4.0 * f64::EPSILON, "{got} vs {want}");
+        }
+        // A parabola q = t²: samples at 1 and 2 ms, predicted for 3.5 ms, off by ½·2·h(h + h_prev).
+        let mut p = Differentiator::new(1, 10.0).expect("new");
+        let mut one = [0.0];
+        for (h, t) in [(0.0, 1e-3), (1e-3, 2e-3)] {
+            p.step(h, &[t * t], DerivativeSource::Filter).expect("step");
+        }
+        assert!(p.predict(1.5e-3, &mut one));
+        let (h, h_prev) = (1.5e-3, 1e-3);
+        let error = 3.5e-3f64 * 3.5e-3 - one[0];
+        assert!((error - h * (h + h_prev)).abs() < 1e-15, "error {error:e}");
+        assert!(!d.predict(1e-3, &mut [0.0]), "wrong length");
+        d.reset();
+        assert!(!d.predict(1e-3, &mut out), "nothing after reset");
     }
 }

@@ -250,6 +250,8 @@ pub struct Estimator {
     inertia_at_geometry: bool,
     // Per-step scratch.
     q_trial: Vec<f64>,
+    /// The IK's predicted start (`Differentiator::predict`), rad or m.
+    q_predicted: Vec<f64>,
     qd_in: Vec<f64>,
     qdd_in: Vec<f64>,
     y_acc: Vec<f64>,
@@ -359,6 +361,7 @@ impl Estimator {
             geometry_evaluations: 0,
             inertia_at_geometry: false,
             q_trial: vec![0.0; nq],
+            q_predicted: vec![0.0; nq],
             qd_in: vec![0.0; nq],
             qdd_in: vec![0.0; nq],
             y_acc: vec![0.0; ny],
@@ -461,7 +464,11 @@ impl Estimator {
     /// Kinematics, derivatives and the muscle bank: everything that changes the state.
     fn advance(&mut self, h: f64, input: &StepInput<'_>) -> Result<(), EstimatorError> {
         self.q_trial.copy_from_slice(&self.q);
-        let report = self.model.inverse_kinematics(input.y, &mut self.q_trial, &self.options.ik, &mut self.ik_ws)?;
+        // The differentiator holds the last two solutions (its samples): their extrapolation is
+        // the IK's start when the last solution does not meet this frame's target.
+        let predicted = self.started && self.diff.predict(h, &mut self.q_predicted);
+        let predicted = predicted.then_some(self.q_predicted.as_slice());
+        let report = self.model.inverse_kinematics_predicted(input.y, &mut self.q_trial, predicted, &self.options.ik, &mut self.ik_ws)?;
         self.q.copy_from_slice(&self.q_trial);
         let derivatives = input.y_dot.is_some() && input.y_ddot.is_some();
         let loaded = input.f_ext.is_some_and(|f| f.iter().any(|&v| v != 0.0));

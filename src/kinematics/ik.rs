@@ -173,6 +173,11 @@ impl Model {
         IkWorkspace::new(self)
     }
 
+    /// A start the IK may take as it is: nq finite values, each clamped coordinate's in its range.
+    fn usable_start(&self, q: &[f64]) -> bool {
+        q.len() == self.nq() && self.coordinates.iter().zip(q).all(|(c, &v)| v.is_finite() && (!c.clamped || c.locked || (c.min..=c.max).contains(&v)))
+    }
+
     /// cond(W) of a W = ∂y/∂q (allocation-free with the IK workspace's scratch).
     pub fn condition_number(&self, w: &DMatrix<f64>, ws: &mut IkWorkspace) -> f64 {
         condition_number(w, &mut ws.wtw, &mut ws.eig, &mut ws.off)
@@ -181,6 +186,24 @@ impl Model {
     /// Solves y(q) = `y_target` (m, rad) by damped Newton from `q` (the
     /// previous solution, overwritten with the result). Allocation-free.
     pub fn inverse_kinematics(&self, y_target: &[f64], q: &mut [f64], opts: &IkOptions, ws: &mut IkWorkspace) -> Result<IkReport, IkError> {
+        self.inverse_kinematics_predicted(y_target, q, None, opts, ws)
+    }
+
+    /// [`inverse_kinematics`](Self::inverse_kinematics) with a predicted solution (e.g. the last
+    /// two solutions extrapolated to this frame): when `q` does not meet the target, the
+    /// iteration starts from `predicted` instead if it fits better. From the last frame's q the
+    /// first Gauss–Newton step leaves an error of order (q̇h)² (default trial: 3e-8 to 2e-7, a
+    /// second iteration); from the linear extrapolation, of order (q̈h²)², within the tolerance
+    /// after one. A prediction outside a clamped coordinate's range, not finite, or whose
+    /// evaluation fails is not used (it is a guess, not an input: nothing is clamped or reported).
+    pub fn inverse_kinematics_predicted(
+        &self,
+        y_target: &[f64],
+        q: &mut [f64],
+        predicted: Option<&[f64]>,
+        opts: &IkOptions,
+        ws: &mut IkWorkspace,
+    ) -> Result<IkReport, IkError> {
         let (nq, ny) = (self.nq(), self.ny());
         check_input("y", y_target, ny)?;
         check_input("q", q, nq)?;
@@ -200,7 +223,7 @@ impl Model {
         let mut gram_cached = warm && ws.gram_at_last_valid;
         // With no iteration the returned q is this one, bit for bit: W, its Gram matrix and
         // cond(W) are those of the last solve.
-        let held = gram_cached;
+        let mut held = gram_cached;
         ws.gram_at_last_valid = false;
         if !warm {
             self.evaluate_markers(q, &mut ws.model)?;
@@ -211,6 +234,28 @@ impl Model {
         let mut model_at_q = true;
         let mut iterations = 0;
         let mut converged = cost.sqrt() <= opts.residual_tolerance;
+        if let Some(p) = predicted.filter(|p| !converged && self.usable_start(p)) {
+            for (j, c) in self.coordinates.iter().enumerate() {
+                ws.q_trial[j] = if c.locked { c.default } else { p[j] };
+            }
+            if self.evaluate_markers(&ws.q_trial, &mut ws.model).is_ok() {
+                model_at_q = false;
+                let predicted_cost = residual(y_target, &ws.model.y, &ws.angle, &mut ws.r_trial);
+                if predicted_cost < cost {
+                    q.copy_from_slice(&ws.q_trial);
+                    ws.r.as_mut_slice().copy_from_slice(ws.r_trial.as_slice());
+                    ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
+                    cost = predicted_cost;
+                    model_at_q = true;
+                    // W is no longer the last solve's: neither its Gram matrix nor cond(W) holds.
+                    gram_cached = false;
+                    held = false;
+                    converged = cost.sqrt() <= opts.residual_tolerance;
+                }
+            } else {
+                model_at_q = false;
+            }
+        }
         while !converged && iterations < opts.max_iterations {
             iterations += 1;
             // Active set: locked coordinates, and clamped ones at a limit whose
