@@ -194,16 +194,17 @@ fn a_held_target_reports_the_cond_w_of_a_fresh_solve_bit_for_bit() {
     }
 }
 
-/// The last two solutions extrapolated to the next frame (what the estimator passes, from its
-/// differentiator's samples), for equal frame steps.
-fn extrapolated(q_last: &[f64], q_before: &[f64]) -> Vec<f64> {
-    q_last.iter().zip(q_before).map(|(a, b)| a + (a - b)).collect()
+/// The parabola through the last three solutions at the next frame, for equal frame steps
+/// (what the estimator passes, from its differentiator's samples).
+fn extrapolated(q_last: &[f64], q_before: &[f64], q_before2: &[f64]) -> Vec<f64> {
+    (0..q_last.len()).map(|j| 3.0 * q_last[j] - 3.0 * q_before[j] + q_before2[j]).collect()
 }
 
 /// Along the reach (frames 1201–1599 of the default trial, those of the step benchmarks) the
-/// last frame's q needs two Gauss–Newton iterations, the extrapolated start one: the same
-/// tolerance met (1e-10), the same q to 1e-9, and cond(W) that of a fresh solve at the
-/// returned q, bit for bit (the prediction moves q, so the kept WᵀW must not be reused).
+/// last frame's q needs two Gauss–Newton iterations, the extrapolated start one (a chord step
+/// with the last frame's W): the same tolerance met (1e-10), the same q to 1e-9, and cond(W)
+/// that of a fresh solve at the returned q, bit for bit (the prediction moves q, so the kept
+/// WᵀW and cond(W) must not be reported for it).
 #[test]
 fn a_predicted_start_meets_the_target_in_one_iteration_along_the_reach() {
     let m = armstiff::model::default::default_model();
@@ -211,6 +212,8 @@ fn a_predicted_start_meets_the_target_in_one_iteration_along_the_reach() {
     let opts = IkOptions::default();
     let (mut plain_ws, mut predicted_ws) = (m.ik_workspace(), m.ik_workspace());
     let mut q_plain = m.default_q();
+    m.inverse_kinematics(&trial.y[1198], &mut q_plain, &opts, &mut plain_ws).expect("frame 1198");
+    let mut before2 = q_plain.clone();
     m.inverse_kinematics(&trial.y[1199], &mut q_plain, &opts, &mut plain_ws).expect("frame 1199");
     let mut before = q_plain.clone();
     m.inverse_kinematics(&trial.y[1200], &mut q_plain, &opts, &mut plain_ws).expect("frame 1200");
@@ -219,7 +222,8 @@ fn a_predicted_start_meets_the_target_in_one_iteration_along_the_reach() {
     let (mut plain_iterations, mut predicted_iterations) = (0, 0);
     for k in 1201..1600 {
         let plain = m.inverse_kinematics(&trial.y[k], &mut q_plain, &opts, &mut plain_ws).expect("plain solve");
-        let start = extrapolated(&q, &before);
+        let start = extrapolated(&q, &before, &before2);
+        before2.copy_from_slice(&before);
         before.copy_from_slice(&q);
         let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(&start), &opts, &mut predicted_ws).expect("predicted solve");
         assert!(rep.converged && rep.residual_norm <= opts.residual_tolerance, "frame {k}: {rep:?}");
@@ -251,17 +255,19 @@ fn an_unusable_or_worse_prediction_changes_nothing_and_an_exact_one_needs_no_ite
     let warmed = |k: usize| {
         let mut ws = m.ik_workspace();
         let mut q = m.default_q();
+        m.inverse_kinematics(&trial.y[k - 3], &mut q, &opts, &mut ws).expect("frame k − 3");
+        let before2 = q.clone();
         m.inverse_kinematics(&trial.y[k - 2], &mut q, &opts, &mut ws).expect("frame k − 2");
         let before = q.clone();
         m.inverse_kinematics(&trial.y[k - 1], &mut q, &opts, &mut ws).expect("frame k − 1");
-        (ws, q, before)
+        (ws, q, before, before2)
     };
     let k = 1300;
-    let (mut ws, q0, before) = warmed(k);
+    let (mut ws, q0, before, before2) = warmed(k);
     let mut q_plain = q0.clone();
     let plain = m.inverse_kinematics(&trial.y[k], &mut q_plain, &opts, &mut ws).expect("plain");
     assert_eq!(plain.iterations, 2);
-    let good = extrapolated(&q0, &before);
+    let good = extrapolated(&q0, &before, &before2);
     let mut nan = good.clone();
     nan[3] = f64::NAN;
     let mut beyond = good.clone();
@@ -269,14 +275,14 @@ fn an_unusable_or_worse_prediction_changes_nothing_and_an_exact_one_needs_no_ite
     // The other way along the motion, ten frames' worth: farther from the target than q0.
     let worse: Vec<f64> = q0.iter().zip(&before).map(|(a, b)| a - 10.0 * (a - b)).collect();
     for (what, p) in [("NaN", &nan[..]), ("beyond the elbow's range", &beyond[..]), ("worse", &worse[..]), ("short", &good[..5])] {
-        let (mut ws, mut q, _) = warmed(k);
+        let (mut ws, mut q, _, _) = warmed(k);
         let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(p), &opts, &mut ws).expect(what);
         assert_eq!(rep, plain, "{what}");
         assert!(q.iter().zip(&q_plain).all(|(a, b)| a.to_bits() == b.to_bits()), "{what}: {q:?} vs {q_plain:?}");
         assert_eq!(rep.start_clamped, 0, "{what}: a prediction is not an input to report");
     }
     // The trial's own q at frame k fits to rounding: no iteration, and cond(W) computed there.
-    let (mut ws, mut q, _) = warmed(k);
+    let (mut ws, mut q, _, _) = warmed(k);
     let exact = trial.q[k].to_vec();
     let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(&exact), &opts, &mut ws).expect("exact");
     assert_eq!(rep.iterations, 0, "{rep:?}");

@@ -80,9 +80,14 @@ pub enum DerivativeSource<'a> {
 #[derive(Clone, Debug)]
 pub struct Differentiator {
     omega: f64,
+    /// Samples taken since `new` or `reset`, up to 3 (the filter needs 2, `predict` 3).
     samples: usize,
+    /// The last step and the one before it, s.
     h_prev: f64,
+    h_prev2: f64,
+    /// The samples before the last, before that, and the last.
     u_prev: Vec<f64>,
+    u_prev2: Vec<f64>,
     u_curr: Vec<f64>,
     pos: Vec<f64>,
     vel: Vec<f64>,
@@ -112,7 +117,9 @@ impl Differentiator {
             omega: 2.0 * std::f64::consts::PI * cutoff_hz,
             samples: 0,
             h_prev: 0.0,
+            h_prev2: 0.0,
             u_prev: z(),
+            u_prev2: z(),
             u_curr: z(),
             pos: z(),
             vel: z(),
@@ -189,11 +196,13 @@ impl Differentiator {
                 self.vel[i] = vp1 + p21 * e0 + p22 * e1;
                 self.acc[i] = w * w * (u1 - self.pos[i]) - 2.0 * w * self.vel[i];
             }
+            self.h_prev2 = self.h_prev;
             self.h_prev = h;
         }
-        self.u_prev.copy_from_slice(&self.u_curr);
+        std::mem::swap(&mut self.u_prev2, &mut self.u_prev);
+        std::mem::swap(&mut self.u_prev, &mut self.u_curr);
         self.u_curr.copy_from_slice(q);
-        self.samples = (self.samples + 1).min(2);
+        self.samples = (self.samples + 1).min(3);
         match source {
             DerivativeSource::Filter => {
                 self.qd_out.copy_from_slice(&self.vel);
@@ -207,16 +216,21 @@ impl Differentiator {
         Ok(())
     }
 
-    /// The last two samples extrapolated linearly to `h` (s) after the last,
-    /// q_k + (q_k − q_{k−1})·h/h_prev, into `out` (rad or m): where a smooth motion will be, to
-    /// O(q̈h²), the inverse kinematics' start. False (and `out` untouched) before two samples.
+    /// The last three samples extrapolated to `h` (s) after the last by the parabola through
+    /// them (Newton's form over uneven steps: q_k + h·(d₁ + c·(h + h₁)) with d₁ the last
+    /// difference quotient and c the second divided difference), into `out` (rad or m): where a
+    /// smooth motion will be, to O(q⃛h³), the inverse kinematics' start. With two samples, the
+    /// line through them (O(q̈h²)); false (and `out` untouched) before two.
     pub fn predict(&self, h: f64, out: &mut [f64]) -> bool {
         if self.samples < 2 || out.len() != self.len() {
             return false;
         }
-        let ratio = h / self.h_prev;
-        for ((o, &c), &p) in out.iter_mut().zip(&self.u_curr).zip(&self.u_prev) {
-            *o = c + (c - p) * ratio;
+        let (h1, h2) = (self.h_prev, self.h_prev2);
+        for (i, o) in out.iter_mut().enumerate() {
+            let (p0, p1) = (self.u_curr[i], self.u_prev[i]);
+            let d1 = (p0 - p1) / h1;
+            let c = if self.samples >= 3 { (d1 - (p1 - self.u_prev2[i]) / h2) / (h1 + h2) } else { 0.0 };
+            *o = p0 + h * (d1 + c * (h + h1));
         }
         true
     }
@@ -397,11 +411,12 @@ mod tests {
         assert!(DifferentiatorError::BadStep(-1e-3).to_string().contains("-0.001"));
     }
 
-    /// The prediction is the line through the last two samples, at the new step's own length,
-    /// exact for a linear motion (uneven steps too) and off by ½q̈h(h + h_prev) otherwise;
-    /// none before two samples, after `reset`, or into a slice of the wrong length.
+    /// With two samples the prediction is the line through them, exact for a linear motion and
+    /// off by ½q̈h(h + h₁) for a parabola; with three, the parabola through them, exact for a
+    /// parabola and off by q⃛/6·h(h + h₁)(h + h₁ + h₂) for a cubic, over uneven steps. None
+    /// before two samples, after `reset`, or into a slice of the wrong length.
     #[test]
-    fn predict_extrapolates_the_last_two_samples_linearly() {
+    fn predict_extrapolates_the_line_then_the_parabola_through_the_last_samples() {
         let mut d = Differentiator::new(2, 10.0).expect("new");
         let mut out = [7.0, 7.0];
         assert!(!d.predict(1e-3, &mut out));
@@ -414,18 +429,33 @@ mod tests {
         for (got, want) in out.iter().zip([0.5 + 2.0 * 2.5e-3, -1.0 - 3.0 * 2.5e-3]) {
             assert!((got - want).abs() <= 4.0 * f64::EPSILON, "{got} vs {want}");
         }
-        // A parabola q = t²: samples at 1 and 2 ms, predicted for 3.5 ms, off by ½·2·h(h + h_prev).
-        let mut p = Differentiator::new(1, 10.0).expect("new");
-        let mut one = [0.0];
-        for (h, t) in [(0.0, 1e-3), (1e-3, 2e-3)] {
-            p.step(h, &[t * t], DerivativeSource::Filter).expect("step");
-        }
-        assert!(p.predict(1.5e-3, &mut one));
-        let (h, h_prev) = (1.5e-3, 1e-3);
-        let error = 3.5e-3f64 * 3.5e-3 - one[0];
-        assert!((error - h * (h + h_prev)).abs() < 1e-15, "error {error:e}");
         assert!(!d.predict(1e-3, &mut [0.0]), "wrong length");
         d.reset();
         assert!(!d.predict(1e-3, &mut out), "nothing after reset");
+        // Samples of q at t = 1, 2 (and 3.5) ms, predicted 1.5 ms (then 0.7 ms) later.
+        let sampled = |q: &dyn Fn(f64) -> f64, times: &[f64], h: f64| {
+            let mut p = Differentiator::new(1, 10.0).expect("new");
+            let mut last = 0.0;
+            for &t in times {
+                p.step(if last == 0.0 { 0.0 } else { t - last }, &[q(t)], DerivativeSource::Filter).expect("step");
+                last = t;
+            }
+            let mut one = [0.0];
+            assert!(p.predict(h, &mut one));
+            q(last + h) - one[0]
+        };
+        let (h, h1, h2) = (1.5e-3, 1e-3, 1e-3);
+        let line_error = sampled(&|t| t * t, &[1e-3, 2e-3], h);
+        assert!((line_error - h * (h + h1)).abs() < 1e-16, "line, q = t²: error {line_error:e}");
+        let parabola_error = sampled(&|t| 0.3 + 2.0 * t - 40.0 * t * t, &[1e-3, 2e-3, 3e-3], h);
+        assert!(parabola_error.abs() < 1e-15, "parabola through 3 samples: error {parabola_error:e}");
+        let cubic_error = sampled(&|t| 1e4 * t * t * t, &[1e-3, 2e-3, 3e-3], h);
+        let want = 1e4 * h * (h + h1) * (h + h1 + h2);
+        assert!((cubic_error - want).abs() < 1e-6 * want, "cubic: error {cubic_error:e}, want {want:e}");
+        // Uneven steps: samples 1, 1.6 and 3.5 ms, predicted 0.7 ms on.
+        let (h, h1, h2) = (0.7e-3, 1.9e-3, 0.6e-3);
+        let uneven = sampled(&|t| 1e4 * t * t * t, &[1e-3, 1.6e-3, 3.5e-3], h);
+        let want = 1e4 * h * (h + h1) * (h + h1 + h2);
+        assert!((uneven - want).abs() < 1e-6 * want, "uneven steps: error {uneven:e}, want {want:e}");
     }
 }

@@ -464,8 +464,8 @@ impl Estimator {
     /// Kinematics, derivatives and the muscle bank: everything that changes the state.
     fn advance(&mut self, h: f64, input: &StepInput<'_>) -> Result<(), EstimatorError> {
         self.q_trial.copy_from_slice(&self.q);
-        // The differentiator holds the last two solutions (its samples): their extrapolation is
-        // the IK's start when the last solution does not meet this frame's target.
+        // The differentiator holds the last three solutions (its samples): the parabola through
+        // them is the IK's start when the last solution does not meet this frame's target.
         let predicted = self.started && self.diff.predict(h, &mut self.q_predicted);
         let predicted = predicted.then_some(self.q_predicted.as_slice());
         let report = self.model.inverse_kinematics_predicted(input.y, &mut self.q_trial, predicted, &self.options.ik, &mut self.ik_ws)?;

@@ -190,12 +190,16 @@ impl Model {
     }
 
     /// [`inverse_kinematics`](Self::inverse_kinematics) with a predicted solution (e.g. the last
-    /// two solutions extrapolated to this frame): when `q` does not meet the target, the
-    /// iteration starts from `predicted` instead if it fits better. From the last frame's q the
-    /// first Gauss–Newton step leaves an error of order (q̇h)² (default trial: 3e-8 to 2e-7, a
-    /// second iteration); from the linear extrapolation, of order (q̈h²)², within the tolerance
-    /// after one. A prediction outside a clamped coordinate's range, not finite, or whose
-    /// evaluation fails is not used (it is a guess, not an input: nothing is clamped or reported).
+    /// three solutions extrapolated to this frame): when `q` does not meet the target, only y is
+    /// evaluated at `predicted`, and if it fits better the iteration starts there, its first step
+    /// taken with W at `q` (a chord step: W and its Gram matrix are those the last solve left, not
+    /// evaluated again). From the last frame's q a Newton step leaves an error of order (q̇h)²
+    /// (default trial: 3e-8 to 2e-7, so a second iteration); from a prediction off by e the chord
+    /// step leaves one of order e·|∂W|·|q̇h|, within the 1e-10 tolerance for the parabola's
+    /// e ≈ q⃛h³ (one iteration a frame along the default trial; the line's e ≈ q̈h² is not
+    /// enough). The q returned meets the same tolerance either way; W, WᵀW and cond(W) are those
+    /// at it. A prediction outside a clamped coordinate's range, not finite, or whose evaluation
+    /// fails is not used (it is a guess, not an input: nothing is clamped or reported).
     pub fn inverse_kinematics_predicted(
         &self,
         y_target: &[f64],
@@ -238,22 +242,19 @@ impl Model {
             for (j, c) in self.coordinates.iter().enumerate() {
                 ws.q_trial[j] = if c.locked { c.default } else { p[j] };
             }
-            if self.evaluate_markers(&ws.q_trial, &mut ws.model).is_ok() {
-                model_at_q = false;
+            // `ws.model` holds y at the prediction (and its W is stale) from here on.
+            model_at_q = false;
+            if self.evaluate_marker_values(&ws.q_trial, &mut ws.model).is_ok() {
                 let predicted_cost = residual(y_target, &ws.model.y, &ws.angle, &mut ws.r_trial);
                 if predicted_cost < cost {
+                    // `ws.w` (and the cached WᵀW) stay W at the old q: the chord step.
                     q.copy_from_slice(&ws.q_trial);
                     ws.r.as_mut_slice().copy_from_slice(ws.r_trial.as_slice());
-                    ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
                     cost = predicted_cost;
-                    model_at_q = true;
-                    // W is no longer the last solve's: neither its Gram matrix nor cond(W) holds.
-                    gram_cached = false;
+                    // q moved: the last solve's cond(W) no longer holds.
                     held = false;
                     converged = cost.sqrt() <= opts.residual_tolerance;
                 }
-            } else {
-                model_at_q = false;
             }
         }
         while !converged && iterations < opts.max_iterations {

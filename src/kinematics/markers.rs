@@ -63,11 +63,16 @@ pub(crate) fn marker_coordinates(
         s.rel.extend_from_slice(&s.moving[body.unwrap_or(model.bodies.len())]);
         let r = s.rel.len();
         let want_h = hy.is_some();
+        // y alone (a start the inverse kinematics only tests): no derivatives.
+        let want_w = w.is_some() || want_h;
         match &mc.kind {
             MarkerCoordinateKind::Position { marker, axis } => {
                 let m = &model.markers[*marker];
                 let p = fk.point(m.body, &m.location_m);
                 y[i] = p[*axis];
+                if !want_w {
+                    continue;
+                }
                 // Consecutive entries of one marker share its derivatives.
                 let fresh = match s.cached {
                     Some((c, with_h)) => c != *marker || (want_h && !with_h),
@@ -113,7 +118,7 @@ pub(crate) fn marker_coordinates(
                 };
                 let c0: V3 = rrel.column(col0).into();
                 let c1: V3 = rrel.column(col1).into();
-                for (a, &k) in s.rel.iter().enumerate() {
+                for (a, &k) in s.rel.iter().enumerate().filter(|_| want_w) {
                     let (e0, e1) = if model.elems[k].kind == ElemKind::Rotation { (fk.axis[k].cross(&c0), fk.axis[k].cross(&c1)) } else { (V3::zeros(), V3::zeros()) };
                     s.d0[a] = e0;
                     s.d1[a] = e1;
@@ -127,6 +132,9 @@ pub(crate) fn marker_coordinates(
                     let f1 = 1.0 / cb2.sqrt();
                     let f2 = sv / (cb2 * cb2.sqrt());
                     y[i] = sv.asin();
+                    if !want_w {
+                        continue;
+                    }
                     for a in 0..r {
                         s.g[a] = f1 * s.d0[a][0];
                     }
@@ -152,6 +160,9 @@ pub(crate) fn marker_coordinates(
                     let fbb = -faa;
                     let fab = (av * av - bv * bv) / (rho * rho);
                     y[i] = av.atan2(bv);
+                    if !want_w {
+                        continue;
+                    }
                     for a in 0..r {
                         s.g[a] = fa * sign0 * s.d0[a][row0] + fb * s.d1[a][row1];
                     }

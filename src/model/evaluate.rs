@@ -57,6 +57,14 @@ impl Model {
         Ok(())
     }
 
+    /// y alone (with the forward kinematics): what the inverse kinematics needs to test a start
+    /// whose W it does not use. `ws.w` is left as it was, from another q: crate-only for that.
+    pub(crate) fn evaluate_marker_values(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
+        self.forward_kinematics(q, ws)?;
+        markers::marker_coordinates(self, &ws.fk, &mut ws.scalar, &mut ws.y, None, None)?;
+        Ok(())
+    }
+
     /// Muscle lengths, B and every H_m, without the marker coordinates (for a
     /// caller that already has y and W at q, e.g. from inverse kinematics).
     pub fn evaluate_muscles(&self, q: &[f64], ws: &mut ModelWorkspace) -> Result<(), EvalError> {
@@ -110,5 +118,25 @@ impl Model {
         self.forward_kinematics(q, ws)?;
         let pts = path::current_path(self, muscle, q, &ws.fk, &mut ws.path);
         Ok(pts.into_iter().map(|(p, o)| ([p[0], p[1], p[2]], o.map(|o| self.wrap_objects[o].name.clone()))).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// y alone equals y of the evaluation with W, bit for bit, on the default arm (marker
+    /// positions and the orientation angles) along the reach, and leaves W untouched.
+    #[test]
+    fn marker_values_equal_the_y_of_the_full_marker_evaluation_bit_for_bit() {
+        let m = crate::model::default::default_model();
+        let trial = crate::trial::default_trial();
+        let (mut full, mut values) = (m.workspace(), m.workspace());
+        values.w.fill(7.0);
+        for k in (1000..1600).step_by(37) {
+            m.evaluate_markers(&trial.q[k], &mut full).expect("y and W");
+            m.evaluate_marker_values(&trial.q[k], &mut values).expect("y");
+            assert!(full.y.iter().zip(values.y.iter()).all(|(a, b)| a.to_bits() == b.to_bits()), "frame {k}");
+            assert!(values.w.iter().all(|&v| v == 7.0), "frame {k}: W written");
+        }
+        assert!(m.evaluate_marker_values(&trial.q[0][..3], &mut values).is_err(), "q of the wrong length");
     }
 }

@@ -5,14 +5,16 @@ use super::Differentiator;
 impl Differentiator {
     /// Number of f64 values [`write_state`](Self::write_state) appends.
     pub fn state_len(&self) -> usize {
-        2 + 7 * self.len()
+        3 + 8 * self.len()
     }
 
-    /// Appends the complete state (samples seen, last step, filter states, last outputs).
+    /// Appends the complete state (samples seen, last two steps, last three samples, filter
+    /// states, last outputs).
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.push(self.samples as f64);
         out.push(self.h_prev);
-        for v in [&self.u_prev, &self.u_curr, &self.pos, &self.vel, &self.acc, &self.qd_out, &self.qdd_out] {
+        out.push(self.h_prev2);
+        for v in [&self.u_prev2, &self.u_prev, &self.u_curr, &self.pos, &self.vel, &self.acc, &self.qd_out, &self.qdd_out] {
             out.extend_from_slice(v);
         }
     }
@@ -21,13 +23,14 @@ impl Differentiator {
     /// false (state unchanged) when `src` has the wrong length or a bad sample count.
     pub fn read_state(&mut self, src: &[f64]) -> bool {
         let n = self.len();
-        if src.len() != self.state_len() || !matches!(src[0], 0.0 | 1.0 | 2.0) {
+        if src.len() != self.state_len() || !matches!(src[0], 0.0 | 1.0 | 2.0 | 3.0) {
             return false;
         }
         self.samples = src[0] as usize;
         self.h_prev = src[1];
-        let mut off = 2;
-        for v in [&mut self.u_prev, &mut self.u_curr, &mut self.pos, &mut self.vel, &mut self.acc, &mut self.qd_out, &mut self.qdd_out] {
+        self.h_prev2 = src[2];
+        let mut off = 3;
+        for v in [&mut self.u_prev2, &mut self.u_prev, &mut self.u_curr, &mut self.pos, &mut self.vel, &mut self.acc, &mut self.qd_out, &mut self.qdd_out] {
             v.copy_from_slice(&src[off..off + n]);
             off += n;
         }
@@ -58,6 +61,10 @@ mod tests {
             b.step(4e-4, &[t.sin(), t * t], DerivativeSource::Filter).expect("b");
             assert_eq!(a.velocity(), b.velocity());
             assert_eq!(a.acceleration(), b.acceleration());
+            // The prediction reads the three samples and both steps kept.
+            let (mut pa, mut pb) = ([0.0; 2], [1.0; 2]);
+            assert!(a.predict(3e-4, &mut pa) && b.predict(3e-4, &mut pb));
+            assert_eq!(pa.map(f64::to_bits), pb.map(f64::to_bits));
         }
         let mut bad = saved.clone();
         bad[0] = 7.0;
