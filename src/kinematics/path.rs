@@ -67,22 +67,20 @@ pub struct PathScratch {
     /// For packed Hessians: the dense H_m of the muscles whose H_m is not a copy of their θ-space
     /// block (not `simple`, or wrapped), nq × nq (0 × 0 for the others), packed from there.
     dense: Vec<DMatrix<f64>>,
-    /// For packed Hessians of `simple` muscles: the slot of each crossing (`Muscle::coordinates`
-    /// order), muscle m's at `crossing_slot[crossing_start[m]..crossing_start[m + 1]]`.
-    crossing_slot: Vec<usize>,
-    crossing_start: Vec<usize>,
+    /// For packed Hessians of `simple` muscles, whose H_m is their θ-space block h (slots ×
+    /// slots, upper triangle as `one_muscle` leaves it) with slots renamed as coordinates: for
+    /// each packed entry in order, the index into h it is copied from; muscle m's at
+    /// `pack_from[pack_start[m]..pack_start[m + 1]]` (a gather, not the index arithmetic per
+    /// entry and step).
+    pack_from: Vec<u32>,
+    pack_start: Vec<usize>,
 }
 
-/// A `simple` muscle's H_m is its θ-space block h (slots × slots, upper triangle as
-/// `one_muscle` leaves it) with slots renamed as coordinates: packed straight from h.
+/// Fills a `simple` muscle's packed H_m block from its θ-space block h.
 #[inline(always)]
-fn pack_simple(out: &mut [f64], slots: &[usize], h: &[f64], r: usize) {
-    let mut p = 0;
-    for (jb, &sb) in slots.iter().enumerate() {
-        for &sa in &slots[jb..] {
-            out[p] = h[sa.min(sb) * r + sa.max(sb)];
-            p += 1;
-        }
+fn pack_simple(out: &mut [f64], from: &[u32], h: &[f64]) {
+    for (o, &i) in out.iter_mut().zip(from) {
+        *o = h[i as usize];
     }
 }
 
@@ -97,15 +95,20 @@ impl PathScratch {
             .iter()
             .map(|m| if m.simple && m.wraps.is_empty() { DMatrix::zeros(0, 0) } else { DMatrix::zeros(model.nq(), model.nq()) })
             .collect();
-        let (mut crossing_slot, mut crossing_start) = (Vec::new(), vec![0]);
+        let (mut pack_from, mut pack_start) = (Vec::new(), vec![0]);
         for m in &model.muscles {
             if m.simple {
-                // `simple`: one slot per crossing, each with a coordinate.
-                for &c in &m.coordinates {
-                    crossing_slot.push(m.elems.iter().position(|&k| model.elem_coordinate[k] == Some(c)).unwrap_or(0));
+                // `simple`: one slot per crossing (`Muscle::coordinates` order), each with a
+                // coordinate; the packed block is its lower triangle column by column.
+                let slots: Vec<usize> = m.coordinates.iter().map(|&c| m.elems.iter().position(|&k| model.elem_coordinate[k] == Some(c)).unwrap_or(0)).collect();
+                let r = m.elems.len();
+                for (jb, &sb) in slots.iter().enumerate() {
+                    for &sa in &slots[jb..] {
+                        pack_from.push((sa.min(sb) * r + sa.max(sb)) as u32);
+                    }
                 }
             }
-            crossing_start.push(crossing_slot.len());
+            pack_start.push(pack_from.len());
         }
         PathScratch {
             core: MuscleScratch {
@@ -129,8 +132,8 @@ impl PathScratch {
             corner: vec![0.0; nm],
             any_wraps,
             dense,
-            crossing_slot,
-            crossing_start,
+            pack_from,
+            pack_start,
         }
     }
 }
@@ -165,7 +168,7 @@ crate::cpu::avx2_twin! {
             if let HessianOut::Packed(p) = &mut hess {
                 if m.simple {
                     super::chain::add_to_q(model, fk, &m.elems, &c.g[..r], None, b, mi, None, true);
-                    pack_simple(p.block_mut(mi), &s.crossing_slot[s.crossing_start[mi]..s.crossing_start[mi + 1]], &c.h, r);
+                    pack_simple(p.block_mut(mi), &s.pack_from[s.pack_start[mi]..s.pack_start[mi + 1]], &c.h);
                     continue;
                 }
             }
