@@ -48,6 +48,13 @@ pub(crate) struct MuscleScratch {
     g: Vec<f64>,
     h: Vec<f64>,
     pub(crate) wrap: WrapScratch,
+    /// For an unwrapped muscle with only fixed points (its active points are its points, so
+    /// segment sg joins points sg and sg + 1): each segment's S, computed once. Muscle m's
+    /// segment sg has `fixed_sets[fixed_set_start[fixed_first[m] + sg]..][..]` up to the next
+    /// start; `fixed_first[m]` is `usize::MAX` for the other muscles, whose S is found per step.
+    fixed_sets: Vec<usize>,
+    fixed_set_start: Vec<usize>,
+    fixed_first: Vec<usize>,
 }
 
 /// Preallocated buffers of [`muscle_paths`]: one muscle's scratch and, for
@@ -110,6 +117,19 @@ impl PathScratch {
             }
             pack_start.push(pack_from.len());
         }
+        let (mut fixed_sets, mut fixed_set_start, mut fixed_first) = (Vec::new(), vec![0], Vec::new());
+        for m in &model.muscles {
+            if !(m.all_fixed && m.wraps.is_empty()) {
+                fixed_first.push(usize::MAX);
+                continue;
+            }
+            fixed_first.push(fixed_set_start.len() - 1);
+            let r = m.elems.len();
+            for sg in 0..m.path.len().saturating_sub(1) {
+                fixed_sets.extend((0..r).filter(|&t| m.point_moves[sg * r + t] != m.point_moves[(sg + 1) * r + t]));
+                fixed_set_start.push(fixed_sets.len());
+            }
+        }
         PathScratch {
             core: MuscleScratch {
                 r_max,
@@ -122,6 +142,9 @@ impl PathScratch {
                 g: vec![0.0; r_max],
                 h: vec![0.0; r_max * r_max],
                 wrap: WrapScratch::new(model),
+                fixed_sets,
+                fixed_set_start,
+                fixed_first,
             },
             fk2: FkState::new(model),
             q2: vec![0.0; model.nq()],
@@ -156,7 +179,7 @@ crate::cpu::avx2_twin! {
         for (mi, m) in model.muscles.iter().enumerate() {
             let wrapped = !m.wraps.is_empty();
             let c = &mut s.core;
-            let len = one_muscle(model, m, q, fk, c, want_h && !wrapped);
+            let len = one_muscle(model, mi, m, q, fk, c, want_h && !wrapped);
             lengths[mi] = len;
             let r = m.elems.len();
             if wrapped {
@@ -246,7 +269,7 @@ fn wrapped_derivatives(model: &Model, q: &[f64], s: &mut PathScratch, lengths: &
                 if !needs(m, j) {
                     continue;
                 }
-                lout[mi] = one_muscle(model, m, &s.q2, &s.fk2, &mut s.core, false);
+                lout[mi] = one_muscle(model, mi, m, &s.q2, &s.fk2, &mut s.core, false);
                 if m.envelope_b {
                     for c in 0..nq {
                         bout[(mi, c)] = 0.0;
@@ -290,7 +313,7 @@ fn wrapped_derivatives(model: &Model, q: &[f64], s: &mut PathScratch, lengths: &
                 s.fk2.update(model, &s.q2);
                 for (mi, m) in model.muscles.iter().enumerate() {
                     if by_differences(m, i, j) {
-                        s.corner[mi] += si * sj * one_muscle(model, m, &s.q2, &s.fk2, &mut s.core, false);
+                        s.corner[mi] += si * sj * one_muscle(model, mi, m, &s.q2, &s.fk2, &mut s.core, false);
                     }
                 }
             }
@@ -322,7 +345,7 @@ fn wrapped_derivatives(model: &Model, q: &[f64], s: &mut PathScratch, lengths: &
 /// a path point). For diagnostics and drawing; allocates.
 pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s: &mut PathScratch) -> Vec<(V3, Option<usize>)> {
     let m = &model.muscles[mi];
-    one_muscle(model, m, q, fk, &mut s.core, false);
+    one_muscle(model, mi, m, q, fk, &mut s.core, false);
     if m.wraps.is_empty() {
         return s.core.active.iter().enumerate().map(|(a, _)| (s.core.pts[a], None)).collect();
     }
@@ -332,7 +355,7 @@ pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s:
 /// Length (m) of muscle `m` at q; fills `s.g` (∂x/∂θ over its slots) and,
 /// with `want_h` (paths without wraps only), `s.h` (upper triangle).
 #[inline(always)]
-fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
+fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
     let rm = s.r_max;
     s.active.clear();
     if m.all_fixed {
@@ -375,19 +398,25 @@ fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &
         let d = s.pts[sg + 1] - s.pts[sg];
         let l = d.norm();
         len += l;
-        s.set.clear();
-        for t in 0..r {
-            if m.point_moves[pa * r + t] != m.point_moves[pb * r + t] {
-                s.set.push(t);
+        let set: &[usize] = if s.fixed_first[mi] != usize::MAX {
+            let f = s.fixed_first[mi] + sg;
+            &s.fixed_sets[s.fixed_set_start[f]..s.fixed_set_start[f + 1]]
+        } else {
+            s.set.clear();
+            for t in 0..r {
+                if m.point_moves[pa * r + t] != m.point_moves[pb * r + t] {
+                    s.set.push(t);
+                }
             }
-        }
-        if s.set.is_empty() || l <= 0.0 {
+            &s.set
+        };
+        if set.is_empty() || l <= 0.0 {
             continue;
         }
         let u = d * (1.0 / l);
         let sq = 1.0 / l.sqrt();
         let (ja, jb) = (sg * rm, (sg + 1) * rm);
-        for (i, &t) in s.set.iter().enumerate() {
+        for (i, &t) in set.iter().enumerate() {
             let dd = s.jac[jb + t] - s.jac[ja + t];
             let ud = u.dot(&dd);
             s.g[t] += ud;
@@ -397,16 +426,15 @@ fn one_muscle(model: &Model, m: &crate::model::compile::Muscle, q: &[f64], fk: &
         if !want_h {
             continue;
         }
-        let n = s.set.len();
+        let n = set.len();
         for i in 0..n {
-            let t = s.set[i];
+            let t = set[i];
             let (et, ct) = (s.e[i], s.ua[i]);
             let (ta, tb) = (m.point_moves[pa * r + t], m.point_moves[pb * r + t]);
-            for j in i..n {
-                let v = s.set[j];
+            for (e_j, &v) in s.e[i..n].iter().zip(&set[i..]) {
                 // (u × a_t)·J_X,v = u·(a_t × J_X,v), for the point X rotation t moves.
                 let jv = if tb { s.jac[jb + v] } else if ta { -s.jac[ja + v] } else { V3::zeros() };
-                s.h[t * r + v] += et.dot(&s.e[j]) + ct.dot(&jv);
+                s.h[t * r + v] += et.dot(e_j) + ct.dot(&jv);
             }
         }
     }
