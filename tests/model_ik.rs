@@ -299,3 +299,39 @@ fn an_unusable_or_worse_prediction_changes_nothing_and_an_exact_one_needs_no_ite
     assert_eq!(next, next_fresh);
     assert!(q_next.iter().zip(&q_next_fresh).all(|(a, b)| a.to_bits() == b.to_bits()));
 }
+
+/// Toward a target beyond a range limit the fit stops at the limit with a residual left, where
+/// a chord step's verdicts (a short step, no decrease) would not prove stationarity: from a
+/// prediction at that optimum, or near it, the solve ends where the plain one does.
+#[test]
+fn a_predicted_start_toward_an_unreachable_target_stops_at_the_same_limit() {
+    let m = test_arm();
+    let e = m.coordinate_index("el_rz").unwrap();
+    let opts = IkOptions { max_residual: 1.0, ..IkOptions::default() };
+    let mut q_reach = vec![0.3, 0.1, 0.2, 0.0, 1.0, 0.2, 0.1];
+    q_reach[e] = 2.4;
+    let mut q_beyond = q_reach.clone();
+    q_beyond[e] = 2.9; // max is 2.5
+    let (y0, y1) = (y_at(&m, &q_reach), y_at(&m, &q_beyond));
+    let mut warm = m.ik_workspace();
+    let mut q0 = m.default_q();
+    q0[e] = 2.0;
+    m.inverse_kinematics(&y0, &mut q0, &opts, &mut warm).expect("reachable frame");
+    let mut q_plain = q0.clone();
+    let plain = m.inverse_kinematics(&y1, &mut q_plain, &opts, &mut warm.clone()).expect("plain");
+    assert!(plain.converged && q_plain[e] == 2.5 && plain.residual_norm > 1e-3, "{plain:?}");
+    let mut near = q_plain.clone();
+    near[e] = 2.47;
+    near[0] += 2e-3;
+    near[4] -= 1e-3;
+    for (what, prediction) in [("the optimum", &q_plain), ("near it", &near)] {
+        let mut ws = warm.clone();
+        let mut q = q0.clone();
+        let rep = m.inverse_kinematics_predicted(&y1, &mut q, Some(prediction), &opts, &mut ws).expect(what);
+        assert!(rep.converged && q[e] == 2.5, "{what}: {rep:?} {q:?}");
+        assert!((rep.residual_norm - plain.residual_norm).abs() <= 1e-9 * plain.residual_norm, "{what}: {rep:?} vs {plain:?}");
+        for (a, b) in q.iter().zip(&q_plain) {
+            assert!((a - b).abs() < 1e-6, "{what}: {q:?} vs {q_plain:?}");
+        }
+    }
+}

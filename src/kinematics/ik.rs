@@ -197,8 +197,10 @@ impl Model {
     /// (default trial: 3e-8 to 2e-7, so a second iteration); from a prediction off by e the chord
     /// step leaves one of order e·|∂W|·|q̇h|, within the 1e-10 tolerance for the parabola's
     /// e ≈ q⃛h³ (one iteration a frame along the default trial; the line's e ≈ q̈h² is not
-    /// enough). The q returned meets the same tolerance either way; W, WᵀW and cond(W) are those
-    /// at it. A prediction outside a clamped coordinate's range, not finite, or whose evaluation
+    /// enough). Only a met residual tolerance ends a chord iteration: a short step or a failed
+    /// decrease along it says nothing of the fit at q, so W is then evaluated there and Newton
+    /// steps go on. The q returned meets the same criteria either way; W, WᵀW and cond(W) are
+    /// those at it. A prediction outside a clamped coordinate's range, not finite, or whose evaluation
     /// fails is not used (it is a guess, not an input: nothing is clamped or reported).
     pub fn inverse_kinematics_predicted(
         &self,
@@ -238,6 +240,9 @@ impl Model {
         let mut model_at_q = true;
         let mut iterations = 0;
         let mut converged = cost.sqrt() <= opts.residual_tolerance;
+        // The next step is a chord step (W from another q): only a met residual tolerance counts
+        // as convergence then, not a short step or a failed decrease.
+        let mut chord = false;
         if let Some(p) = predicted.filter(|p| !converged && self.usable_start(p)) {
             for (j, c) in self.coordinates.iter().enumerate() {
                 ws.q_trial[j] = if c.locked { c.default } else { p[j] };
@@ -254,6 +259,7 @@ impl Model {
                     // q moved: the last solve's cond(W) no longer holds.
                     held = false;
                     converged = cost.sqrt() <= opts.residual_tolerance;
+                    chord = !converged;
                 }
             }
         }
@@ -321,7 +327,7 @@ impl Model {
                     model_at_q = true;
                     lambda = (lambda / 3.0).max(1e-12);
                     accepted = true;
-                    converged = cost.sqrt() <= opts.residual_tolerance || step <= opts.step_tolerance;
+                    converged = cost.sqrt() <= opts.residual_tolerance || (step <= opts.step_tolerance && !chord);
                     break;
                 }
                 if step <= opts.step_tolerance {
@@ -329,6 +335,18 @@ impl Model {
                 }
                 lambda *= 4.0;
             }
+            if !accepted && chord {
+                // No decrease along the chord direction says nothing of the fit at q: take W
+                // there (y is the same, bit for bit) and go on with Newton steps.
+                self.evaluate_markers(q, &mut ws.model)?;
+                ws.w.as_mut_slice().copy_from_slice(ws.model.w.as_slice());
+                model_at_q = true;
+                gram_cached = false;
+                lambda = opts.initial_damping;
+                chord = false;
+                continue;
+            }
+            chord = false;
             if !accepted {
                 // No decrease possible: a stationary point of the fit.
                 converged = true;
