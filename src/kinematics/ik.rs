@@ -243,7 +243,9 @@ impl Model {
         // The next step is a chord step (W from another q): only a met residual tolerance counts
         // as convergence then, not a short step or a failed decrease.
         let mut chord = false;
-        if let Some(p) = predicted.filter(|p| !converged && self.usable_start(p)) {
+        // A prediction equal to q (the samples behind it held, as between the frames of a
+        // marker stream an importer steps faster than) would only evaluate y again.
+        if let Some(p) = predicted.filter(|p| !converged && self.usable_start(p) && !same_bits(p, q)) {
             for (j, c) in self.coordinates.iter().enumerate() {
                 ws.q_trial[j] = if c.locked { c.default } else { p[j] };
             }
