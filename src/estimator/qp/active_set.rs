@@ -352,7 +352,7 @@ impl ActiveSetSolver {
         if let Form::Penalised { weight } = qp.form {
             penalty_multipliers(qp, &self.x, weight, &mut self.y);
         }
-        let mut cert = certify_into(qp, &self.x, &self.y, &self.settings, &mut self.s, &mut self.certified_r, &mut self.row_size);
+        let mut cert = certify_into(qp, &self.x, &self.y, &self.settings, Some((&self.nz_row, &self.nz_start)), &mut self.s, &mut self.certified_r, &mut self.row_size);
         cert.iterations = *iterations;
         if cert.verdict != Verdict::Optimal {
             return self.fail(qp, *iterations, NotCertified::Tolerances);
@@ -464,7 +464,7 @@ impl ActiveSetSolver {
             }
             self.x[i] = self.x[i].clamp(qp.lower[i], qp.upper[i]);
         }
-        let mut cert = certify_into(qp, &self.x, &self.y, &self.settings, &mut self.s, &mut self.certified_r, &mut self.row_size);
+        let mut cert = certify_into(qp, &self.x, &self.y, &self.settings, Some((&self.nz_row, &self.nz_start)), &mut self.s, &mut self.certified_r, &mut self.row_size);
         cert.iterations = iterations;
         cert.verdict = Verdict::NotCertified(why);
         if qp.form == Form::Equality {
@@ -1040,14 +1040,19 @@ pub fn certify(qp: &BoxQp<'_>, x: &[f64], y: &[f64], settings: &ActiveSetSetting
         return Err(ActiveSetError::Dimension { what: "y", expected: k, got: y.len() });
     }
     let (mut s, mut r, mut size) = (vec![0.0; n], vec![0.0; k], vec![0.0; k]);
-    Ok(certify_into(qp, x, y, settings, &mut s, &mut r, &mut size))
+    Ok(certify_into(qp, x, y, settings, None, &mut s, &mut r, &mut size))
 }
 
+/// `nonzero`: G's pattern as the solver keeps it (each column's rows with G_ji ≠ 0, ascending),
+/// which the stationarity sums then visit instead of testing every entry: the same terms in the
+/// same order.
+#[allow(clippy::too_many_arguments)]
 fn certify_into(
     qp: &BoxQp<'_>,
     x: &[f64],
     y_in: &[f64],
     settings: &ActiveSetSettings,
+    nonzero: Option<(&[usize], &[usize])>,
     s: &mut [f64],
     r: &mut [f64],
     row_size: &mut [f64],
@@ -1100,12 +1105,23 @@ fn certify_into(
         // form y = w r carries w·ε·(size of the row's terms).
         let mut gy = 0.0;
         let mut err = 0.0;
-        for ((&g, &yj), &bj) in column.iter().zip(y).zip(bound) {
-            if g == 0.0 {
-                continue;
+        match nonzero {
+            Some((rows, start)) => {
+                for &j in &rows[start[i]..start[i + 1]] {
+                    let g = column[j];
+                    gy += g * y[j];
+                    err += g.abs() * bound[j];
+                }
             }
-            gy += g * yj;
-            err += g.abs() * bj;
+            None => {
+                for ((&g, &yj), &bj) in column.iter().zip(y).zip(bound) {
+                    if g == 0.0 {
+                        continue;
+                    }
+                    gy += g * yj;
+                    err += g.abs() * bj;
+                }
+            }
         }
         s[i] = qp.p[i] * x[i] + qp.c[i] + gy;
         let tol = settings.tol_stationarity * (1.0 + (qp.p[i] * x[i]).abs() + qp.c[i].abs()) + err;

@@ -93,6 +93,10 @@ fn certified_answers_pass_the_independent_check_and_wrong_warm_starts_converge_t
             let x = solver.x().to_vec();
             let check = certify(&qp, &x, solver.y(), &settings).expect("certify");
             assert_eq!(check.verdict, Verdict::Optimal, "case {case} {form:?}: {check:?}");
+            // The solver's own certificate visits G's nonzero pattern, the independent check
+            // tests every entry: the same sums, bit for bit.
+            let bits = |c: &Certificate| [c.bound_violation, c.equality_residual, c.stationarity, c.sign_violation].map(f64::to_bits);
+            assert_eq!(bits(&cert), bits(&check), "case {case} {form:?}: {cert:?} vs {check:?}");
             assert_eq!(check.bound_violation, 0.0);
             for i in 0..m + nc {
                 if d.lower[i] == d.upper[i] {
