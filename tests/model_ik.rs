@@ -274,6 +274,11 @@ fn an_unusable_or_worse_prediction_changes_nothing_and_an_exact_one_needs_no_ite
     beyond[elbow] = m.coordinates[elbow].max + 0.1;
     // The other way along the motion, ten frames' worth: farther from the target than q0.
     let worse: Vec<f64> = q0.iter().zip(&before).map(|(a, b)| a - 10.0 * (a - b)).collect();
+    // …inside every range, so that it is refused for its fit, not for its range…
+    assert!(m.coordinates.iter().zip(&worse).all(|(c, &v)| !c.clamped || c.locked || (c.min..=c.max).contains(&v)));
+    // …and fitting worse than q0 indeed.
+    let misfit = |q: &[f64]| y_at(&m, q).iter().zip(&trial.y[k]).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+    assert!(misfit(&worse) > misfit(&q0), "the worse prediction fits better than the last q");
     for (what, p) in [("NaN", &nan[..]), ("beyond the elbow's range", &beyond[..]), ("worse", &worse[..]), ("short", &good[..5])] {
         let (mut ws, mut q, _, _) = warmed(k);
         let rep = m.inverse_kinematics_predicted(&trial.y[k], &mut q, Some(p), &opts, &mut ws).expect(what);
