@@ -251,6 +251,12 @@ impl ActiveSetSolver {
         }
     }
 
+    /// G's nonzero pattern as of the last `solve` that passed validation: each column's rows with
+    /// G_ji ≠ 0, ascending (`rows[start[i]..start[i + 1]]`), for [`farkas_margin_in`].
+    pub(crate) fn nonzero_pattern(&self) -> (&[usize], &[usize]) {
+        (&self.nz_row, &self.nz_start)
+    }
+
     /// Solution x of the last solve (meaningful when its verdict was optimal).
     pub fn x(&self) -> &[f64] {
         &self.x
@@ -469,8 +475,9 @@ impl ActiveSetSolver {
         cert.verdict = Verdict::NotCertified(why);
         if qp.form == Form::Equality {
             residual(qp, &self.x, &mut self.tmp[..self.k]);
-            let by_residual = farkas_margin(qp, &self.tmp[..self.k], &mut self.dy).is_some_and(|m| m > 0.0);
-            let by_multipliers = farkas_margin(qp, &self.y, &mut self.dy).is_some_and(|m| m > 0.0);
+            let nonzero = Some((&self.nz_row[..], &self.nz_start[..]));
+            let by_residual = farkas_margin_in(qp, nonzero, &self.tmp[..self.k], &mut self.dy).is_some_and(|m| m > 0.0);
+            let by_multipliers = farkas_margin_in(qp, nonzero, &self.y, &mut self.dy).is_some_and(|m| m > 0.0);
             if by_residual || by_multipliers {
                 cert.verdict = Verdict::Infeasible;
             }
@@ -940,6 +947,14 @@ fn penalty_multipliers(qp: &BoxQp<'_>, x: &[f64], weight: f64, y: &mut [f64]) {
 /// the projected direction, so a positive one is still a proof. An unbounded column whose
 /// (Gᵀy)_i is then not above its rounding bound gives `None`.
 pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<f64> {
+    farkas_margin_in(qp, None, y, repaired)
+}
+
+/// [`farkas_margin`] over G's nonzero pattern when `nonzero` gives it (as `certify_into` takes
+/// it): the column sums skip only products 0·y_j of a finite y_j, which are ±0 and change no sum
+/// that starts from +0, so the margin is the dense one bit for bit. Once `repaired` holds a
+/// non-finite entry it keeps one (∞ + x is ∞ or NaN) and both give `None`.
+pub(crate) fn farkas_margin_in(qp: &BoxQp<'_>, nonzero: Option<(&[usize], &[usize])>, y: &[f64], repaired: &mut [f64]) -> Option<f64> {
     let (k, n) = (qp.g.nrows(), qp.g.ncols());
     if y.len() != k || repaired.len() != k || y.iter().any(|v| !v.is_finite()) {
         return None;
@@ -949,8 +964,20 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
         if qp.upper[i] != f64::INFINITY {
             continue;
         }
-        let mut rows = (0..k).filter(|&j| qp.g[(j, i)] != 0.0);
-        if let (Some(j), None) = (rows.next(), rows.next()) {
+        let only = match nonzero {
+            Some((rows, start)) => match &rows[start[i]..start[i + 1]] {
+                &[j] => Some(j),
+                _ => None,
+            },
+            None => {
+                let mut rows = (0..k).filter(|&j| qp.g[(j, i)] != 0.0);
+                match (rows.next(), rows.next()) {
+                    (Some(j), None) => Some(j),
+                    _ => None,
+                }
+            }
+        };
+        if let Some(j) = only {
             if qp.g[(j, i)] * y[j] < 0.0 {
                 repaired[j] = 0.0;
             }
@@ -966,7 +993,7 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
             if qp.upper[i] != f64::INFINITY {
                 continue;
             }
-            let (g, gabs, norm2) = column_products(qp, i, repaired);
+            let (g, gabs, norm2) = column_products(qp, nonzero, i, repaired);
             if g >= 2.0 * ROUNDING * gabs {
                 continue;
             }
@@ -990,7 +1017,7 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
     let mut min = 0.0;
     let mut size = 0.0;
     for i in 0..n {
-        let (g, gabs, _) = column_products(qp, i, repaired);
+        let (g, gabs, _) = column_products(qp, nonzero, i, repaired);
         let at = if qp.upper[i] == f64::INFINITY {
             // The computed sign of (Gᵀy)_i must survive its rounding, else the minimum may be −∞.
             if g < ROUNDING * gabs {
@@ -1015,14 +1042,29 @@ pub fn farkas_margin(qp: &BoxQp<'_>, y: &[f64], repaired: &mut [f64]) -> Option<
     Some(min - ROUNDING * (size + 1e-300))
 }
 
-/// (Gᵀy)_i, Σ_j |G_ji y_j| and ‖G_·i‖² of column i.
-fn column_products(qp: &BoxQp<'_>, i: usize, y: &[f64]) -> (f64, f64, f64) {
+/// (Gᵀy)_i, Σ_j |G_ji y_j| and ‖G_·i‖² of column i, over its nonzero rows when `nonzero` gives
+/// them (see [`farkas_margin_in`]).
+#[inline(always)]
+fn column_products(qp: &BoxQp<'_>, nonzero: Option<(&[usize], &[usize])>, i: usize, y: &[f64]) -> (f64, f64, f64) {
     let (mut g, mut gabs, mut norm2) = (0.0, 0.0, 0.0);
     let k = qp.g.nrows();
-    for (&a, &yj) in qp.g.as_slice()[i * k..(i + 1) * k].iter().zip(y) {
+    let column = &qp.g.as_slice()[i * k..(i + 1) * k];
+    let mut add = |a: f64, yj: f64| {
         g += a * yj;
         gabs += (a * yj).abs();
         norm2 += a * a;
+    };
+    match nonzero {
+        Some((rows, start)) => {
+            for &j in &rows[start[i]..start[i + 1]] {
+                add(column[j], y[j]);
+            }
+        }
+        None => {
+            for (&a, &yj) in column.iter().zip(y) {
+                add(a, yj);
+            }
+        }
     }
     (g, gabs, norm2)
 }

@@ -14,7 +14,7 @@
 //! else leaves the step to Clarabel, so the "solved or penalised" decision never rests on an
 //! uncertified guess. Each form keeps its own working set across steps (the warm start), and the
 //! form that solved the last step is tried first.
-use super::active_set::{farkas_margin, ActiveSetSettings, ActiveSetSolver, BoxQp, Form, NotCertified, Verdict};
+use super::active_set::{farkas_margin_in, ActiveSetSettings, ActiveSetSolver, BoxQp, Form, NotCertified, Verdict};
 use super::{ForceSolver, PenaltyCause, QpProblem, QpStatus};
 use nalgebra::DMatrix;
 
@@ -309,9 +309,11 @@ impl FastPath {
         }
     }
 
-    /// Farkas margin > 0 for the residual of the penalised (or the steep) solve's x.
+    /// Farkas margin > 0 for the residual of the penalised (or the steep) solve's x. Called only
+    /// after that solve succeeded on this `g`, so the solver's nonzero pattern is `g`'s.
     fn farkas_of(&mut self, steep: bool) -> bool {
-        let x = if steep { self.steep.x() } else { self.penalised.x() };
+        let solver = if steep { &self.steep } else { &self.penalised };
+        let x = solver.x();
         for (j, r) in self.residual.iter_mut().enumerate() {
             *r = -self.b[j];
         }
@@ -322,7 +324,7 @@ impl FastPath {
             }
         }
         let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Equality };
-        farkas_margin(&qp, &self.residual, &mut self.repaired).is_some_and(|m| m > 0.0)
+        farkas_margin_in(&qp, Some(solver.nonzero_pattern()), &self.residual, &mut self.repaired).is_some_and(|m| m > 0.0)
     }
 }
 

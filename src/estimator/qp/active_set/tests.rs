@@ -432,6 +432,48 @@ fn no_direction_proves_a_reachable_equality_with_dense_unbounded_columns_infeasi
     assert!(proofs_tested >= 100, "only {proofs_tested} directions had a finite margin");
 }
 
+/// The Farkas margin over the solver's nonzero pattern is the dense one bit for bit, and so is the
+/// repaired direction (up to the sign of a zero: a dense Kaczmarz step adds 0·step to every row),
+/// on random unreachable and reachable problems with single-entry and dense unbounded columns, for
+/// penalised residuals (the solver's use), their rounding-level neighbours and random directions.
+#[test]
+fn the_farkas_margin_over_the_nonzero_pattern_equals_the_dense_one_bit_for_bit() {
+    let mut rng = TestRng::new(46);
+    let (mut proofs, mut compared) = (0, 0);
+    for case in 0..300 {
+        let (m, k, nc) = [(12, 4, 2), (39, 15, 5)][case % 2];
+        let mut d = random_data(&mut rng, m, k, nc, [1.0, 2.0, 50.0][case % 3]);
+        if case % 4 == 3 {
+            // A dense unbounded column (a contact's) as the last one.
+            for j in 0..k {
+                d.g[(j, m + nc - 1)] = rng.uniform(-1.0, 1.0);
+            }
+        }
+        let mut solver = ActiveSetSolver::new(m + nc, k, ActiveSetSettings::default());
+        solver.solve(&d.qp(Form::Penalised { weight: 1e6 })).expect("solve");
+        let qp = d.qp(Form::Equality);
+        let mut r = vec![0.0; k];
+        residual(&qp, solver.x(), &mut r);
+        let mut nudged = r.clone();
+        nudged[case % k] *= 1.0 + f64::EPSILON;
+        let random: Vec<f64> = (0..k).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let mut zeros = random.clone();
+        zeros[0] = 0.0;
+        zeros[k - 1] = -0.0;
+        for y in [&r, &nudged, &random, &zeros] {
+            let (mut dense_y, mut sparse_y) = (vec![0.0; k], vec![0.0; k]);
+            let dense = farkas_margin(&qp, y, &mut dense_y);
+            let sparse = farkas_margin_in(&qp, Some(solver.nonzero_pattern()), y, &mut sparse_y);
+            assert_eq!(dense.map(f64::to_bits), sparse.map(f64::to_bits), "case {case}, y {y:?}: {dense:?} vs {sparse:?}");
+            assert_eq!(dense_y, sparse_y, "case {case}, y {y:?}: repaired directions differ");
+            compared += 1;
+            proofs += usize::from(dense.is_some_and(|v| v > 0.0));
+        }
+    }
+    eprintln!("{proofs} proofs among {compared} directions");
+    assert!(proofs >= 100 && proofs + 100 <= compared, "{proofs} proofs among {compared}: both outcomes must be compared");
+}
+
 /// G x − b compiled for AVX2 equals the baseline build's bit for bit (k = 15, random G and x with
 /// zeros, which both skip).
 #[test]
