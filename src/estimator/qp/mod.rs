@@ -204,6 +204,12 @@ pub struct ForceSolver {
     // and Clarabel's values.
     scaled_arms: Vec<f64>,
     arm_start: Vec<usize>,
+    // The crossings row by row: coordinate j's muscles ascending, each with its place in
+    // `scaled_arms` (`by_row[row_start[j]..row_start[j + 1]]`). The sums over a row's muscles run
+    // in a register instead of adding into k rows scattered across each muscle's loop, in the
+    // same order (muscles ascending), so to the same bits.
+    by_row: Vec<(usize, usize)>,
+    row_start: Vec<usize>,
     phi: Vec<f64>,
     torque_error: Vec<f64>,
     // Contact columns: the fixed unit ones (coordinate, d), the count of per-step ones, where
@@ -413,6 +419,16 @@ impl ForceSolver {
         for row in &cross {
             arm_start.push(arm_start[arm_start.len() - 1] + row.len());
         }
+        let mut row_start = vec![0; k + 1];
+        let mut by_row = Vec::with_capacity(arm_start[m]);
+        for j in 0..k {
+            for (i, rows) in cross.iter().enumerate() {
+                if let Some(t) = rows.iter().position(|&r| r == j) {
+                    by_row.push((i, arm_start[i] + t));
+                }
+            }
+            row_start[j + 1] = by_row.len();
+        }
         Ok(Self {
             m,
             k,
@@ -436,6 +452,8 @@ impl ForceSolver {
             push_down: vec![false; k],
             scaled_arms: vec![0.0; arm_start[m]],
             arm_start,
+            by_row,
+            row_start,
             cross,
             outside: outside_mask(&crosses),
             col_start,
@@ -576,16 +594,17 @@ impl ForceSolver {
         let nl = nf + self.dynamic;
         let r = p.moment_arms;
 
-        // s_j = Σ_i |r_ij| φ₀_i from −0.0 over i ascending (bit for bit `Iterator::sum`), all
-        // rows at once, over the crossings only: `validate` has refused any non-zero arm outside
+        // s_j = Σ_i |r_ij| φ₀_i from −0.0 over i ascending (bit for bit `Iterator::sum`), row by
+        // row (`by_row`), over the crossings only: `validate` has refused any non-zero arm outside
         // them, and |±0|·φ₀ = +0 changes no sum (a row no muscle crosses is set to 1 below).
-        self.row_scale.fill(-0.0);
         let rs = r.as_slice();
-        for (i, rows) in self.cross.iter().enumerate() {
-            let phi0 = self.phi0[i];
-            for &j in rows {
-                self.row_scale[j] += rs[j * m + i].abs() * phi0;
+        for j in 0..k {
+            let arms = &rs[j * m..(j + 1) * m];
+            let mut s = -0.0;
+            for &(i, _) in &self.by_row[self.row_start[j]..self.row_start[j + 1]] {
+                s += arms[i].abs() * self.phi0[i];
             }
+            self.row_scale[j] = s;
         }
         let largest = self.row_scale.iter().fold(0.0f64, |a, &s| a.max(s));
         for s in self.row_scale.iter_mut() {
@@ -601,12 +620,15 @@ impl ForceSolver {
             self.push_down[j] |= d < 0.0;
         }
         if let Some(cols) = p.contact_columns {
-            for c in 0..self.dynamic {
-                for j in 0..k {
+            for j in 0..k {
+                let (mut up, mut down) = (self.push_up[j], self.push_down[j]);
+                for c in 0..self.dynamic {
                     let cj = cols[(j, c)];
-                    self.push_up[j] |= cj > 0.0;
-                    self.push_down[j] |= cj < 0.0;
+                    up |= cj > 0.0;
+                    down |= cj < 0.0;
                 }
+                self.push_up[j] = up;
+                self.push_down[j] = down;
             }
         }
         for j in 0..k {
@@ -622,17 +644,19 @@ impl ForceSolver {
         // Interval hull [lo_j, hi_j] of each row's reachable scaled torques (unbounded on the side
         // a contact column pushes). T outside it is certainly out of reach (the reachable set lies
         // inside the hull), so the equality form is skipped; inside it Clarabel decides.
-        self.row_lo.fill(0.0);
-        self.row_hi.fill(0.0);
-        for (i, rows) in self.cross.iter().enumerate() {
-            let arms = &mut self.scaled_arms[self.arm_start[i]..self.arm_start[i + 1]];
-            for (scaled, &j) in arms.iter_mut().zip(rows) {
-                let a = rs[j * m + i] * self.phi0[i] / self.row_scale[j];
-                *scaled = a;
+        for j in 0..k {
+            let arms = &rs[j * m..(j + 1) * m];
+            let scale = self.row_scale[j];
+            let (mut lo, mut hi) = (0.0, 0.0);
+            for &(i, at) in &self.by_row[self.row_start[j]..self.row_start[j + 1]] {
+                let a = arms[i] * self.phi0[i] / scale;
+                self.scaled_arms[at] = a;
                 let (x, y) = (a * p.phi_min[i] / self.phi0[i], a * p.phi_max[i] / self.phi0[i]);
-                self.row_lo[j] += x.min(y);
-                self.row_hi[j] += x.max(y);
+                lo += x.min(y);
+                hi += x.max(y);
             }
+            self.row_lo[j] = lo;
+            self.row_hi[j] = hi;
         }
         let mut rho = 0.0f64;
         for j in 0..k {
@@ -740,12 +764,13 @@ impl ForceSolver {
         }
         // rᵀΦ row by row from −0.0 over i ascending (as `Iterator::sum`), over the crossings
         // (the arms outside are zero, see the row scales).
-        self.torque_error.fill(-0.0);
-        for (i, rows) in self.cross.iter().enumerate() {
-            let phi = self.phi[i];
-            for &j in rows {
-                self.torque_error[j] += rs[j * m + i] * phi;
+        for j in 0..k {
+            let arms = &rs[j * m..(j + 1) * m];
+            let mut e = -0.0;
+            for &(i, _) in &self.by_row[self.row_start[j]..self.row_start[j + 1]] {
+                e += arms[i] * self.phi[i];
             }
+            self.torque_error[j] = e;
         }
         let mut sq = 0.0;
         for j in 0..k {
