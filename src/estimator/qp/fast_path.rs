@@ -238,14 +238,17 @@ impl FastPath {
             self.upper[i] = d.phi_max[i] / d.phi0[i];
         }
         for col in 0..self.nc {
+            // Each scaled entry divided once: kept in G, then multiplied by the unit there.
+            let column = &mut self.g.as_mut_slice()[(m + col) * k..(m + col + 1) * k];
             let mut big = 0.0f64;
-            for j in 0..k {
-                big = big.max((d.contacts[(j, col)] / d.row_scale[j]).abs());
+            for (j, v) in column.iter_mut().enumerate() {
+                *v = d.contacts[(j, col)] / d.row_scale[j];
+                big = big.max(v.abs());
             }
             let unit = if big > 0.0 { 1.0 / big } else { 1.0 };
             self.unit[col] = unit;
-            for j in 0..k {
-                self.g[(j, m + col)] = d.contacts[(j, col)] / d.row_scale[j] * unit;
+            for v in column.iter_mut() {
+                *v *= unit;
             }
         }
         for j in 0..k {
