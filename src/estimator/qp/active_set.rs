@@ -195,8 +195,9 @@ pub struct ActiveSetSolver {
     // Non-zero rows of each column of G (flat, `nz_start[i]..nz_start[i + 1]`).
     nz_row: Vec<usize>,
     nz_start: Vec<usize>,
-    // The same pattern as a mask of G (column-major).
-    nz_mask: Vec<bool>,
+    // The same pattern as a mask of G (column-major), 1 where G_ji ≠ 0: u64 words, so that the
+    // per-solve comparison with G runs in vector lanes (a bool mask does not vectorise there).
+    nz_mask: Vec<u64>,
     free_pos: Vec<usize>,
     free_zero: Vec<usize>,
     m_fac: Vec<f64>,
@@ -230,7 +231,7 @@ impl ActiveSetSolver {
             y: vec![0.0; k],
             nz_row: Vec::with_capacity(n * k),
             nz_start: Vec::with_capacity(n + 1),
-            nz_mask: vec![false; n * k],
+            nz_mask: vec![0; n * k],
             free_pos: Vec::with_capacity(n),
             free_zero: Vec::with_capacity(n),
             m_fac: vec![0.0; k * k],
@@ -293,7 +294,7 @@ impl ActiveSetSolver {
         };
         // G's pattern is usually the last call's (the muscles' crossings): a branch-free compare
         // of the masks, and the row lists rebuilt only when it changed.
-        let changed = qp.g.as_slice().iter().zip(&self.nz_mask).fold(false, |c, (&v, &nz)| c | ((v != 0.0) != nz));
+        let changed = qp.g.as_slice().iter().zip(&self.nz_mask).fold(0u64, |c, (&v, &nz)| c | (u64::from(v != 0.0) ^ nz)) != 0;
         if changed || self.nz_start.len() != n + 1 {
             self.nz_row.clear();
             self.nz_start.clear();
@@ -301,7 +302,7 @@ impl ActiveSetSolver {
                 self.nz_start.push(self.nz_row.len());
                 for j in 0..k {
                     let nz = qp.g[(j, i)] != 0.0;
-                    self.nz_mask[i * k + j] = nz;
+                    self.nz_mask[i * k + j] = u64::from(nz);
                     if nz {
                         self.nz_row.push(j);
                     }

@@ -432,6 +432,35 @@ fn no_direction_proves_a_reachable_equality_with_dense_unbounded_columns_infeasi
     assert!(proofs_tested >= 100, "only {proofs_tested} directions had a finite margin");
 }
 
+/// A solver reused on a G of another sparsity pattern (same n and k) notices the change and gives
+/// a fresh solver's answer bit for bit, from the same working set; so does one whose pattern is
+/// unchanged. A stale pattern would drop G's new entries from every sum over it.
+#[test]
+fn a_changed_sparsity_pattern_is_noticed_and_an_unchanged_one_reused() {
+    let mut rng = TestRng::new(47);
+    let settings = ActiveSetSettings::default();
+    let mut changed = 0;
+    for case in 0..40 {
+        let (m, k, nc) = (12, 4, 2);
+        let first = random_data(&mut rng, m, k, nc, 2.0);
+        let second = random_data(&mut rng, m, k, nc, 2.0);
+        changed += usize::from((0..k * (m + nc)).any(|e| (first.g.as_slice()[e] != 0.0) != (second.g.as_slice()[e] != 0.0)));
+        let form = Form::Penalised { weight: 1e6 };
+        let mut reused = ActiveSetSolver::new(m + nc, k, settings);
+        reused.solve(&first.qp(form)).expect("first solve");
+        for d in [&second, &second] {
+            let mut fresh = ActiveSetSolver::new(m + nc, k, settings);
+            fresh.set_active_set(reused.active_set()).expect("state");
+            let a = reused.solve(&d.qp(form)).expect("reused solve");
+            let b = fresh.solve(&d.qp(form)).expect("fresh solve");
+            assert_eq!(a.verdict, b.verdict, "case {case}");
+            assert_eq!(reused.x().iter().map(|v| v.to_bits()).collect::<Vec<_>>(), fresh.x().iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "case {case}");
+            assert_eq!(reused.nonzero_pattern(), fresh.nonzero_pattern(), "case {case}");
+        }
+    }
+    assert!(changed >= 30, "only {changed} of 40 cases changed the pattern");
+}
+
 /// The Farkas margin over the solver's nonzero pattern is the dense one bit for bit, and so is the
 /// repaired direction (up to the sign of a zero: a dense Kaczmarz step adds 0·step to every row),
 /// on random unreachable and reachable problems with single-entry and dense unbounded columns, for
