@@ -36,6 +36,36 @@ fn bench(c: &mut Criterion) {
             model.inverse_kinematics(black_box(&target), &mut q0, &opts, &mut ik).unwrap()
         })
     });
+
+    // More markers than coordinates, as a motion-capture marker set has: the default model with
+    // four markers more (one on each arm body but the clavicle), ny = 27 > nq = 15, so that the
+    // least-squares IK, not the square one, is measured.
+    let over = overdetermined_model();
+    assert_eq!((over.ny(), over.nq()), (27, 15));
+    let mut ws = over.workspace();
+    over.evaluate(&q, &mut ws).unwrap();
+    let target: Vec<f64> = ws.y.iter().copied().collect();
+    let mut ik = over.ik_workspace();
+    c.bench_function("inverse kinematics, one frame step (default model + 4 markers, ny = 27)", |b| {
+        b.iter(|| {
+            let mut q0 = start.clone();
+            over.inverse_kinematics(black_box(&target), &mut q0, &opts, &mut ik).unwrap()
+        })
+    });
+}
+
+/// The default model with markers on the hand, forearm, humerus and scapula added, each
+/// giving three position coordinates (locations in body axes, m).
+fn overdetermined_model() -> armstiff::model::compile::Model {
+    let mut spec: serde_json::Value = serde_json::from_str(armstiff::model::default::DEFAULT_MODEL_JSON).unwrap();
+    let extra = [("knuckle", "hand", [-0.09, 0.06, 0.02]), ("radial_styloid", "forearm", [-0.24, 0.02, -0.03]), ("epicondyle", "humerus", [-0.01, -0.28, 0.04]), ("acromion", "scapula", [0.02, 0.01, -0.05])];
+    for (name, body, at) in extra {
+        spec["markers"].as_array_mut().unwrap().push(serde_json::json!({ "name": name, "body": body, "location_m": at }));
+        for axis in ["x", "y", "z"] {
+            spec["marker_coordinates"].as_array_mut().unwrap().push(serde_json::json!({ "name": format!("{name}_{axis}"), "position": { "marker": name, "axis": axis } }));
+        }
+    }
+    armstiff::model::compile::Model::from_json_str(&spec.to_string()).unwrap()
 }
 
 criterion_group!(benches, bench);
