@@ -17,7 +17,8 @@ fn compare(frames: &[usize]) -> (Vec<usize>, usize) {
     let mut by_clarabel = Vec::new();
     let mut prev_t = None;
     for &k in frames {
-        let h = prev_t.map_or(0.0, |t| trial.time[k] - t);
+        // Backward frames play the motion reversed in time, at the same positive step.
+        let h = prev_t.map_or(0.0, |t: f64| (trial.time[k] - t).abs());
         prev_t = Some(trial.time[k]);
         let inp = StepInput { y: &trial.y[k], u: &u[k], f_ext: None, y_dot: None, y_ddot: None };
         let a = fast.step(h, &inp).expect("fast step").clone();
@@ -70,4 +71,18 @@ fn frames_across_the_solved_to_penalised_boundary_are_certified_by_the_fast_path
     let frames: Vec<usize> = (1100..1220).collect();
     let (by_clarabel, total) = compare(&frames);
     assert!(by_clarabel.is_empty(), "{} of {total} frames fell back to Clarabel: {by_clarabel:?}", by_clarabel.len());
+}
+
+#[test]
+fn backward_frames_proven_out_of_reach_by_the_last_proof_are_out_of_reach_for_clarabel_too() {
+    // Frames 1300–1599 forward, then back down to 1100, every frame: backwards the penalised
+    // residual does not prove the torques out of reach, and the fast path tries the direction of
+    // the last proof before its steep solve (about a third of the steps down to 1201 hold with
+    // it, see `pipeline::tests`). Below frame 1153 the torques are within reach again, where no
+    // old proof may hold. Whatever proved a step out of reach, Clarabel alone must find the same
+    // status and the same forces (`compare`). Two frames of this run (1282 and 1281, backwards)
+    // fall back to Clarabel, as they did before the last proof was tried; no more may.
+    let frames: Vec<usize> = (1300..1600).chain((1100..1599).rev()).collect();
+    let (by_clarabel, total) = compare(&frames);
+    assert!(by_clarabel.len() <= 2, "{} of {total} frames fell back to Clarabel: {by_clarabel:?}", by_clarabel.len());
 }

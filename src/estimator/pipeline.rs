@@ -675,19 +675,24 @@ mod tests {
     }
 
     /// Backwards along the default trial (frames 1599 → 1201 after the whole reach forward) the
-    /// torques are out of reach and the penalised answer's own residual does not prove it, so
-    /// every step runs the steep penalised form for its Farkas test. Started from its own working
-    /// set of the step before, the fast path takes 1.4 active-set iterations a step here (both
-    /// forms); started from the penalised form's working set, as it was before, 7.4.
+    /// torques are out of reach and the penalised answer's own residual does not prove it. The
+    /// direction of the last proof still proves it in 114 of the 399 steps; the others run the
+    /// steep penalised form for their Farkas test. Started from its own working set of its last
+    /// run, the fast path takes 1.13 active-set iterations a step here (both forms); from the
+    /// penalised form's working set, as it once did, 7.4.
     #[test]
-    fn the_steep_farkas_solve_starts_from_its_own_last_working_set() {
+    fn the_steep_farkas_solve_starts_from_its_own_last_working_set_after_the_last_proof() {
         let (trial, model, u) = default_trial_inputs();
         let mut est = Estimator::new(model, EstimatorOptions::default()).unwrap();
         let h = trial.time[1] - trial.time[0];
         let n = trial.time.len();
         let frames: Vec<usize> = (0..n).chain((1201..n - 1).rev()).collect();
         let (mut iterations, mut steps) = (0u32, 0u32);
+        let mut reused_before = 0;
         for (s, &k) in frames.iter().enumerate() {
+            if k == 1599 && s >= n {
+                reused_before = est.qp.reused_farkas_proofs();
+            }
             let out = est.step(if s == 0 { 0.0 } else { h }, &StepInput { y: &trial.y[k], u: &u[k], f_ext: None, y_dot: None, y_ddot: None }).unwrap();
             if k < 1600 && s >= n {
                 assert_eq!((out.qp_status, out.qp_solves), (1, 0), "frame {k} backwards: penalised, by the fast path");
@@ -696,8 +701,10 @@ mod tests {
             }
         }
         assert_eq!(steps, 399);
+        let reused = est.qp.reused_farkas_proofs() - reused_before;
+        assert!(reused >= 80, "the last proof held in only {reused} of the 399 backward steps");
         let mean = f64::from(iterations) / f64::from(steps);
-        assert!(mean <= 2.5, "{mean} active-set iterations a step backwards over frames 1599-1201");
+        assert!(mean <= 1.5, "{mean} active-set iterations a step backwards over frames 1599-1201");
     }
 
     /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and

@@ -64,6 +64,12 @@ impl ForceSolver {
     pub(super) fn fast_path_iterations(&self) -> u32 {
         self.fast.as_ref().map_or(0, |f| f.iterations())
     }
+
+    /// Steps since construction whose torques the fast path proved out of reach with the last
+    /// proof's direction, without the steep solve (0 with the fast path off).
+    pub fn reused_farkas_proofs(&self) -> u64 {
+        self.fast.as_ref().map_or(0, |f| f.reused_proofs())
+    }
 }
 
 /// One step's scaled data, as the parent module builds them.
@@ -124,9 +130,15 @@ pub(super) struct FastPath {
     // The penalised form at FARKAS_WEIGHT times the weight: its residual tends to the least
     // residual over the box, whose Farkas margin is ‖r‖² > 0 exactly (see `residual_proves_infeasible`).
     steep: ActiveSetSolver,
-    /// The steep solve ran in the last call (so its working set is the last step's) / in this one.
+    /// The steep solve has run before: its working set is that of its last run.
     steep_warm: bool,
-    steep_ran: bool,
+    /// The direction of the last Farkas proof (k; valid when `has_proof`), in the scaled rows.
+    /// Any direction with a positive margin is a proof, wherever it came from, and T moves
+    /// little from one step to the next: the last proof is tried before the steep solve.
+    proof: Vec<f64>,
+    has_proof: bool,
+    /// Steps whose infeasibility the last proof proved (since construction).
+    reused_proofs: u64,
     last_penalised: bool,
     iterations: u32,
 }
@@ -148,15 +160,22 @@ impl FastPath {
             upper,
             residual: vec![0.0; k],
             repaired: vec![0.0; k],
+            proof: vec![0.0; k],
+            has_proof: false,
+            reused_proofs: 0,
             unit: vec![1.0; nc],
             equality: ActiveSetSolver::new(n, k, settings),
             penalised: ActiveSetSolver::new(n, k, settings),
             steep: ActiveSetSolver::new(n, k, settings),
             steep_warm: false,
-            steep_ran: false,
             last_penalised: false,
             iterations: 0,
         }
+    }
+
+    /// Steps whose infeasibility proof was the last proof's direction, since construction.
+    pub(super) fn reused_proofs(&self) -> u64 {
+        self.reused_proofs
     }
 
     /// Active-set iterations of the last call (both forms).
@@ -179,7 +198,6 @@ impl FastPath {
     pub(super) fn solve(&mut self, d: &FastInput<'_>) -> FastOutcome {
         self.load(d);
         self.iterations = 0;
-        self.steep_warm = std::mem::take(&mut self.steep_ran);
         let outcome = if d.out_of_reach {
             if self.run_penalised(d.weight) {
                 FastOutcome::Penalised
@@ -281,7 +299,8 @@ impl FastPath {
     }
 
     /// Farkas test of the penalised answer's residual r = G x − b against the equality form;
-    /// failing that, of the residual of the same problem at `FARKAS_WEIGHT` times the weight.
+    /// failing that, of the last proof's direction (`last_proof_holds`); failing that, of the
+    /// residual of the same problem at `FARKAS_WEIGHT` times the weight.
     /// Why the second: as w → ∞ the residual tends to r* = G x̂ − b of the least-residual box
     /// point x̂, and x̂ minimises r*ᵀG x over the box (the optimality condition of
     /// min ½‖G x − b‖²), so min over the box of r*ᵀ(G x − b) = ‖r*‖² > 0 whenever the
@@ -289,17 +308,19 @@ impl FastPath {
     /// margin slightly negative when T is barely out of reach (frame 1117 of the default trial:
     /// −7e-7 with ‖r‖ ≈ 6e-4).
     fn residual_proves_infeasible(&mut self, weight: f64) -> bool {
-        if self.farkas_of(false) {
+        if self.farkas_of(false) || self.last_proof_holds() {
             return true;
         }
-        // The steep form's own working set from the last step is the better start when it ran
-        // then (backwards along the default trial: 1.4 active-set iterations a step for both
-        // forms from there, 7.4 from the penalised form's); the penalised form's otherwise.
+        // The steep form's own working set from its last run is the better start, also when
+        // that was a few steps ago because the last proof held in between (backwards along the
+        // default trial: 1.13 active-set iterations a step for both forms; 1.37 when only a run in
+        // the step before counted, 7.4 from the penalised form's). The penalised form's before
+        // its first run.
         if !self.steep_warm {
             // Same n: the solvers are built alike, so this cannot fail.
             let _ = self.steep.set_active_set(self.penalised.active_set());
         }
-        self.steep_ran = true;
+        self.steep_warm = true;
         let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Penalised { weight: weight * FARKAS_WEIGHT } };
         match self.steep.solve(&qp) {
             Ok(cert) => {
@@ -310,6 +331,22 @@ impl FastPath {
             }
             Err(_) => false,
         }
+    }
+
+    /// Farkas margin > 0, for this step's G and b, of the direction that proved the last proof
+    /// (as `farkas_margin_in` repaired it); a new proof replaces it. Called after the penalised
+    /// solve succeeded on this `g`, so that solver's nonzero pattern is `g`'s.
+    fn last_proof_holds(&mut self) -> bool {
+        if !self.has_proof {
+            return false;
+        }
+        let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Equality };
+        let holds = farkas_margin_in(&qp, Some(self.penalised.nonzero_pattern()), &self.proof, &mut self.repaired).is_some_and(|m| m > 0.0);
+        if holds {
+            self.proof.copy_from_slice(&self.repaired);
+            self.reused_proofs += 1;
+        }
+        holds
     }
 
     /// Farkas margin > 0 for the residual of the penalised (or the steep) solve's x. Called only
@@ -327,7 +364,12 @@ impl FastPath {
             }
         }
         let qp = BoxQp { p: &self.p, c: &self.c, lower: &self.lower, upper: &self.upper, g: &self.g, b: &self.b, form: Form::Equality };
-        farkas_margin_in(&qp, Some(solver.nonzero_pattern()), &self.residual, &mut self.repaired).is_some_and(|m| m > 0.0)
+        let proved = farkas_margin_in(&qp, Some(solver.nonzero_pattern()), &self.residual, &mut self.repaired).is_some_and(|m| m > 0.0);
+        if proved {
+            self.proof.copy_from_slice(&self.repaired);
+            self.has_proof = true;
+        }
+        proved
     }
 }
 
