@@ -704,7 +704,9 @@ mod tests {
         let reused = est.qp.reused_farkas_proofs() - reused_before;
         assert!(reused >= 80, "the last proof held in only {reused} of the 399 backward steps");
         let mean = f64::from(iterations) / f64::from(steps);
-        assert!(mean <= 1.5, "{mean} active-set iterations a step backwards over frames 1599-1201");
+        // 1.13 measured; 1.37 when the steep solve started from its own set only after a run in
+        // the step before.
+        assert!(mean <= 1.25, "{mean} active-set iterations a step backwards over frames 1599-1201");
     }
 
     /// Held marker inputs repeat q bit for bit: the step then finds `ws` evaluated there and

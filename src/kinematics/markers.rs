@@ -118,10 +118,12 @@ pub(crate) fn marker_coordinates(
                 };
                 let c0: V3 = rrel.column(col0).into();
                 let c1: V3 = rrel.column(col1).into();
-                for (a, &k) in s.rel.iter().enumerate().filter(|_| want_w) {
-                    let (e0, e1) = if model.elems[k].kind == ElemKind::Rotation { (fk.axis[k].cross(&c0), fk.axis[k].cross(&c1)) } else { (V3::zeros(), V3::zeros()) };
-                    s.d0[a] = e0;
-                    s.d1[a] = e1;
+                if want_w {
+                    for (a, &k) in s.rel.iter().enumerate() {
+                        let (e0, e1) = if model.elems[k].kind == ElemKind::Rotation { (fk.axis[k].cross(&c0), fk.axis[k].cross(&c1)) } else { (V3::zeros(), V3::zeros()) };
+                        s.d0[a] = e0;
+                        s.d1[a] = e1;
+                    }
                 }
                 if *axis == 1 {
                     let sv = c0[0].clamp(-1.0, 1.0);

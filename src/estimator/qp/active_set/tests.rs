@@ -433,10 +433,10 @@ fn no_direction_proves_a_reachable_equality_with_dense_unbounded_columns_infeasi
 }
 
 /// A solver reused on a G of another sparsity pattern (same n and k) notices the change and gives
-/// a fresh solver's answer bit for bit, from the same working set; so does one whose pattern is
-/// unchanged. A stale pattern would drop G's new entries from every sum over it.
+/// a fresh solver's answer bit for bit, from the same working set, and again when solving that G
+/// once more. A stale pattern would drop G's new entries from every sum over it.
 #[test]
-fn a_changed_sparsity_pattern_is_noticed_and_an_unchanged_one_reused() {
+fn a_solver_reused_on_a_changed_sparsity_pattern_gives_a_fresh_solvers_answer() {
     let mut rng = TestRng::new(47);
     let settings = ActiveSetSettings::default();
     let mut changed = 0;
