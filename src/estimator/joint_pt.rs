@@ -184,8 +184,11 @@ fn check(what: &'static str, v: &[f64], n: usize) -> Result<(), JointPtError> {
     if v.len() != n {
         return Err(JointPtError::Dimension { what, expected: n, got: v.len() });
     }
-    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(JointPtError::NonFinite { what, index, value });
+    // The vectorised test first; the search only to name the entry.
+    if !super::stiffness::all_finite(v) {
+        if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(JointPtError::NonFinite { what, index, value });
+        }
     }
     Ok(())
 }
@@ -200,6 +203,25 @@ fn pt_failure(e: &PtError) -> JointPtStatus {
         PtError::InUnit { error, .. } => pt_failure(error),
         PtError::NoUnits => JointPtStatus::NoUnits,
     }
+}
+
+/// Calls `f(i, r_ij²)` for each unit i of `units` whose moment arm about the joint (`arms[i]`)
+/// exceeds `threshold` and that can be lumped; returns how many crossing units were left out
+/// because K^S = 0 or K^P = 0 (slack).
+#[inline(always)]
+fn crossing_units(arms: &[f64], units: &[usize], threshold: f64, inp: &JointPtInput<'_>, mut f: impl FnMut(usize, f64)) -> usize {
+    let mut slack = 0;
+    for &i in units {
+        let arm = arms[i];
+        if arm.abs() > threshold {
+            if inp.k_s[i] == 0.0 || inp.k_p[i] == 0.0 {
+                slack += 1;
+                continue;
+            }
+            f(i, arm * arm);
+        }
+    }
+    slack
 }
 
 impl JointPtAnalyser {
@@ -303,8 +325,11 @@ impl JointPtAnalyser {
         }
         for (what, v) in [("k_s", inp.k_s), ("k_p", inp.k_p), ("c_p", inp.c_p)] {
             check(what, v, m)?;
-            if let Some((muscle, &value)) = v.iter().enumerate().find(|(_, x)| **x < 0.0) {
-                return Err(JointPtError::BadUnit { what, muscle, value });
+            // A fold rather than `find`, so that it vectorises; the search only to name the unit.
+            if v.iter().fold(false, |negative, &x| negative | (x < 0.0)) {
+                if let Some((muscle, &value)) = v.iter().enumerate().find(|(_, x)| **x < 0.0) {
+                    return Err(JointPtError::BadUnit { what, muscle, value });
+                }
             }
         }
         check("inertia", inp.inertia, k)?;
@@ -312,12 +337,13 @@ impl JointPtAnalyser {
             return Err(JointPtError::NonPositiveInertia { joint, value });
         }
 
-        // The declared crossings hold this step (a branch-free scan); else the full scan.
-        let declared = self.crossing.as_ref().filter(|c| !super::stiffness::nonzero_outside(r.as_slice(), &c.outside));
+        // The declared crossings hold this step (a branch-free scan); else the full scan. An `if`
+        // rather than `Option::filter`, whose closure was compiled outside this AVX2 build.
+        let declared = match self.crossing.as_ref() {
+            Some(c) if !super::stiffness::nonzero_outside(r.as_slice(), &c.outside) => Some(c),
+            _ => None,
+        };
         for j in 0..k {
-            self.pairs.clear();
-            let mut c_p = 0.0;
-            let mut slack = 0;
             // Column j of r, contiguous (column-major).
             let arms = &r.as_slice()[j * m..(j + 1) * m];
             // The same units in the same (ascending) order either way: the declared list skips
@@ -326,30 +352,43 @@ impl JointPtAnalyser {
                 Some(c) => &c.units[c.start[j]..c.start[j + 1]],
                 None => &self.every_unit[..],
             };
-            for &i in units {
-                let arm = arms[i];
-                if arm.abs() > self.thresholds[j] {
-                    if inp.k_s[i] == 0.0 || inp.k_p[i] == 0.0 {
-                        slack += 1;
-                        continue;
-                    }
-                    let r2 = arm * arm;
-                    self.pairs.push((inp.k_s[i] * r2, inp.k_p[i] * r2));
-                    c_p += inp.c_p[i] * r2;
-                }
-            }
-            self.results[j] = JointPt { slack_units: slack, ..Self::joint(&self.pairs, c_p, inp.inertia[j]) };
+            let threshold = self.thresholds[j];
+            // The units are lumped as they are found, without the list `lump_stiffnesses` takes;
+            // a unit that fails its check (finite, > 0: r² can under- or overflow) sends the
+            // joint through that function, for its error.
+            let mut sums = pt::LumpSums::default();
+            let mut c_p = 0.0;
+            // x is finite and > 0 exactly when its bits less one are below those of the largest
+            // double (+0, −0, negatives, ∞ and NaN wrap or land above): one integer maximum a
+            // value instead of four float compares.
+            let mut worst = 0u64;
+            let slack = crossing_units(arms, units, threshold, inp, |i, r2| {
+                let (k_s, k_p) = (inp.k_s[i] * r2, inp.k_p[i] * r2);
+                worst = worst.max(k_s.to_bits().wrapping_sub(1)).max(k_p.to_bits().wrapping_sub(1));
+                sums.add(k_s, k_p);
+                c_p += inp.c_p[i] * r2;
+            });
+            let lumped = if worst < f64::MAX.to_bits() {
+                sums.finish()
+            } else {
+                self.pairs.clear();
+                crossing_units(arms, units, threshold, inp, |i, r2| self.pairs.push((inp.k_s[i] * r2, inp.k_p[i] * r2)));
+                pt::lump_stiffnesses(&self.pairs)
+            };
+            self.results[j] = JointPt { slack_units: slack, ..Self::joint(sums.units(), lumped, c_p, inp.inertia[j]) };
         }
         Ok(())
     }
 
+    /// The joint's result from its `units` lumped ones (`lumped`, from `LumpSums` or
+    /// `lump_stiffnesses`), their damping C^P_θ and the inertia M_jj.
     #[inline(always)]
-    fn joint(pairs: &[(f64, f64)], c_p: f64, inertia: f64) -> JointPt {
-        if pairs.is_empty() {
+    fn joint(units: usize, lumped: Result<pt::LumpedJoint, PtError>, c_p: f64, inertia: f64) -> JointPt {
+        if units == 0 {
             return JointPt { inertia, ..JointPt::EMPTY };
         }
-        let mut out = JointPt { units: pairs.len(), inertia, c_p, ..JointPt::EMPTY };
-        let lumped = match pt::lump_stiffnesses(pairs) {
+        let mut out = JointPt { units, inertia, c_p, ..JointPt::EMPTY };
+        let lumped = match lumped {
             Ok(l) => l,
             Err(e) => return JointPt { status: pt_failure(&e), ..out },
         };
@@ -524,6 +563,28 @@ mod tests {
             .expect("analyse")[0];
         assert_eq!((all_slack.status, all_slack.units, all_slack.slack_units), (JointPtStatus::NoUnits, 0, 3));
         assert_eq!(all_slack.k_s, 0.0);
+    }
+
+    /// A unit lumped on the way whose K·r² underflows to 0 or overflows fails the joint as
+    /// `pt::lump_stiffnesses` fails it: naming K^S of that unit, after a good unit before it, and
+    /// the next good step analyses the joint again.
+    #[test]
+    fn a_unit_whose_scaled_stiffness_leaves_the_range_fails_its_joint_as_the_lumping_does() {
+        let (ks, kp, cp) = ([4e5, 3e5], [1e5, 2e5], [100.0, 80.0]);
+        let mut a = JointPtAnalyser::new(2, &[CoordinateKind::Revolute]);
+        a.set_threshold(0, 0.0).expect("threshold");
+        for (arm, what, value) in [(1e-200, "k_s", 0.0), (1e160, "k_s", f64::INFINITY)] {
+            let r = DMatrix::from_row_slice(2, 1, &[0.03, arm]);
+            let pairs = [(ks[0] * 9e-4, kp[0] * 9e-4), (ks[1] * arm * arm, kp[1] * arm * arm)];
+            let direct = pt_failure(&pt::lump_stiffnesses(&pairs).expect_err("out of range"));
+            let j = a.analyse(&JointPtInput { moment_arms: &r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &[0.05] }).expect("analyse")[0];
+            assert_eq!(j.status, JointPtStatus::PtFailed { what, value }, "arm {arm}");
+            assert_eq!(j.status, direct);
+            assert_eq!((j.units, j.slack_units), (2, 0));
+            let r = DMatrix::from_row_slice(2, 1, &[0.03, 0.02]);
+            let good = a.analyse(&JointPtInput { moment_arms: &r, k_s: &ks, k_p: &kp, c_p: &cp, inertia: &[0.05] }).expect("analyse")[0];
+            assert_eq!((good.status, good.units), (JointPtStatus::Analysed, 2));
+        }
     }
 
     #[test]

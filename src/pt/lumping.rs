@@ -120,22 +120,57 @@ pub fn lump_stiffnesses(units: &[(f64, f64)]) -> Result<LumpedJoint, PtError> {
     if units.is_empty() {
         return Err(PtError::NoUnits);
     }
-    let mut kappa_sum = 0.0;
-    let mut k_sum = 0.0;
+    let mut sums = LumpSums::default();
     for (index, &(k_s, k_p)) in units.iter().enumerate() {
         let in_unit = |error| PtError::InUnit { index, error: Box::new(error) };
         let k_s = positive("k_s", k_s).map_err(in_unit)?;
         let k_p = positive("k_p", k_p).map_err(in_unit)?;
-        kappa_sum += k_s / k_p;
-        k_sum += k_s * k_p / (k_s + k_p);
+        sums.add(k_s, k_p);
     }
-    let kappa = kappa_sum / units.len() as f64;
-    let k_s = k_sum * (1.0 + kappa);
-    let joint = LumpedJoint { k_s, k_p: k_s / kappa, kappa };
-    if [joint.k_s, joint.k_p, joint.kappa].iter().all(|v| v.is_finite() && *v > 0.0) {
-        Ok(joint)
-    } else {
-        Err(PtError::OutOfScale { what: "the lumped joint stiffness K^S_θ in N·m/rad", value: joint.k_s })
+    sums.finish()
+}
+
+/// The sums of [`lump_stiffnesses`] for a caller that meets the units one at a time (the
+/// per-step joint analysis adds each unit as it finds it crossing, without a list). The same
+/// operations in the same order: the same bits.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LumpSums {
+    /// Σ κ_i (dimensionless).
+    kappa_sum: f64,
+    /// Σ K_i, the units' series stiffnesses (N·m/rad).
+    k_sum: f64,
+    units: usize,
+}
+
+impl LumpSums {
+    /// Adds a unit (K^S_θ, K^P_θ) in N·m/rad. Both must be finite and > 0; unlike
+    /// [`lump_stiffnesses`] this does not check them.
+    #[inline(always)]
+    pub fn add(&mut self, k_s: f64, k_p: f64) {
+        self.kappa_sum += k_s / k_p;
+        self.k_sum += k_s * k_p / (k_s + k_p);
+        self.units += 1;
+    }
+
+    /// Units added.
+    pub fn units(&self) -> usize {
+        self.units
+    }
+
+    /// The lumped joint of the units added, as [`lump_stiffnesses`] gives it.
+    #[inline(always)]
+    pub fn finish(&self) -> Result<LumpedJoint, PtError> {
+        if self.units == 0 {
+            return Err(PtError::NoUnits);
+        }
+        let kappa = self.kappa_sum / self.units as f64;
+        let k_s = self.k_sum * (1.0 + kappa);
+        let joint = LumpedJoint { k_s, k_p: k_s / kappa, kappa };
+        if [joint.k_s, joint.k_p, joint.kappa].iter().all(|v| v.is_finite() && *v > 0.0) {
+            Ok(joint)
+        } else {
+            Err(PtError::OutOfScale { what: "the lumped joint stiffness K^S_θ in N·m/rad", value: joint.k_s })
+        }
     }
 }
 

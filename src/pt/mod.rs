@@ -21,7 +21,7 @@ pub mod table;
 pub use analysis::{analyse, analyse_response, PtAnalysis, PtResponse};
 pub use critical::{critical_damping, kappa, omega_discriminant, omega_poly, omega_roots, KAPPA_THRESHOLD};
 pub use error::PtError;
-pub use lumping::{lump_joint, lump_stiffnesses, LumpedJoint, MuscleTendonUnit};
+pub use lumping::{lump_joint, lump_stiffnesses, LumpSums, LumpedJoint, MuscleTendonUnit};
 pub use params::{CharPoly, PtParams};
 pub use response::{free_response, forced_response, Propagator, PtState};
 pub use roots::{solve_cubic, CubicRoots, RootKind};

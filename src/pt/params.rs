@@ -105,7 +105,17 @@ impl CharPoly {
     /// max(|a2|, √|a1|, ∛|a0|), 1/s: the magnitude of the largest root up to a
     /// factor of about 3 (Fujiwara's bound).
     pub fn scale(&self) -> f64 {
-        self.a2.abs().max(self.a1.abs().sqrt()).max(self.a0.abs().cbrt())
+        let m = self.a2.abs().max(self.a1.abs().sqrt());
+        let a0 = self.a0.abs();
+        // The cube root (about 130 instructions) only where it can be the largest. Below
+        // m³·(1 − 1e-15), which is below the exact m³ whatever the rounding of the three products
+        // (each within 2⁻⁵³), ∛|a0| is below m exactly, and the rounded cube root, never above a
+        // double that bounds it, is at most m: the same maximum. m ≥ 1e-100 keeps m³ normal;
+        // an overflowing m³ is infinite and the test still right.
+        if m >= 1e-100 && a0 <= m * m * m * (1.0 - 1e-15) {
+            return m;
+        }
+        m.max(a0.cbrt())
     }
 
     /// Cardano's Q and R of seed 000 Eq. 14 (1/s² and 1/s³):
@@ -146,6 +156,41 @@ mod tests {
             }
         }
         assert!(PtParams::new(good[0], good[1], good[2], good[3]).is_ok());
+    }
+
+    /// `scale` leaves out the cube root where it cannot lead; the value is still bit for bit the
+    /// plain max(|a2|, √|a1|, ∛|a0|): with |a0| a few ulps and a few 1e-15 either side of m³
+    /// (m = max(|a2|, √|a1|)), far from it, with m where m³ is subnormal and where it overflows,
+    /// and with either sign of each coefficient. Both sides of the maximum occur.
+    #[test]
+    fn the_scale_without_the_cube_root_is_the_plain_maximum_bit_for_bit() {
+        let plain = |p: &CharPoly| p.a2.abs().max(p.a1.abs().sqrt()).max(p.a0.abs().cbrt());
+        let mut rng = crate::estimator::test_rng::TestRng::new(0x5ca1e);
+        let (mut cube_root_leads, mut m_leads) = (0, 0);
+        for case in 0..300_000 {
+            let e = rng.uniform(-120.0, 120.0);
+            let (a2, a1) = if case % 2 == 0 { (10f64.powf(e), 10f64.powf(2.0 * e - rng.uniform(0.0, 3.0))) } else { (10f64.powf(e - rng.uniform(0.0, 3.0)), 10f64.powf(2.0 * e)) };
+            let m = a2.max(a1.sqrt());
+            let m3 = m * m * m;
+            let a0 = match rng.below(3) {
+                0 => m3 * (1.0 + rng.uniform(-5e-15, 5e-15)),
+                1 => f64::from_bits((m3.to_bits() as i64 + rng.below(9) as i64 - 4).max(0) as u64),
+                _ => m3 * 10f64.powf(rng.uniform(-6.0, 6.0)),
+            };
+            let sign = |rng: &mut crate::estimator::test_rng::TestRng| if rng.below(2) == 0 { 1.0 } else { -1.0 };
+            let p = CharPoly { a2: sign(&mut rng) * a2, a1: sign(&mut rng) * a1, a0: sign(&mut rng) * a0 };
+            if !p.a0.is_finite() {
+                continue;
+            }
+            let want = plain(&p);
+            assert_eq!(p.scale().to_bits(), want.to_bits(), "{p:?}: {} against {want}", p.scale());
+            if want.to_bits() == m.to_bits() {
+                m_leads += 1;
+            } else {
+                cube_root_leads += 1;
+            }
+        }
+        assert!(cube_root_leads > 10_000 && m_leads > 10_000, "{cube_root_leads} {m_leads}");
     }
 
     /// The range test on a2, a1, a0 against powers of the limit gives the verdict of the scale
