@@ -1195,39 +1195,52 @@ fn certify_into(
     }
 }
 
-/// In-place Cholesky LLᵀ of the lower triangle of a column-major n×n block (a[col·n + row]);
-/// false when a pivot is not above 1e-13 of `scale` (not safely positive definite).
-fn cholesky(a: &mut [f64], n: usize, scale: f64) -> bool {
-    let floor = 1e-13 * scale.max(f64::MIN_POSITIVE);
-    for j in 0..n {
-        let mut d = a[j * n + j];
-        for l in 0..j {
-            d -= a[l * n + j] * a[l * n + j];
-        }
-        if !(d > floor) {
-            return false;
-        }
-        let d = d.sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let mut v = a[j * n + i];
+crate::cpu::avx2_twin! {
+    /// In-place Cholesky LLᵀ of the lower triangle of a column-major n×n block (a[col·n + row]);
+    /// false when a pivot is not above 1e-13 of `scale` (not safely positive definite).
+    ///
+    /// Column j is swept with the columns l < j before it: entry i takes a_ij − a_il·a_jl for
+    /// l = 0, 1, … in turn, the order of the dot-product form, so the same bits; but the inner
+    /// loop runs down contiguous columns, which vectorises, where the dot product strode by n.
+    fn cholesky / cholesky_avx2 / cholesky_body(a: &mut [f64], n: usize, scale: f64) -> bool {
+        let floor = 1e-13 * scale.max(f64::MIN_POSITIVE);
+        for j in 0..n {
+            let (done, rest) = a.split_at_mut(j * n);
+            let col = &mut rest[j..n];
             for l in 0..j {
-                v -= a[l * n + i] * a[l * n + j];
+                let prev = &done[l * n + j..(l + 1) * n];
+                let c = prev[0];
+                for (v, &p) in col.iter_mut().zip(prev) {
+                    *v -= p * c;
+                }
             }
-            a[j * n + i] = v / d;
+            let d = col[0];
+            if !(d > floor) {
+                return false;
+            }
+            let d = d.sqrt();
+            col[0] = d;
+            for v in &mut col[1..] {
+                *v /= d;
+            }
         }
+        true
     }
-    true
 }
 
-/// Solves L z = v in place (L from [`cholesky`]).
-fn forward(a: &[f64], n: usize, v: &mut [f64]) {
-    for i in 0..n {
-        let mut t = v[i];
-        for l in 0..i {
-            t -= a[l * n + i] * v[l];
+crate::cpu::avx2_twin! {
+    /// Solves L z = v in place (L from [`cholesky`]). By columns of L: v_i takes −L_il·z_l for
+    /// l = 0, 1, … before its division, the order of the row form, over contiguous columns.
+    fn forward / forward_avx2 / forward_body(a: &[f64], n: usize, v: &mut [f64]) {
+        let v = &mut v[..n];
+        for l in 0..n {
+            let column = &a[l * n..(l + 1) * n];
+            let z = v[l] / column[l];
+            v[l] = z;
+            for (t, &c) in v[l + 1..].iter_mut().zip(&column[l + 1..]) {
+                *t -= c * z;
+            }
         }
-        v[i] = t / a[i * n + i];
     }
 }
 

@@ -523,3 +523,92 @@ fn the_avx2_residual_equals_the_baseline_one_bit_for_bit() {
         assert!(crate::kinematics::linalg::same_bits(&base, &fast), "case {case}: {base:?} against {fast:?}");
     }
 }
+
+/// The dot-product forms `cholesky` and `forward` had before their column sweeps: entry i of
+/// column j is a_ij − Σ_l a_il·a_jl over l ascending, and z_i is (v_i − Σ_l L_il·z_l)/L_ii.
+fn cholesky_by_dots(a: &mut [f64], n: usize, scale: f64) -> bool {
+    let floor = 1e-13 * scale.max(f64::MIN_POSITIVE);
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for l in 0..j {
+            d -= a[l * n + j] * a[l * n + j];
+        }
+        if !(d > floor) {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let mut v = a[j * n + i];
+            for l in 0..j {
+                v -= a[l * n + i] * a[l * n + j];
+            }
+            a[j * n + i] = v / d;
+        }
+    }
+    true
+}
+
+fn forward_by_dots(a: &[f64], n: usize, v: &mut [f64]) {
+    for i in 0..n {
+        let mut t = v[i];
+        for l in 0..i {
+            t -= a[l * n + i] * v[l];
+        }
+        v[i] = t / a[i * n + i];
+    }
+}
+
+/// The column sweeps of `cholesky` and `forward` give the dot-product forms' bits (only the
+/// lower triangle written, the upper one left as it was), in the baseline and the AVX2 build:
+/// random SPD matrices n = 1…16 of varied conditioning, and indefinite ones refused at the same
+/// pivot.
+#[test]
+fn column_sweep_cholesky_and_forward_give_the_dot_product_forms_bits() {
+    let mut rng = TestRng::new(0xc01);
+    let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+    for case in 0..400 {
+        let n = 1 + case % 16;
+        let w: Vec<f64> = (0..n * n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let shift = if case % 5 == 4 { -rng.uniform(0.5, 2.0) } else { 10f64.powf(rng.uniform(-8.0, 1.0)) };
+        let mut a = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                a[j * n + i] = (0..n).map(|l| w[l * n + i] * w[l * n + j]).sum::<f64>() + if i == j { shift * n as f64 } else { 0.0 };
+            }
+        }
+        let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut want = a.clone();
+        let ok = cholesky_by_dots(&mut want, n, scale);
+        let mut got = a.clone();
+        assert_eq!(cholesky_body(&mut got, n, scale), ok, "case {case}");
+        if ok {
+            assert!(same(&got, &want), "case {case}: L");
+        }
+        #[cfg(target_arch = "x86_64")]
+        if crate::cpu::has_avx2_fma() {
+            let mut got = a.clone();
+            // SAFETY: the CPU has AVX2.
+            assert_eq!(unsafe { cholesky_avx2(&mut got, n, scale) }, ok, "case {case}: AVX2");
+            if ok {
+                assert!(same(&got, &want), "case {case}: AVX2 L");
+            }
+        }
+        if !ok {
+            continue;
+        }
+        let b: Vec<f64> = (0..n + 2).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let mut want_z = b.clone();
+        forward_by_dots(&want, n, &mut want_z);
+        let mut z = b.clone();
+        forward_body(&want, n, &mut z);
+        assert!(same(&z, &want_z), "case {case}: z");
+        #[cfg(target_arch = "x86_64")]
+        if crate::cpu::has_avx2_fma() {
+            let mut z = b.clone();
+            // SAFETY: the CPU has AVX2.
+            unsafe { forward_avx2(&want, n, &mut z) };
+            assert!(same(&z, &want_z), "case {case}: AVX2 z");
+        }
+    }
+}
