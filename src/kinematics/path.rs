@@ -381,8 +381,10 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
         }
         let pw = fk.point(p.body, &local);
         s.pts[a] = pw;
-        for (t, &k) in rel.iter().enumerate() {
-            s.jac[a * rm + t] = if m.point_moves[pi * r + t] { fk.point_derivative(model, k, &pw) } else { V3::zeros() };
+        // Over slices of the point's row and flags: no bounds check an element.
+        let moves = &m.point_moves[pi * r..(pi + 1) * r];
+        for ((j, &k), &mv) in s.jac[a * rm..a * rm + r].iter_mut().zip(rel).zip(moves) {
+            *j = if mv { fk.point_derivative(model, k, &pw) } else { V3::zeros() };
         }
     }
     if !m.wraps.is_empty() {
@@ -416,8 +418,9 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
         let u = d * (1.0 / l);
         let sq = 1.0 / l.sqrt();
         let (ja, jb) = (sg * rm, (sg + 1) * rm);
+        let (jac_a, jac_b) = (&s.jac[ja..ja + r], &s.jac[jb..jb + r]);
         for (i, &t) in set.iter().enumerate() {
-            let dd = s.jac[jb + t] - s.jac[ja + t];
+            let dd = jac_b[t] - jac_a[t];
             let ud = u.dot(&dd);
             s.g[t] += ud;
             s.e[i] = (dd - u * ud) * sq;
@@ -431,10 +434,11 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
             let t = set[i];
             let (et, ct) = (s.e[i], s.ua[i]);
             let (ta, tb) = (m.point_moves[pa * r + t], m.point_moves[pb * r + t]);
+            let h_row = &mut s.h[t * r..(t + 1) * r];
             for (e_j, &v) in s.e[i..n].iter().zip(&set[i..]) {
                 // (u × a_t)·J_X,v = u·(a_t × J_X,v), for the point X rotation t moves.
-                let jv = if tb { s.jac[jb + v] } else if ta { -s.jac[ja + v] } else { V3::zeros() };
-                s.h[t * r + v] += et.dot(e_j) + ct.dot(&jv);
+                let jv = if tb { jac_b[v] } else if ta { -jac_a[v] } else { V3::zeros() };
+                h_row[v] += et.dot(e_j) + ct.dot(&jv);
             }
         }
     }

@@ -529,9 +529,7 @@ impl ActiveSetSolver {
         let n0 = self.free_zero.len();
         for (a, &i) in self.free_zero.iter().enumerate() {
             let col = &mut self.v[a * k..(a + 1) * k];
-            for (j, c) in col.iter_mut().enumerate() {
-                *c = qp.g[(j, i)];
-            }
+            col.copy_from_slice(&qp.g.as_slice()[i * k..(i + 1) * k]);
             forward(&self.m_fac, k, col);
         }
         if n0 > 0 {
@@ -557,8 +555,10 @@ impl ActiveSetSolver {
                 Bound::Free => continue,
                 _ => self.x[i],
             };
+            // Column i of G, contiguous: one bounds check an entry instead of nalgebra's two.
+            let column = &qp.g.as_slice()[i * k..(i + 1) * k];
             for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
-                self.h[j] += qp.g[(j, i)] * coef;
+                self.h[j] += column[j] * coef;
             }
         }
         for (a, &i) in self.free_zero.iter().enumerate() {
@@ -585,8 +585,9 @@ impl ActiveSetSolver {
             }
             for i in 0..n {
                 let xi = self.x[i];
+                let column = &qp.g.as_slice()[i * k..(i + 1) * k];
                 for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
-                    self.h[j] += qp.g[(j, i)] * xi;
+                    self.h[j] += column[j] * xi;
                 }
             }
             for (a, &i) in self.free_zero.iter().enumerate() {
@@ -630,8 +631,9 @@ impl ActiveSetSolver {
                 let i = self.free_pos[idx];
                 let si = qp.p[i] * self.x[i] + qp.c[i] + self.col_dot(qp, i, &self.tmp[..k]);
                 self.s[i] = si;
+                let column = &qp.g.as_slice()[i * k..(i + 1) * k];
                 for &j in &self.nz_row[self.nz_start[i]..self.nz_start[i + 1]] {
-                    self.h[j] -= qp.g[(j, i)] * si / qp.p[i];
+                    self.h[j] -= column[j] * si / qp.p[i];
                 }
             }
             for (a, &i) in self.free_zero.iter().enumerate() {
