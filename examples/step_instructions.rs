@@ -11,12 +11,20 @@
 //! valgrind --tool=callgrind target/release/examples/step_instructions 4   # "I refs" b
 //! # instructions per step = (b − a) / 798
 //! ```
+//!
+//! A second argument `fmu` runs the estimator as the ArmStiffness FMU does, without the
+//! Cartesian stiffness it has no output for (`EstimatorOptions::cartesian_stiffness`).
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
 fn main() {
     let trial = armstiff::trial::default_trial();
     let model = armstiff::model::default::default_model();
     let u = default_trial_excitations(&model, &trial);
-    let mut est = Estimator::new(model, EstimatorOptions::default()).expect("estimator on the default model");
+    let options = match std::env::args().nth(2).as_deref() {
+        None => EstimatorOptions::default(),
+        Some("fmu") => EstimatorOptions { cartesian_stiffness: false, ..EstimatorOptions::default() },
+        Some(other) => panic!("the second argument can only be `fmu`, got {other:?}"),
+    };
+    let mut est = Estimator::new(model, options).expect("estimator on the default model");
     let h = trial.time[1] - trial.time[0];
     for (k, (y, u)) in trial.y.iter().zip(&u).enumerate().take(1201) {
         est.step(if k == 0 { 0.0 } else { h }, &StepInput { y, u, f_ext: None, y_dot: None, y_ddot: None }).expect("estimator step on the default trial");

@@ -527,3 +527,32 @@ fn thorax_contacts_push_along_the_normal_and_never_worsen_the_residual() {
     }
     assert!(pushed > 0, "the thorax never pushed: the test lost its point");
 }
+
+/// Without the Cartesian stiffness (`cartesian_stiffness: false`, as the ArmStiffness FMU runs
+/// the estimator) K_y stays zero and `has_cartesian` false, and every other output is bit for
+/// bit the default estimator's: along the reach, under an external load (whose marker Hessians
+/// only K_y's load term reads, so they are not evaluated) and at held inputs.
+#[test]
+fn without_the_cartesian_stiffness_every_other_output_is_the_same_bit_for_bit() {
+    let (trial, u) = inputs();
+    let mut with = estimator();
+    let mut without = Estimator::new(default_model(), EstimatorOptions { cartesian_stiffness: false, ..EstimatorOptions::default() }).expect("estimator");
+    let mut load = vec![0.0; trial.y[0].len()];
+    load[12] = 4.0;
+    load[14] = -2.5;
+    let mut frames: Vec<(usize, f64, bool)> = (0..36).map(|k| (k, step_h(trial, k), (24..32).contains(&k))).collect();
+    frames.extend([(35, 1e-4, false), (35, 1e-4, true), (36, step_h(trial, 36), false)]);
+    let mut k_y_seen = false;
+    for (k, h, loaded) in frames {
+        let step = StepInput { f_ext: loaded.then_some(&load[..]), ..input(trial, u, k) };
+        let mut a = with.step(h, &step).expect("with K_y").clone();
+        let b = without.step(h, &step).expect("without K_y").clone();
+        assert!(a.has_cartesian, "frame {k}");
+        k_y_seen |= a.k_cartesian.iter().any(|&v| v != 0.0);
+        assert!(!b.has_cartesian && b.k_cartesian.iter().all(|&v| v == 0.0), "frame {k}: K_y without the option");
+        a.has_cartesian = false;
+        a.k_cartesian.fill(0.0);
+        assert_eq!(format!("{a:?}"), format!("{b:?}"), "frame {k} (loaded: {loaded})");
+    }
+    assert!(k_y_seen, "the default estimator computed no K_y");
+}

@@ -147,6 +147,8 @@ impl ArmStiffnessModel {
                 .then_some(s.height),
             mass_kg: (!same(s.height, self.defaults.height) || !same(s.mass, self.defaults.mass))
                 .then_some(s.mass),
+            // No variable reads K_y, so the FMU does not compute it (`EstimatorOptions`).
+            cartesian_stiffness: false,
             ..EstimatorOptions::default()
         }
     }

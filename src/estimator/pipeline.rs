@@ -69,6 +69,12 @@ pub struct EstimatorOptions {
     /// Try the force QP's warm-started active-set fast path before Clarabel (its answers are
     /// used only when KKT-certified; see `estimator::qp`). Off: Clarabel only.
     pub qp_fast_path: bool,
+    /// The Cartesian stiffness K_y at the markers each step (`StepOutput::k_cartesian`; only
+    /// where ny = nq). Off: K_y stays zero and `has_cartesian` false, the step skips W⁻¹ and the
+    /// congruence, and a W too ill-conditioned to invert (cond₁(W) above
+    /// `cartesian::DEFAULT_MAX_CONDITION`) no longer fails it, since nothing else reads W⁻¹.
+    /// The ArmStiffness FMU, which has no K_y output, runs with it off.
+    pub cartesian_stiffness: bool,
 }
 
 impl Default for EstimatorOptions {
@@ -84,6 +90,7 @@ impl Default for EstimatorOptions {
             joint_contact: true,
             point_contacts: true,
             qp_fast_path: true,
+            cartesian_stiffness: true,
         }
     }
 }
@@ -134,7 +141,8 @@ pub struct StepOutput {
     /// congruence of Chen & Kao (2000). Needs a square W (ny = nq): for other models it
     /// stays zero and `has_cartesian` is false.
     pub k_cartesian: DMatrix<f64>,
-    /// Whether `k_cartesian` is computed (the model has ny = nq).
+    /// Whether `k_cartesian` is computed (the model has ny = nq and
+    /// `EstimatorOptions::cartesian_stiffness` is on).
     pub has_cartesian: bool,
     /// Per-coordinate Poynting–Thomson analysis of the lumped crossing units.
     pub joint_pt: Vec<JointPt>,
@@ -347,7 +355,7 @@ impl Estimator {
             diff,
             qp,
             stiffness: StiffnessAssembler::with_crossings(nm, nq, &crossings)?,
-            cartesian: (ny == nq).then(|| CartesianStiffness::new(ny)),
+            cartesian: (options.cartesian_stiffness && ny == nq).then(|| CartesianStiffness::new(ny)),
             joint_pt,
             normal: NormalSolver::new(nq),
             q: model.default_q(),
@@ -471,7 +479,8 @@ impl Estimator {
         let report = self.model.inverse_kinematics_predicted(input.y, &mut self.q_trial, predicted, &self.options.ik, &mut self.ik_ws)?;
         self.q.copy_from_slice(&self.q_trial);
         let derivatives = input.y_dot.is_some() && input.y_ddot.is_some();
-        let loaded = input.f_ext.is_some_and(|f| f.iter().any(|&v| v != 0.0));
+        // The load term of K_y is the only reader of the marker Hessians besides ÿ's mapping.
+        let loaded = self.cartesian.is_some() && input.f_ext.is_some_and(|f| f.iter().any(|&v| v != 0.0));
         self.evaluate_at_q(true, derivatives || loaded)?;
         let source = match (input.y_dot, input.y_ddot) {
             (Some(yd), Some(ydd)) => {
