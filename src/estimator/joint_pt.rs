@@ -163,6 +163,8 @@ pub struct JointPtAnalyser {
     m: usize,
     thresholds: Vec<f64>,
     pairs: Vec<(f64, f64)>,
+    /// Per joint, this step: the parameters whose free response is still to be found.
+    pending: Vec<Option<PtParams>>,
     results: Vec<JointPt>,
     crossing: Option<JointCrossings>,
     /// 0, 1, …, m − 1: the scan without declared crossings.
@@ -234,7 +236,7 @@ impl JointPtAnalyser {
                 CoordinateKind::Prismatic => DEFAULT_PRISMATIC_THRESHOLD,
             })
             .collect();
-        Self { m, thresholds, pairs: Vec::with_capacity(m), results: vec![JointPt::EMPTY; kinds.len()], crossing: None, every_unit: (0..m).collect() }
+        Self { m, thresholds, pairs: Vec::with_capacity(m), pending: vec![None; kinds.len()], results: vec![JointPt::EMPTY; kinds.len()], crossing: None, every_unit: (0..m).collect() }
     }
 
     /// Like [`new`](Self::new), with the joints each unit can cross (`crossings[i]`: joint
@@ -375,22 +377,34 @@ impl JointPtAnalyser {
                 crossing_units(arms, units, threshold, inp, |i, r2| self.pairs.push((inp.k_s[i] * r2, inp.k_p[i] * r2)));
                 pt::lump_stiffnesses(&self.pairs)
             };
-            self.results[j] = JointPt { slack_units: slack, ..Self::joint(sums.units(), lumped, c_p, inp.inertia[j]) };
+            let (out, pending) = Self::joint(sums.units(), lumped, c_p, inp.inertia[j]);
+            self.results[j] = JointPt { slack_units: slack, ..out };
+            self.pending[j] = pending;
+        }
+        // The cubics in a second pass: each is a long chain of dependent divisions, roots and
+        // Newton steps. With the joints' lumping out of the way, the next joint's chain can start
+        // while the last one's is still in flight (the analysis timed alone over frames
+        // 1201–1599: 3.3–3.9 µs a frame in two passes, 3.7–4.7 µs in one, run alternately).
+        for (out, pending) in self.results.iter_mut().zip(&self.pending) {
+            if let Some(params) = pending {
+                *out = Self::respond(*out, pt::analyse_response(params));
+            }
         }
         Ok(())
     }
 
     /// The joint's result from its `units` lumped ones (`lumped`, from `LumpSums` or
-    /// `lump_stiffnesses`), their damping C^P_θ and the inertia M_jj.
+    /// `lump_stiffnesses`), their damping C^P_θ and the inertia M_jj, all but the free response;
+    /// with the parameters that `respond` takes when there is one to find.
     #[inline(always)]
-    fn joint(units: usize, lumped: Result<pt::LumpedJoint, PtError>, c_p: f64, inertia: f64) -> JointPt {
+    fn joint(units: usize, lumped: Result<pt::LumpedJoint, PtError>, c_p: f64, inertia: f64) -> (JointPt, Option<PtParams>) {
         if units == 0 {
-            return JointPt { inertia, ..JointPt::EMPTY };
+            return (JointPt { inertia, ..JointPt::EMPTY }, None);
         }
         let mut out = JointPt { units, inertia, c_p, ..JointPt::EMPTY };
         let lumped = match lumped {
             Ok(l) => l,
-            Err(e) => return JointPt { status: pt_failure(&e), ..out },
+            Err(e) => return (JointPt { status: pt_failure(&e), ..out }, None),
         };
         out.k_s = lumped.k_s;
         out.k_p = lumped.k_p;
@@ -402,7 +416,7 @@ impl JointPtAnalyser {
                 out.has_critical_interval = true;
             }
             Ok(None) => {}
-            Err(e) => return JointPt { status: pt_failure(&e), ..out },
+            Err(e) => return (JointPt { status: pt_failure(&e), ..out }, None),
         }
         if c_p == 0.0 {
             // C^P → 0: the fibre is a plain spring in series with the tendon.
@@ -410,14 +424,18 @@ impl JointPtAnalyser {
             out.status = JointPtStatus::Undamped;
             out.oscillatory = true;
             out.natural_frequency = (k / inertia).sqrt();
-            return out;
+            return (out, None);
         }
-        let params = match PtParams::new(inertia, lumped.k_p, lumped.k_s, c_p) {
-            Ok(p) => p,
-            Err(e) => return JointPt { status: pt_failure(&e), ..out },
-        };
-        // Only the free response: the critical-damping interval is computed above.
-        let a = pt::analyse_response(&params);
+        match PtParams::new(inertia, lumped.k_p, lumped.k_s, c_p) {
+            Ok(p) => (out, Some(p)),
+            Err(e) => (JointPt { status: pt_failure(&e), ..out }, None),
+        }
+    }
+
+    /// A joint that `joint` left with its parameters, given their free response (only that:
+    /// `joint` computed the critical-damping interval).
+    #[inline(always)]
+    fn respond(mut out: JointPt, a: pt::PtResponse) -> JointPt {
         out.status = JointPtStatus::Analysed;
         out.oscillatory = a.oscillatory;
         out.stable = a.stable;
