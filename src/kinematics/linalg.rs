@@ -353,11 +353,108 @@ fn ldl_pivots(d: &[f64], e: &[f64], x: f64, tiny: f64) -> (f64, f64, usize) {
     (g, h, negative)
 }
 
+/// [`ldl_pivots`] at two points in one pass: the two pivot recurrences are independent, so their
+/// divisions overlap instead of waiting on each other. Each is the same operations in the same
+/// order as alone.
+#[inline(always)]
+fn ldl_pivots_pair(d: &[f64], e: &[f64], x: [f64; 2], tiny: f64) -> [(f64, f64, usize); 2] {
+    let (mut g, mut h, mut negative) = ([0.0; 2], [0.0; 2], [0; 2]);
+    let (mut inv_prev, mut u_prev, mut v_prev) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    for (&di, &ei) in d.iter().zip(e) {
+        let e2 = ei * ei;
+        for c in 0..2 {
+            let t = e2 * inv_prev[c];
+            let mut q = di - x[c] - t;
+            if q == 0.0 {
+                q = tiny;
+            }
+            let inv = 1.0 / q;
+            let u = (-1.0 + t * u_prev[c]) * inv;
+            let v = t * (v_prev[c] - 2.0 * u_prev[c] * u_prev[c]) * inv;
+            g[c] += u;
+            h[c] += u * u - v;
+            negative[c] += (q < 0.0) as usize;
+            (inv_prev[c], u_prev[c], v_prev[c]) = (inv, u, v);
+        }
+    }
+    [(g[0], h[0], negative[0]), (g[1], h[1], negative[1])]
+}
+
+/// Where one Laguerre search of [`extreme_eigenvalue`] stands.
+#[derive(Clone, Copy)]
+enum Search {
+    /// Laguerre's next evaluation at x, after `steps` steps.
+    Step { x: f64, steps: usize },
+    /// Converged at x: the Sturm count at x ± margin confirms it or not.
+    Confirm { x: f64 },
+    Done(Option<f64>),
+}
+
+/// [`extreme_eigenvalue`] towards the minimum from `x_min` and towards the maximum from `x_max`,
+/// in lockstep: each round evaluates both searches' next points in one [`ldl_pivots_pair`]
+/// pass. Each search takes the same steps on the same values as alone, so the same bits.
+fn extreme_eigenvalue_pair(d: &[f64], e: &[f64], x_min: f64, x_max: f64, scale: f64) -> (Option<f64>, Option<f64>) {
+    let n = d.len() as f64;
+    let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
+    let margin = 64.0 * f64::EPSILON * scale;
+    let towards_max = [false, true];
+    let mut search = [Search::Step { x: x_min, steps: 0 }, Search::Step { x: x_max, steps: 0 }];
+    // Where each search evaluates next; a finished one repeats a point whose result it ignores.
+    let point = |s: Search, max: bool| match s {
+        Search::Step { x, .. } => x,
+        Search::Confirm { x } => {
+            if max {
+                x + margin
+            } else {
+                x - margin
+            }
+        }
+        Search::Done(_) => 0.0,
+    };
+    loop {
+        let [a, b] = search;
+        let ldl = match (a, b) {
+            (Search::Done(lo), Search::Done(hi)) => return (lo, hi),
+            (Search::Done(_), _) => [(0.0, 0.0, 0), ldl_pivots(d, e, point(b, true), tiny)],
+            (_, Search::Done(_)) => [ldl_pivots(d, e, point(a, false), tiny), (0.0, 0.0, 0)],
+            _ => ldl_pivots_pair(d, e, [point(a, false), point(b, true)], tiny),
+        };
+        for c in 0..2 {
+            let (g, h, below) = ldl[c];
+            search[c] = match search[c] {
+                Search::Done(v) => Search::Done(v),
+                Search::Confirm { x } => {
+                    let extreme = if towards_max[c] { below == d.len() } else { below == 0 };
+                    Search::Done(extreme.then_some(x))
+                }
+                Search::Step { x, steps } => {
+                    let root = ((n - 1.0) * (n * h - g * g)).max(0.0).sqrt();
+                    let denominator = if g >= 0.0 { g + root } else { g - root };
+                    if !(denominator.is_finite() && denominator != 0.0) {
+                        Search::Done(None)
+                    } else {
+                        let step = n / denominator;
+                        let x = x - step;
+                        if step.is_nan() || step.abs() <= 4.0 * f64::EPSILON * (x.abs() + scale) {
+                            Search::Confirm { x }
+                        } else if steps + 1 == LAGUERRE_ITERATIONS {
+                            Search::Done(None)
+                        } else {
+                            Search::Step { x, steps: steps + 1 }
+                        }
+                    }
+                }
+            };
+        }
+    }
+}
+
 /// The eigenvalue of the tridiagonal (d, e) nearest `x` on its side, by Laguerre's method from
 /// x outside the spectrum: for a polynomial with real roots it moves monotonically to the
 /// nearest root and converges cubically to a simple one. `towards_max` says which end. None
 /// when it does not settle (a multiple extreme eigenvalue converges only linearly) or a
 /// Sturm count of the result does not confirm it as the extreme one.
+#[cfg(test)]
 fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max: bool) -> Option<f64> {
     let n = d.len() as f64;
     let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
@@ -411,9 +508,7 @@ fn extreme_eigenvalues(a: &mut DMatrix<f64>, eig: &mut DVector<f64>, off: &mut [
     // the Gershgorin bound Laguerre's steps only halve the distance while far from every root.
     let pad = 4.0 * f64::EPSILON * scale;
     let start_min = if positive_semidefinite { lo.max(0.0) } else { lo } - pad;
-    if let (Some(min), Some(max)) =
-        (extreme_eigenvalue(d, e, start_min, scale, false), extreme_eigenvalue(d, e, hi + pad, scale, true))
-    {
+    if let (Some(min), Some(max)) = extreme_eigenvalue_pair(d, e, start_min, hi + pad, scale) {
         return (min, max);
     }
     tridiagonal_ql(d, e);
@@ -643,6 +738,49 @@ mod tests {
     /// The Laguerre extremes equal the ends of the QL spectrum to rounding (ε‖a‖) on the graded,
     /// repeated, diagonal and zero matrices above, without falling back to QL where the extreme
     /// eigenvalue is simple, and cond(W) matches nalgebra's SVD.
+    /// The two Laguerre searches in lockstep give each search's own answer bit for bit (None
+    /// included): random tridiagonals of spread 1 to 1e8, some with a repeated end, from starts
+    /// outside the spectrum, inside it and at 0, and some with a scale 1e30 times too small.
+    /// Both answers occur: an eigenvalue, and None (a Sturm count that does not confirm it, or
+    /// no convergence).
+    #[test]
+    fn the_lockstep_laguerre_pair_gives_each_search_alone_bit_for_bit() {
+        let mut rng = crate::estimator::test_rng::TestRng::new(0x1a9);
+        let same = |a: Option<f64>, b: Option<f64>| a.map(f64::to_bits) == b.map(f64::to_bits);
+        let (mut found, mut refused) = (0, 0);
+        for case in 0..3000 {
+            let n = 1 + case % 15;
+            let spread = rng.uniform(0.0, 8.0);
+            let mut d: Vec<f64> = (0..n).map(|_| 10f64.powf(rng.uniform(-spread, 0.0))).collect();
+            let mut e: Vec<f64> = (0..n).map(|i| if i == 0 { 0.0 } else { rng.uniform(-1.0, 1.0) * 10f64.powf(-rng.uniform(0.0, spread)) }).collect();
+            if case % 7 == 0 {
+                // A repeated end: decoupled equal entries.
+                d[0] = d[n - 1];
+                e.iter_mut().for_each(|v| *v = 0.0);
+            }
+            let radius = |i: usize| e[i].abs() + if i + 1 < n { e[i + 1].abs() } else { 0.0 };
+            let lo = (0..n).map(|i| d[i] - radius(i)).fold(f64::INFINITY, f64::min);
+            let hi = (0..n).map(|i| d[i] + radius(i)).fold(f64::NEG_INFINITY, f64::max);
+            let scale = (0..n).map(|i| d[i].abs() + radius(i)).fold(0.0, f64::max) * if case % 11 == 0 { 1e-30 } else { 1.0 };
+            let (x_min, x_max) = match case % 3 {
+                0 => (lo - 1e-3, hi + 1e-3),
+                1 => (rng.uniform(lo, hi), rng.uniform(lo, hi)),
+                _ => (0.0, hi),
+            };
+            let alone = (extreme_eigenvalue(&d, &e, x_min, scale, false), extreme_eigenvalue(&d, &e, x_max, scale, true));
+            let pair = extreme_eigenvalue_pair(&d, &e, x_min, x_max, scale);
+            assert!(same(alone.0, pair.0) && same(alone.1, pair.1), "case {case}: {alone:?} alone, {pair:?} in lockstep");
+            for v in [alone.0, alone.1] {
+                if v.is_some() {
+                    found += 1;
+                } else {
+                    refused += 1;
+                }
+            }
+        }
+        assert!(found > 1000 && refused > 100, "found {found}, refused {refused}");
+    }
+
     #[test]
     fn laguerre_extreme_eigenvalues_equal_the_ql_spectrum_ends() {
         let n = 15;
