@@ -333,36 +333,18 @@ const LAGUERRE_ITERATIONS: usize = 40;
 /// Pivot recurrence q_i = d_i − x − e_i²/q_{i−1} with u_i = q_i′/q_i, v_i = q_i″/q_i:
 /// q_i′ = −1 + t u_{i−1}, q_i″ = t (v_{i−1} − 2u_{i−1}²), t = e_i²/q_{i−1}; G = Σ u_i,
 /// H = Σ (u_i² − v_i). A zero pivot is replaced by a tiny one (`tiny`), as in Sturm counts.
-fn ldl_pivots(d: &[f64], e: &[f64], x: f64, tiny: f64) -> (f64, f64, usize) {
-    let (mut g, mut h, mut negative) = (0.0, 0.0, 0);
-    let (mut inv_prev, mut u_prev, mut v_prev) = (0.0, 0.0, 0.0);
-    for i in 0..d.len() {
-        let t = e[i] * e[i] * inv_prev;
-        let mut q = d[i] - x - t;
-        if q == 0.0 {
-            q = tiny;
-        }
-        let inv = 1.0 / q;
-        let u = (-1.0 + t * u_prev) * inv;
-        let v = t * (v_prev - 2.0 * u_prev * u_prev) * inv;
-        g += u;
-        h += u * u - v;
-        negative += (q < 0.0) as usize;
-        (inv_prev, u_prev, v_prev) = (inv, u, v);
-    }
-    (g, h, negative)
-}
-
-/// [`ldl_pivots`] at two points in one pass: the two pivot recurrences are independent, so their
-/// divisions overlap instead of waiting on each other. Each is the same operations in the same
-/// order as alone.
+///
+/// At each of the L points in `x`, in one pass: the L recurrences are independent, so their
+/// divisions overlap instead of waiting on each other, and each is the same operations in the
+/// same order as alone.
 #[inline(always)]
-fn ldl_pivots_pair(d: &[f64], e: &[f64], x: [f64; 2], tiny: f64) -> [(f64, f64, usize); 2] {
-    let (mut g, mut h, mut negative) = ([0.0; 2], [0.0; 2], [0; 2]);
-    let (mut inv_prev, mut u_prev, mut v_prev) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+fn ldl_pivots_at<const L: usize>(d: &[f64], e: &[f64], x: [f64; L], tiny: f64) -> [(f64, f64, usize); L] {
+    let e = &e[..d.len()];
+    let (mut g, mut h, mut negative) = ([0.0; L], [0.0; L], [0; L]);
+    let (mut inv_prev, mut u_prev, mut v_prev) = ([0.0; L], [0.0; L], [0.0; L]);
     for (&di, &ei) in d.iter().zip(e) {
         let e2 = ei * ei;
-        for c in 0..2 {
+        for c in 0..L {
             let t = e2 * inv_prev[c];
             let mut q = di - x[c] - t;
             if q == 0.0 {
@@ -377,10 +359,15 @@ fn ldl_pivots_pair(d: &[f64], e: &[f64], x: [f64; 2], tiny: f64) -> [(f64, f64, 
             (inv_prev[c], u_prev[c], v_prev[c]) = (inv, u, v);
         }
     }
-    [(g[0], h[0], negative[0]), (g[1], h[1], negative[1])]
+    std::array::from_fn(|c| (g[c], h[c], negative[c]))
 }
 
-/// Where one Laguerre search of [`extreme_eigenvalue`] stands.
+/// [`ldl_pivots_at`] at one point.
+fn ldl_pivots(d: &[f64], e: &[f64], x: f64, tiny: f64) -> (f64, f64, usize) {
+    ldl_pivots_at(d, e, [x], tiny)[0]
+}
+
+/// Where one Laguerre search of [`extreme_eigenvalue_pair`] stands.
 #[derive(Clone, Copy)]
 enum Search {
     /// Laguerre's next evaluation at x, after `steps` steps.
@@ -390,9 +377,14 @@ enum Search {
     Done(Option<f64>),
 }
 
-/// [`extreme_eigenvalue`] towards the minimum from `x_min` and towards the maximum from `x_max`,
-/// in lockstep: each round evaluates both searches' next points in one [`ldl_pivots_pair`]
-/// pass. Each search takes the same steps on the same values as alone, so the same bits.
+/// The smallest and the largest eigenvalue of the tridiagonal (d, e), by Laguerre's method from
+/// `x_min` below the spectrum and from `x_max` above it: for a polynomial with real roots it
+/// moves monotonically to the nearest root and converges cubically to a simple one. Each end is
+/// None when its search does not settle in `LAGUERRE_ITERATIONS` steps (a multiple extreme
+/// eigenvalue converges only linearly) or a Sturm count of the result does not confirm it as
+/// the extreme one. The two searches run in lockstep: each round evaluates both next points in
+/// one [`ldl_pivots_at`] pass, and each search takes the same steps on the same values as it
+/// would alone (the tests' `extreme_eigenvalue`), so the same bits.
 fn extreme_eigenvalue_pair(d: &[f64], e: &[f64], x_min: f64, x_max: f64, scale: f64) -> (Option<f64>, Option<f64>) {
     let n = d.len() as f64;
     let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
@@ -417,7 +409,7 @@ fn extreme_eigenvalue_pair(d: &[f64], e: &[f64], x_min: f64, x_max: f64, scale: 
             (Search::Done(lo), Search::Done(hi)) => return (lo, hi),
             (Search::Done(_), _) => [(0.0, 0.0, 0), ldl_pivots(d, e, point(b, true), tiny)],
             (_, Search::Done(_)) => [ldl_pivots(d, e, point(a, false), tiny), (0.0, 0.0, 0)],
-            _ => ldl_pivots_pair(d, e, [point(a, false), point(b, true)], tiny),
+            _ => ldl_pivots_at(d, e, [point(a, false), point(b, true)], tiny),
         };
         for c in 0..2 {
             let (g, h, below) = ldl[c];
@@ -435,6 +427,10 @@ fn extreme_eigenvalue_pair(d: &[f64], e: &[f64], x_min: f64, x_max: f64, scale: 
                     } else {
                         let step = n / denominator;
                         let x = x - step;
+                        // The pivots, hence the steps near the root, carry rounding of order ε‖T‖
+                        // (the accuracy of any eigenvalue, as from QL): below it the iterate cannot
+                        // improve. Converged: the Sturm count then checks that no eigenvalue lies
+                        // more than rounding beyond x on the outer side.
                         if step.is_nan() || step.abs() <= 4.0 * f64::EPSILON * (x.abs() + scale) {
                             Search::Confirm { x }
                         } else if steps + 1 == LAGUERRE_ITERATIONS {
@@ -447,37 +443,6 @@ fn extreme_eigenvalue_pair(d: &[f64], e: &[f64], x_min: f64, x_max: f64, scale: 
             };
         }
     }
-}
-
-/// The eigenvalue of the tridiagonal (d, e) nearest `x` on its side, by Laguerre's method from
-/// x outside the spectrum: for a polynomial with real roots it moves monotonically to the
-/// nearest root and converges cubically to a simple one. `towards_max` says which end. None
-/// when it does not settle (a multiple extreme eigenvalue converges only linearly) or a
-/// Sturm count of the result does not confirm it as the extreme one.
-#[cfg(test)]
-fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max: bool) -> Option<f64> {
-    let n = d.len() as f64;
-    let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
-    for _ in 0..LAGUERRE_ITERATIONS {
-        let (g, h, _) = ldl_pivots(d, e, x, tiny);
-        let root = ((n - 1.0) * (n * h - g * g)).max(0.0).sqrt();
-        let denominator = if g >= 0.0 { g + root } else { g - root };
-        if !(denominator.is_finite() && denominator != 0.0) {
-            return None;
-        }
-        let step = n / denominator;
-        x -= step;
-        // The pivots, hence the steps near the root, carry rounding of order ε‖T‖ (the accuracy
-        // of any eigenvalue, as from QL): below it the iterate cannot improve.
-        if step.is_nan() || step.abs() <= 4.0 * f64::EPSILON * (x.abs() + scale) {
-            // Converged: no eigenvalue more than rounding beyond x on the outer side.
-            let margin = 64.0 * f64::EPSILON * scale;
-            let (_, _, below) = ldl_pivots(d, e, if towards_max { x + margin } else { x - margin }, tiny);
-            let extreme = if towards_max { below == d.len() } else { below == 0 };
-            return extreme.then_some(x);
-        }
-    }
-    None
 }
 
 /// Smallest and largest eigenvalue of a symmetric `a` (destroyed; n ≥ 1; `positive_semidefinite`
@@ -571,6 +536,33 @@ fn condition_of_extremes(lo: f64, hi: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One Laguerre search alone, as `extreme_eigenvalues` ran each end before the lockstep
+    /// `extreme_eigenvalue_pair`: the reference it must equal. `towards_max` says which end.
+    fn extreme_eigenvalue(d: &[f64], e: &[f64], mut x: f64, scale: f64, towards_max: bool) -> Option<f64> {
+        let n = d.len() as f64;
+        let tiny = f64::EPSILON * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
+        for _ in 0..LAGUERRE_ITERATIONS {
+            let (g, h, _) = ldl_pivots(d, e, x, tiny);
+            let root = ((n - 1.0) * (n * h - g * g)).max(0.0).sqrt();
+            let denominator = if g >= 0.0 { g + root } else { g - root };
+            if !(denominator.is_finite() && denominator != 0.0) {
+                return None;
+            }
+            let step = n / denominator;
+            x -= step;
+            // The pivots, hence the steps near the root, carry rounding of order ε‖T‖ (the accuracy
+            // of any eigenvalue, as from QL): below it the iterate cannot improve.
+            if step.is_nan() || step.abs() <= 4.0 * f64::EPSILON * (x.abs() + scale) {
+                // Converged: no eigenvalue more than rounding beyond x on the outer side.
+                let margin = 64.0 * f64::EPSILON * scale;
+                let (_, _, below) = ldl_pivots(d, e, if towards_max { x + margin } else { x - margin }, tiny);
+                let extreme = if towards_max { below == d.len() } else { below == 0 };
+                return extreme.then_some(x);
+            }
+        }
+        None
+    }
 
     /// `gram`, `cholesky_solve` and cond(W) compiled for AVX2 give the baseline build's bits: the
     /// same operations in the same order, lane by lane. W: random 15 × 15 with small diagonals, and
@@ -816,8 +808,9 @@ mod tests {
                 let d = eig.as_mut_slice();
                 tridiagonalise(&mut w3, d, e, scratch);
                 let (d, e) = (d.to_vec(), e.to_vec());
-                let got = extreme_eigenvalue(&d, &e, if *psd { -1e-300 } else { lo - 1.0 }, scale * 2.0, false);
-                assert!(got.is_some_and(|v| (v - all[0]).abs() <= 1e-13 * scale), "{got:?} vs {}", all[0]);
+                let (min, max) = extreme_eigenvalue_pair(&d, &e, if *psd { -1e-300 } else { lo - 1.0 }, hi + 1.0, scale * 2.0);
+                assert!(min.is_some_and(|v| (v - all[0]).abs() <= 1e-13 * scale), "{min:?} vs {}", all[0]);
+                assert!(max.is_some_and(|v| (v - all[n - 1]).abs() <= 1e-13 * scale), "{max:?} vs {}", all[n - 1]);
             }
         }
         let (mut wtw, mut work) = (DMatrix::zeros(n, n), DVector::zeros(n));
