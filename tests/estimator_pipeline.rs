@@ -357,12 +357,15 @@ fn save_and_restore_continue_bit_identically() {
     let before = c.save_state();
     assert!(matches!(c.restore_state(&saved[..saved.len() - 8]), Err(EstimatorError::State(_))));
     assert!(matches!(c.restore_state(b"nonsense"), Err(EstimatorError::State(_))));
-    // A state of the layout before session 13 (version 1: a differentiator of two samples).
-    let mut old = saved.clone();
-    old[4..8].copy_from_slice(&1u32.to_le_bytes());
-    match c.restore_state(&old) {
-        Err(EstimatorError::State(m)) => assert!(m.contains("version 1, this build reads 2"), "{m}"),
-        other => panic!("a version 1 state was not refused: {other:?}"),
+    // States of the older layouts (version 1: a differentiator of two samples; version 2: the
+    // bank's oscillation verdicts and a second copy of its linearisation) are refused by version.
+    for version in [1u32, 2] {
+        let mut old = saved.clone();
+        old[4..8].copy_from_slice(&version.to_le_bytes());
+        match c.restore_state(&old) {
+            Err(EstimatorError::State(m)) => assert!(m.contains(&format!("version {version}, this build reads 3")), "{m}"),
+            other => panic!("a version {version} state was not refused: {other:?}"),
+        }
     }
     assert_eq!(c.save_state(), before);
 }

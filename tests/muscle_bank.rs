@@ -250,7 +250,7 @@ fn outputs_are_consistent_with_seed_001_eq_7_and_the_tendon_curve() {
     assert!(bank.c_p()[0] > 0.0);
     // κ < 8 ⇒ oscillatory (seed 000 Eq. 21).
     if bank.kappa()[0] < 8.0 {
-        assert!(bank.oscillatory()[0]);
+        assert!(bank.oscillatory(0));
     }
     let l = bank.fascicle_length()[0];
     assert!(l > 0.5 * p.optimal_fascicle_length_m && l < 1.5 * p.optimal_fascicle_length_m);

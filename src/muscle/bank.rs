@@ -106,12 +106,13 @@ pub struct MuscleBank {
     before: Before,
     options: MuscleOptions,
     out: [CaseOutputs; 3],
-    lin: Vec<Linearisation>,
+    // The PT linearisation of Φ_emg's case. Its oscillation verdict is derived on demand
+    // (`oscillatory`, `linearisation`): neither the estimator nor the FMU reads it, and it was
+    // ~1 % of an estimator step.
     k_s: Vec<f64>,
     k_p: Vec<f64>,
     c_p: Vec<f64>,
     kappa: Vec<f64>,
-    oscillatory: Vec<bool>,
     /// A_f lanes of a sub-step, case by case (the u = 0 case's silent lanes are then
     /// whole vectors, which the batch skips): lane case·stride + 2·muscle + fibre type.
     af_batch: AfBatch,
@@ -185,12 +186,10 @@ impl MuscleBank {
             initialised: false,
             options,
             out: [case_out(), case_out(), case_out()],
-            lin: vec![Linearisation::default(); n],
             k_s: vec![0.0; n],
             k_p: vec![0.0; n],
             c_p: vec![0.0; n],
             kappa: vec![0.0; n],
-            oscillatory: vec![false; n],
             af_batch: AfBatch::new(3 * lane_stride(n)),
             af_stride: lane_stride(n),
         })
@@ -496,13 +495,10 @@ impl MuscleBank {
                     // constant pennation angle it maps unchanged onto the path.
                     let k_p = gamma * force / (k.x0_m * k.cos_pennation);
                     let c_p = k.phi0_n * case.fibre_force.d_velocity / k.x0_m;
-                    let lin = Linearisation::new(k_s, k_p, c_p, k.mass_kg);
-                    self.lin[i] = lin;
-                    self.k_s[i] = lin.k_s;
-                    self.k_p[i] = lin.k_p;
-                    self.c_p[i] = lin.c_p;
-                    self.kappa[i] = lin.kappa;
-                    self.oscillatory[i] = lin.oscillatory;
+                    self.k_s[i] = k_s;
+                    self.k_p[i] = k_p;
+                    self.c_p[i] = c_p;
+                    self.kappa[i] = Linearisation::kappa_of(k_s, k_p);
                 }
             }
             // The activation map is order preserving (activation.rs), but the fascicle mass
@@ -594,13 +590,14 @@ impl MuscleBank {
     pub fn kappa(&self) -> &[f64] {
         &self.kappa
     }
-    /// Whether each unit's PT free response oscillates (seed 000 Eq. 21 and the
-    /// critical-damping interval, with the fascicle mass).
-    pub fn oscillatory(&self) -> &[bool] {
-        &self.oscillatory
+    /// Whether muscle `i`'s PT free response oscillates (seed 000 Eq. 21 and the
+    /// critical-damping interval, with the fascicle mass). Panics when `i` is out of range.
+    pub fn oscillatory(&self, i: usize) -> bool {
+        self.linearisation(i).oscillatory
     }
-    /// The whole PT linearisation per muscle.
-    pub fn linearisation(&self) -> &[Linearisation] {
-        &self.lin
+    /// The whole PT linearisation of muscle `i` (its verdict computed now, from the stored
+    /// K^S, K^P, C^P). Panics when `i` is out of range.
+    pub fn linearisation(&self, i: usize) -> Linearisation {
+        Linearisation::new(self.k_s[i], self.k_p[i], self.c_p[i], self.units[i].mass_kg)
     }
 }

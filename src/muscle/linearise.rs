@@ -46,9 +46,18 @@ pub struct Linearisation {
 }
 
 impl Linearisation {
+    /// κ = K^S/K^P, +∞ when K^P is zero (the fibre force is).
+    pub fn kappa_of(k_s: f64, k_p: f64) -> f64 {
+        if k_p > 0.0 {
+            k_s / k_p
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// From K^S, K^P, C^P (all ≥ 0, finite) and the oscillating mass (kg).
     pub fn new(k_s: f64, k_p: f64, c_p: f64, mass: f64) -> Self {
-        let kappa = if k_p > 0.0 { k_s / k_p } else { f64::INFINITY };
+        let kappa = Self::kappa_of(k_s, k_p);
         let oscillatory = if k_p > 0.0 && k_s > 0.0 && c_p > 0.0 {
             // The PT module's interval (seed 000 Eqs. 16-21); where it declines the scale
             // (κ or C^P² beyond its range, e.g. K^P ≈ 0 at a slack muscle) the closed form

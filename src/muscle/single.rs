@@ -98,7 +98,7 @@ pub fn simulate_unit(
         k_p: bank.k_p()[0],
         c_p: bank.c_p()[0],
         kappa: bank.kappa()[0],
-        oscillatory: bank.oscillatory()[0],
+        oscillatory: bank.oscillatory(0),
         mtu_length: x,
         steps,
         excitation_clamped: clamped,

@@ -3,14 +3,15 @@
 //! `save_state` / `restore_state` (FMU get/set/serialize state).
 //!
 //! Layout: started, q (nq), F_ext (ny), the five step scalars, the muscle bank,
-//! the differentiator. Bytes: the magic `ASTE`, version 2 (u32), nq, ny, nm and
+//! the differentiator. Bytes: the magic `ASTE`, version 3 (u32), nq, ny, nm and
 //! the number of values (u64 each), then the values (f64), all little-endian. Version 2: the
-//! differentiator keeps a third sample and the step before the last (the IK's predicted start);
-//! a version 1 state is refused by its version, not by its length.
+//! differentiator keeps a third sample and the step before the last (the IK's predicted start).
+//! Version 3: the bank keeps K^S, K^P, C^P and κ once per muscle and no oscillation verdict (it
+//! is derived from them). An older state is refused by its version, not by its length.
 use super::{Estimator, EstimatorError, StepScalars};
 
 const MAGIC: &[u8; 4] = b"ASTE";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 const HEADER: usize = 4 + 4 + 4 * 8;
 const SCALARS: usize = 5;
 

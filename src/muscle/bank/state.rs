@@ -2,12 +2,11 @@
 //! FMU state serialisation. Writing into a `Vec` with enough capacity does not
 //! allocate; reading never does.
 use super::{CaseOutputs, MuscleBank};
-use crate::muscle::linearise::Linearisation;
 use crate::muscle::unit::CaseState;
 
 /// f64 values per muscle: 3 cases × 18, shared 3, previous length and velocity 2,
-/// outputs 3 × 4, linearisation 5, k_s, k_p, c_p, κ, oscillatory 5.
-const PER_MUSCLE: usize = 3 * 18 + 3 + 2 + 12 + 5 + 5;
+/// outputs 3 × 4, k_s, k_p, c_p, κ 4 (the oscillation verdict is derived from them).
+const PER_MUSCLE: usize = 3 * 18 + 3 + 2 + 12 + 4;
 
 fn b(x: bool) -> f64 {
     if x {
@@ -66,9 +65,7 @@ impl MuscleBank {
             for o in &self.out {
                 out.extend_from_slice(&[o.raw_force_n[i], o.force_n[i], o.fascicle_length_m[i], o.k_m_n_per_m[i]]);
             }
-            let l = &self.lin[i];
-            out.extend_from_slice(&[l.k_s, l.k_p, l.c_p, l.kappa, b(l.oscillatory)]);
-            out.extend_from_slice(&[self.k_s[i], self.k_p[i], self.c_p[i], self.kappa[i], b(self.oscillatory[i])]);
+            out.extend_from_slice(&[self.k_s[i], self.k_p[i], self.c_p[i], self.kappa[i]]);
         }
     }
 
@@ -93,12 +90,10 @@ impl MuscleBank {
             o.fascicle_length_m.copy_from_slice(&so.fascicle_length_m);
             o.k_m_n_per_m.copy_from_slice(&so.k_m_n_per_m);
         }
-        self.lin.copy_from_slice(&src.lin);
         self.k_s.copy_from_slice(&src.k_s);
         self.k_p.copy_from_slice(&src.k_p);
         self.c_p.copy_from_slice(&src.c_p);
         self.kappa.copy_from_slice(&src.kappa);
-        self.oscillatory.copy_from_slice(&src.oscillatory);
         true
     }
 
@@ -129,12 +124,10 @@ impl MuscleBank {
                 o.fascicle_length_m[i] = n(&mut s);
                 o.k_m_n_per_m[i] = n(&mut s);
             }
-            self.lin[i] = Linearisation { k_s: n(&mut s), k_p: n(&mut s), c_p: n(&mut s), kappa: n(&mut s), oscillatory: n(&mut s) != 0.0 };
             self.k_s[i] = n(&mut s);
             self.k_p[i] = n(&mut s);
             self.c_p[i] = n(&mut s);
             self.kappa[i] = n(&mut s);
-            self.oscillatory[i] = n(&mut s) != 0.0;
         }
         true
     }
