@@ -203,6 +203,42 @@ fn one_to_one_chains_take_the_copy_path_and_stay_exact() {
     check_model(&model, &q_list);
 }
 
+/// A muscle whose fixed points include a segment of zero length at every pose (the forearm's
+/// wrist-joint centre to the hand's origin, which the wrist only turns about): that segment
+/// adds nothing to B or H_m, however the path code fills them (its fixed points' segments are
+/// each the only one over their motions, so they write their terms instead of adding them, and
+/// the zero-length one must still leave zeros). Placed after muscles whose B and H_m are
+/// non-zero, so a stale entry would show.
+#[test]
+fn a_zero_length_segment_adds_nothing_to_the_derivatives() {
+    let text = std::fs::read_to_string(fixture("test_arm.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut muscle = v["muscles"][0].clone();
+    muscle["name"] = serde_json::json!("through_the_wrist_centre");
+    muscle["path"] = serde_json::json!([
+        {"body": "thorax", "location_m": [0.05, -0.1, 0.05]},
+        {"body": "upper", "location_m": [0.02, 0.0, -0.1]},
+        {"body": "fore", "location_m": [0.0, 0.0, -0.25]},
+        {"body": "hand", "location_m": [0.0, 0.0, 0.0]},
+        {"body": "hand", "location_m": [0.0, 0.01, -0.05]}
+    ]);
+    v["muscles"].as_array_mut().unwrap().push(muscle);
+    let model = Model::from_json_str(&v.to_string()).unwrap();
+    let last = model.nm() - 1;
+    let mut ws = model.workspace();
+    let wrist: Vec<usize> = ["wr_ry"].iter().map(|c| model.coordinate_index(c).expect("wrist coordinate")).collect();
+    for q in poses(&model, 6, 11) {
+        model.evaluate(&q, &mut ws).unwrap();
+        for &j in &wrist {
+            assert_eq!(ws.b[(last, j)], 0.0, "B of the wrist at {q:?}");
+            for k in 0..model.nq() {
+                assert_eq!(ws.length_hessians[last][(j, k)], 0.0, "H_m row of the wrist at {q:?}");
+            }
+        }
+    }
+    check_model(&model, &poses(&model, 6, 11));
+}
+
 /// A pose whose `wrist_rx` marker angle is −3.099 rad, near the ±π cut of the Rx·Ry·Rz angles:
 /// 0.015 rad away the angle reads +3.03. The IK's angle residuals are taken modulo 2π, so it
 /// comes back to the pose instead of stepping away from a 6.2 rad residual (found by

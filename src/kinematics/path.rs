@@ -55,6 +55,47 @@ pub(crate) struct MuscleScratch {
     fixed_sets: Vec<usize>,
     fixed_set_start: Vec<usize>,
     fixed_first: Vec<usize>,
+    /// For the same muscles whose segments' sets S are pairwise disjoint (all of the default
+    /// arm's), each entry of g and of h's upper triangle has at most one segment adding to it:
+    /// that segment writes 0 + its term, the value the zeroed buffer plus its term had, and only
+    /// the entries no segment writes are zeroed, by the lists below. The two `fill`s of g and h
+    /// were a `memset` call each, a muscle and step, where most muscles' lists are empty (one
+    /// segment over every slot): 0.6 % of the FMU's step. `write_once[m]`, and muscle m's
+    /// indices into g and h from `zero_g_start[m]` and `zero_h_start[m]`.
+    write_once: Vec<bool>,
+    zero_g: Vec<u16>,
+    zero_g_start: Vec<usize>,
+    zero_h: Vec<u16>,
+    zero_h_start: Vec<usize>,
+}
+
+/// For a muscle with the segments' sets `sets` over its r slots: whether they are pairwise
+/// disjoint and, if so, the slots of g and the upper-triangle entries t·r + v (t ≤ v) of h that
+/// no segment writes (those not both in one set).
+fn write_once_zeros(sets: &[&[usize]], r: usize) -> Option<(Vec<u16>, Vec<u16>)> {
+    let mut owner = vec![usize::MAX; r];
+    for (sg, set) in sets.iter().enumerate() {
+        for &t in *set {
+            if owner[t] != usize::MAX {
+                return None;
+            }
+            owner[t] = sg;
+        }
+    }
+    let index = |i: usize| u16::try_from(i).ok();
+    let mut zero_g = Vec::new();
+    let mut zero_h = Vec::new();
+    for t in 0..r {
+        if owner[t] == usize::MAX {
+            zero_g.push(index(t)?);
+        }
+        for v in t..r {
+            if owner[t] == usize::MAX || owner[t] != owner[v] {
+                zero_h.push(index(t * r + v)?);
+            }
+        }
+    }
+    Some((zero_g, zero_h))
 }
 
 /// Preallocated buffers of [`muscle_paths`]: one muscle's scratch and, for
@@ -118,17 +159,30 @@ impl PathScratch {
             pack_start.push(pack_from.len());
         }
         let (mut fixed_sets, mut fixed_set_start, mut fixed_first) = (Vec::new(), vec![0], Vec::new());
+        let mut write_once = Vec::new();
+        let (mut zero_g, mut zero_g_start, mut zero_h, mut zero_h_start) = (Vec::new(), vec![0], Vec::new(), vec![0]);
         for m in &model.muscles {
-            if !(m.all_fixed && m.wraps.is_empty()) {
+            let mut once = false;
+            if m.all_fixed && m.wraps.is_empty() {
+                let first = fixed_set_start.len() - 1;
+                fixed_first.push(first);
+                let r = m.elems.len();
+                for sg in 0..m.path.len().saturating_sub(1) {
+                    fixed_sets.extend((0..r).filter(|&t| m.point_moves[sg * r + t] != m.point_moves[(sg + 1) * r + t]));
+                    fixed_set_start.push(fixed_sets.len());
+                }
+                let sets: Vec<&[usize]> = (first..fixed_set_start.len() - 1).map(|f| &fixed_sets[fixed_set_start[f]..fixed_set_start[f + 1]]).collect();
+                if let Some((g, h)) = write_once_zeros(&sets, r) {
+                    once = true;
+                    zero_g.extend(g);
+                    zero_h.extend(h);
+                }
+            } else {
                 fixed_first.push(usize::MAX);
-                continue;
             }
-            fixed_first.push(fixed_set_start.len() - 1);
-            let r = m.elems.len();
-            for sg in 0..m.path.len().saturating_sub(1) {
-                fixed_sets.extend((0..r).filter(|&t| m.point_moves[sg * r + t] != m.point_moves[(sg + 1) * r + t]));
-                fixed_set_start.push(fixed_sets.len());
-            }
+            write_once.push(once);
+            zero_g_start.push(zero_g.len());
+            zero_h_start.push(zero_h.len());
         }
         PathScratch {
             core: MuscleScratch {
@@ -145,6 +199,11 @@ impl PathScratch {
                 fixed_sets,
                 fixed_set_start,
                 fixed_first,
+                write_once,
+                zero_g,
+                zero_g_start,
+                zero_h,
+                zero_h_start,
             },
             fk2: FkState::new(model),
             q2: vec![0.0; model.nq()],
@@ -356,6 +415,17 @@ pub(crate) fn current_path(model: &Model, mi: usize, q: &[f64], fk: &FkState, s:
 /// with `want_h` (paths without wraps only), `s.h` (upper triangle).
 #[inline(always)]
 fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
+    if s.write_once[mi] {
+        one_muscle_as::<true>(model, mi, m, q, fk, s, want_h)
+    } else {
+        one_muscle_as::<false>(model, mi, m, q, fk, s, want_h)
+    }
+}
+
+/// [`one_muscle`], each segment adding its terms to g and h (`ONCE` false) or writing 0 + its
+/// terms (`ONCE`: `MuscleScratch::write_once`).
+#[inline(always)]
+fn one_muscle_as<const ONCE: bool>(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[f64], fk: &FkState, s: &mut MuscleScratch, want_h: bool) -> f64 {
     let rm = s.r_max;
     s.active.clear();
     if m.all_fixed {
@@ -390,10 +460,23 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
     if !m.wraps.is_empty() {
         return super::wrap_path::wrapped_path(model, m, q, fk, &s.active, &s.pts, &s.jac, rm, &mut s.wrap, &mut s.g);
     }
-    s.g[..r].fill(0.0);
-    if want_h {
-        s.h[..r * r].fill(0.0);
+    if ONCE {
+        for &i in &s.zero_g[s.zero_g_start[mi]..s.zero_g_start[mi + 1]] {
+            s.g[usize::from(i)] = 0.0;
+        }
+        if want_h {
+            for &i in &s.zero_h[s.zero_h_start[mi]..s.zero_h_start[mi + 1]] {
+                s.h[usize::from(i)] = 0.0;
+            }
+        }
+    } else {
+        s.g[..r].fill(0.0);
+        if want_h {
+            s.h[..r * r].fill(0.0);
+        }
     }
+    // The sum a segment adds to an entry (onto 0 when it is the only one: the same bits).
+    let add = |to: f64, term: f64| if ONCE { 0.0 + term } else { to + term };
     let mut len = 0.0;
     for sg in 0..np.saturating_sub(1) {
         let (pa, pb) = (s.active[sg], s.active[sg + 1]);
@@ -412,7 +495,21 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
             }
             &s.set
         };
-        if set.is_empty() || l <= 0.0 {
+        if set.is_empty() {
+            continue;
+        }
+        if l <= 0.0 {
+            if ONCE {
+                // A segment of zero length adds nothing: its entries stay zero.
+                for (i, &t) in set.iter().enumerate() {
+                    s.g[t] = 0.0;
+                    if want_h {
+                        for &v in &set[i..] {
+                            s.h[t * r + v] = 0.0;
+                        }
+                    }
+                }
+            }
             continue;
         }
         let u = d * (1.0 / l);
@@ -422,7 +519,7 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
         for (i, &t) in set.iter().enumerate() {
             let dd = jac_b[t] - jac_a[t];
             let ud = u.dot(&dd);
-            s.g[t] += ud;
+            s.g[t] = add(s.g[t], ud);
             s.e[i] = (dd - u * ud) * sq;
             s.ua[i] = if m.slot_rotation[t] { u.cross(&fk.axis[rel[t]]) } else { V3::zeros() };
         }
@@ -438,7 +535,7 @@ fn one_muscle(model: &Model, mi: usize, m: &crate::model::compile::Muscle, q: &[
             for (e_j, &v) in s.e[i..n].iter().zip(&set[i..]) {
                 // (u × a_t)·J_X,v = u·(a_t × J_X,v), for the point X rotation t moves.
                 let jv = if tb { jac_b[v] } else if ta { -jac_a[v] } else { V3::zeros() };
-                h_row[v] += et.dot(e_j) + ct.dot(&jv);
+                h_row[v] = add(h_row[v], et.dot(e_j) + ct.dot(&jv));
             }
         }
     }
@@ -501,6 +598,20 @@ mod tests {
                 assert!(same_bits(x.as_slice(), y.as_slice()), "frame {k}: H of muscle {m}");
             }
         }
+    }
+
+    /// Disjoint sets: g's zeros are the slots in none, h's the upper-triangle entries whose two
+    /// slots are not in one set. A slot in two sets gives no write-once layout.
+    #[test]
+    fn write_once_zeros_are_the_entries_no_segment_writes() {
+        use super::write_once_zeros;
+        // r = 4: segment 0 over slots {0, 2}, segment 1 over {3}, slot 1 in none.
+        let (g, h) = write_once_zeros(&[&[0, 2], &[3]], 4).expect("disjoint");
+        assert_eq!(g, vec![1]);
+        // Upper triangle t·4 + v, v ≥ t, less (0,0), (0,2), (2,2), (3,3).
+        assert_eq!(h, vec![1, 3, 5, 6, 7, 11]);
+        assert!(write_once_zeros(&[&[0, 2], &[2, 3]], 4).is_none());
+        assert_eq!(write_once_zeros(&[], 2), Some((vec![0, 1], vec![0, 1, 3])));
     }
 
     #[test]
