@@ -727,9 +727,6 @@ mod tests {
         }
     }
 
-    /// The Laguerre extremes equal the ends of the QL spectrum to rounding (ε‖a‖) on the graded,
-    /// repeated, diagonal and zero matrices above, without falling back to QL where the extreme
-    /// eigenvalue is simple, and cond(W) matches nalgebra's SVD.
     /// The two Laguerre searches in lockstep give each search's own answer bit for bit (None
     /// included): random tridiagonals of spread 1 to 1e8, some with a repeated end, from starts
     /// outside the spectrum, inside it and at 0, and some with a scale 1e30 times too small.
@@ -773,6 +770,9 @@ mod tests {
         assert!(found > 1000 && refused > 100, "found {found}, refused {refused}");
     }
 
+    /// The Laguerre extremes equal the ends of the QL spectrum to rounding (ε‖a‖) on the graded,
+    /// repeated, diagonal and zero matrices above, without falling back to QL where the extreme
+    /// eigenvalue is simple, and cond(W) matches nalgebra's SVD.
     #[test]
     fn laguerre_extreme_eigenvalues_equal_the_ql_spectrum_ends() {
         let n = 15;
