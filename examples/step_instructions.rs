@@ -12,8 +12,10 @@
 //! # instructions per step = (b − a) / 798
 //! ```
 //!
-//! A second argument `fmu` runs the estimator as the ArmStiffness FMU does, without the
-//! Cartesian stiffness it has no output for (`EstimatorOptions::cartesian_stiffness`).
+//! A second argument `fmu` runs the estimator with the options the ArmStiffness FMU runs it with
+//! at its default parameters (`ArmStiffnessModel::estimator_options`: without the Cartesian
+//! stiffness it has no output for).
+use armstiff::arm_fmu::ArmStiffnessModel;
 use armstiff::estimator::pipeline::{default_trial_excitations, Estimator, EstimatorOptions, StepInput};
 fn main() {
     let trial = armstiff::trial::default_trial();
@@ -21,7 +23,7 @@ fn main() {
     let u = default_trial_excitations(&model, &trial);
     let options = match std::env::args().nth(2).as_deref() {
         None => EstimatorOptions::default(),
-        Some("fmu") => EstimatorOptions { cartesian_stiffness: false, ..EstimatorOptions::default() },
+        Some("fmu") => ArmStiffnessModel::default_arm().expect("the default ArmStiffness model").estimator_options(),
         Some(other) => panic!("the second argument can only be `fmu`, got {other:?}"),
     };
     let mut est = Estimator::new(model, options).expect("estimator on the default model");

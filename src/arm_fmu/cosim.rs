@@ -131,7 +131,11 @@ impl ArmStiffnessModel {
             .unwrap_or_else(|| format!("#{var}[{element}]"))
     }
 
-    fn options(&self) -> EstimatorOptions {
+    /// The estimator options this instance runs with at its present parameter values (`gamma`,
+    /// `mode`, `cutoff_hz`, `height`, `mass`): the library's defaults otherwise, except that the
+    /// Cartesian stiffness is off, since no variable reads K_y. Tools that measure the FMU's
+    /// estimator outside the FMU (`examples/step_instructions.rs`) take them from here.
+    pub fn estimator_options(&self) -> EstimatorOptions {
         let s = &self.settings;
         let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
         EstimatorOptions {
@@ -470,7 +474,7 @@ impl CoSimModel for ArmStiffnessModel {
             EstimatorError::Scaling(_) => "height, mass",
             _ => "gamma, mode, cutoff_hz, height, mass",
         };
-        let mut est = Estimator::new(self.model.clone(), self.options()).map_err(|e| {
+        let mut est = Estimator::new(self.model.clone(), self.estimator_options()).map_err(|e| {
             ModelError::InvalidParameters {
                 name: param_name(&e).into(),
                 reason: e.to_string(),
@@ -605,7 +609,7 @@ impl CoSimModel for ArmStiffnessModel {
             1 => {
                 let old = self.settings;
                 self.settings = settings;
-                let built = Estimator::new(self.model.clone(), self.options());
+                let built = Estimator::new(self.model.clone(), self.estimator_options());
                 self.settings = old;
                 let mut est = built.map_err(|e| ModelError::BadState(e.to_string()))?;
                 est.restore_state(&bytes[head..])
@@ -740,6 +744,30 @@ mod tests {
             trial.q[5][elbow]
         );
         assert!(m.get_int32(i.qp_status, 0).unwrap() <= 1);
+    }
+
+    /// The FMU's estimator options are the library's defaults without K_y (what
+    /// `examples/step_instructions.rs fmu` counts), follow the parameters, and are the ones the
+    /// instance's estimator was built with.
+    #[test]
+    fn the_estimator_runs_with_the_library_defaults_without_k_y_and_follows_the_parameters() {
+        let mut m = model();
+        let fmu_defaults = EstimatorOptions { cartesian_stiffness: false, ..EstimatorOptions::default() };
+        assert_eq!(m.estimator_options(), fmu_defaults);
+        let i = *m.idx();
+        m.set_float64(i.gamma, 0, 30.0).unwrap();
+        m.set_float64(i.cutoff_hz, 0, 6.0).unwrap();
+        m.set_int32(i.mode, 0, MODE_HYBRID).unwrap();
+        // A heavier subject of the same height: the trial's markers stay within reach.
+        let (height, mass) = (m.defaults.height, m.defaults.mass * 1.1);
+        m.set_float64(i.mass, 0, mass).unwrap();
+        let o = m.estimator_options();
+        assert_eq!((o.gamma, o.cutoff_hz, o.mode), (30.0, 6.0, QpMode::Hybrid));
+        assert_eq!((o.height_m, o.mass_kg), (Some(height), Some(mass)));
+        assert!(!o.cartesian_stiffness);
+        set_frame(&mut m, &default_trial().y[0]);
+        m.initialize(0.0).unwrap();
+        assert_eq!(m.estimator().expect("initialised").options(), &o);
     }
 
     #[test]
