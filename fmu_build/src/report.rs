@@ -289,7 +289,7 @@ impl TrialRecord {
     }
 
     /// Short text summary: stiffness ranges of the figure's coordinates, QP
-    /// status counts, worst residuals.
+    /// status counts, worst residuals, the fastest change of Φ between frames.
     pub fn summary(&self) -> Result<String, ReportError> {
         self.validate()?;
         let mut s = String::new();
@@ -345,6 +345,58 @@ impl TrialRecord {
         }
         let (_, ik) = range(&mut self.frames.iter().map(|f| f.ik_residual));
         s.push_str(&format!("  worst IK residual: {ik:.3e}\n"));
+        if let Some(c) = self.fastest_force_change()? {
+            s.push_str(&format!(
+                "  fastest change of Φ between frames: {:.3} N (‖ΔΦ‖ over the muscles) into t = {:.4} s, {} by {:+.3} N; median {:.3} N a frame\n",
+                c.norm_n, self.time[c.frame], self.muscles[c.muscle], c.muscle_change_n, c.median_n
+            ));
+        }
         Ok(s)
     }
+
+    /// The largest change of Φ from one frame to the next, ‖Φ_k − Φ_{k−1}‖₂ over the muscles,
+    /// and the median of those changes. The QP keeps no memory of the last frame's forces, so
+    /// this is where Φ moves fastest (near the end of the torques' reach, or where one muscle
+    /// takes over from another). Pairs with a discarded frame are left out; None without a pair.
+    pub fn fastest_force_change(&self) -> Result<Option<ForceChange>, ReportError> {
+        self.validate()?;
+        let mut changes: Vec<(usize, f64)> = self
+            .frames
+            .windows(2)
+            .enumerate()
+            .filter(|(_, w)| w.iter().all(|f| f.qp_status != DISCARDED))
+            .map(|(k, w)| (k + 1, w[1].phi.iter().zip(&w[0].phi).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt()))
+            .collect();
+        let Some(&(frame, norm_n)) = changes.iter().fold(None, |best: Option<&(usize, f64)>, c| match best {
+            Some(b) if b.1 >= c.1 => Some(b),
+            _ => Some(c),
+        }) else {
+            return Ok(None);
+        };
+        let (now, before) = (&self.frames[frame].phi, &self.frames[frame - 1].phi);
+        let (muscle, muscle_change_n) = now
+            .iter()
+            .zip(before)
+            .map(|(a, b)| a - b)
+            .enumerate()
+            .fold((0, 0.0f64), |best, (m, d)| if d.abs() > best.1.abs() { (m, d) } else { best });
+        changes.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let n = changes.len();
+        let median_n = if n % 2 == 1 { changes[n / 2].1 } else { 0.5 * (changes[n / 2 - 1].1 + changes[n / 2].1) };
+        Ok(Some(ForceChange { frame, norm_n, muscle, muscle_change_n, median_n }))
+    }
+}
+
+/// See [`TrialRecord::fastest_force_change`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceChange {
+    /// The frame the change leads into (from `frame − 1`).
+    pub frame: usize,
+    /// ‖Φ_frame − Φ_frame−1‖₂, N.
+    pub norm_n: f64,
+    /// The muscle whose force changed most then, and by how much (signed), N.
+    pub muscle: usize,
+    pub muscle_change_n: f64,
+    /// Median of ‖Φ_k − Φ_k−1‖₂ over the frame pairs, N.
+    pub median_n: f64,
 }

@@ -2,7 +2,7 @@
 //! per header column, both SVGs parse as XML with an `<svg>` root and hold
 //! the curves and bars they should.
 use armstiff::model::format::CoordinateKind;
-use fmu_build::report::{CoordinateInfo, FrameRecord, ReportError, TrialRecord, FIGURE_COORDINATES};
+use fmu_build::report::{CoordinateInfo, ForceChange, FrameRecord, ReportError, TrialRecord, FIGURE_COORDINATES};
 
 const NAMES: [&str; 5] = ["gh_rz", "elbow_rz", "wrist_ry", "wrist_rz", "wrist_tx"];
 
@@ -104,6 +104,37 @@ fn summary_counts_statuses_and_reports_the_ranges() {
     assert!(s.contains(&format!("{solved} solved, {} penalised, 0 failed; 0 steps discarded by the FMU", 50 - solved)), "{s}");
     assert!(s.contains("elbow flexion"));
     assert!(s.contains("worst torque residual where solved: 1.000e-6 N·m = 2.000e-7 of ‖T‖"), "{s}");
+}
+
+/// A step of −7 N in one muscle at frame 20, a smaller one of 3 N in another at frame 35, and a
+/// discarded frame (NaN) between them: the step at 20 is the fastest change, named in the
+/// summary, and the discarded frame's pairs are left out (a jump to NaN is no change of Φ).
+#[test]
+fn the_fastest_force_change_is_found_and_named_and_discarded_frames_are_skipped() {
+    let mut rec = synthetic(50);
+    for f in &mut rec.frames[20..] {
+        f.phi[1] -= 7.0;
+    }
+    for f in &mut rec.frames[35..] {
+        f.phi[2] += 3.0;
+    }
+    rec.frames[28] = FrameRecord::discarded(NAMES.len(), 3);
+    let c = rec.fastest_force_change().unwrap().expect("pairs of frames");
+    assert_eq!(c, ForceChange { frame: 20, norm_n: 7.0, muscle: 1, muscle_change_n: -7.0, median_n: 0.0 });
+    let s = rec.summary().unwrap();
+    assert!(
+        s.contains("fastest change of Φ between frames: 7.000 N (‖ΔΦ‖ over the muscles) into t = 0.0080 s, BIClong by -7.000 N; median 0.000 N a frame"),
+        "{s}"
+    );
+    // Without the step at 20 the one at 35 is the fastest; the median follows the changes.
+    let mut rec = synthetic(4);
+    for (k, f) in rec.frames.iter_mut().enumerate() {
+        f.phi[2] += [0.0, 1.0, 3.0, 7.0][k];
+    }
+    let c = rec.fastest_force_change().unwrap().unwrap();
+    assert_eq!((c.frame, c.norm_n, c.muscle, c.muscle_change_n, c.median_n), (3, 4.0, 2, 4.0, 2.0));
+    assert_eq!(synthetic(1).fastest_force_change().unwrap(), None);
+    assert!(!synthetic(1).summary().unwrap().contains("fastest change"));
 }
 
 #[test]
