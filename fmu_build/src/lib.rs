@@ -3,6 +3,7 @@
 //! `binaries/<platform>/<modelIdentifier>.so`, `resources/fmu.json` (which
 //! model the one shared library serves) and `documentation/index.html`.
 pub mod report;
+pub mod step_times;
 pub mod trial_run;
 
 use std::fmt;

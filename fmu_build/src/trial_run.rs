@@ -15,6 +15,8 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use crate::step_times::StepTimes;
+
 use armstiff::estimator::pipeline::default_trial_excitations;
 use armstiff::model::default::default_model;
 use armstiff::model::Model;
@@ -72,8 +74,8 @@ pub struct TrialRunOutput {
     pub csv: PathBuf,
     pub stiffness_svg: PathBuf,
     pub forces_svg: PathBuf,
-    /// Wall-clock time of the stepping loop, s.
-    pub elapsed_s: f64,
+    /// Wall-clock time of the stepping loop and of each communication step.
+    pub times: StepTimes,
 }
 
 /// Prints the FMU's warnings, discards and errors on stderr, on their own
@@ -189,14 +191,15 @@ impl Outputs {
 
 /// Runs `trial` with excitations `u` (frames × nm) through the FMI 2.0
 /// ArmStiffness FMU at `fmu` for `model` (the model the FMU embeds); a
-/// progress line on stderr when `progress`.
+/// progress line on stderr when `progress`. Returns the outputs and the wall times (each step's:
+/// fmi2SetReal of y and u, then fmi2DoStep).
 pub fn run_fmu_trial(
     fmu: &Path,
     model: &Model,
     trial: &Trial,
     u: &[Vec<f64>],
     progress: bool,
-) -> Result<(TrialRecord, f64), TrialRunError> {
+) -> Result<(TrialRecord, StepTimes), TrialRunError> {
     let (nq, ny, nm) = (model.coordinates.len(), model.marker_coordinates.len(), model.muscles.len());
     let frames = trial.time.len();
     if u.len() != frames {
@@ -249,6 +252,7 @@ pub fn run_fmu_trial(
     record.time.push(t0);
     record.frames.push(outputs.read(&mut cs, 0, t0)?);
 
+    let mut times = StepTimes::with_capacity(frames.saturating_sub(1));
     let start = Instant::now();
     let mut last_print = start;
     let mut stderr = std::io::stderr();
@@ -258,8 +262,11 @@ pub fn run_fmu_trial(
     let mut t_from = t0;
     for k in 1..frames {
         let t = trial.time[k];
+        let step_start = Instant::now();
         set_inputs(&mut cs, k)?;
-        match cs.do_step(t_from, t - t_from, true) {
+        let stepped = cs.do_step(t_from, t - t_from, true);
+        times.step_s.push(step_start.elapsed().as_secs_f64());
+        match stepped {
             Ok(_) => {
                 record.frames.push(outputs.read(&mut cs, k, t)?);
                 t_from = t;
@@ -294,14 +301,14 @@ pub fn run_fmu_trial(
     if progress {
         let _ = writeln!(stderr);
     }
-    let elapsed = start.elapsed().as_secs_f64();
+    times.elapsed_s = start.elapsed().as_secs_f64();
     cs.terminate().map_err(|e| TrialRunError::Fmi {
         call: "fmi2Terminate",
         frame: frames - 1,
         time_s: trial.time[frames - 1],
         message: e.to_string(),
     })?;
-    Ok((record, elapsed))
+    Ok((record, times))
 }
 
 fn write_file(path: &Path, body: impl FnOnce(&mut BufWriter<std::fs::File>) -> Result<(), TrialRunError>) -> Result<(), TrialRunError> {
@@ -332,9 +339,9 @@ pub fn run_default_trial(fmu: &Path, out_dir: &Path, progress: bool) -> Result<T
     let model = default_model();
     let trial = default_trial();
     let u = default_trial_excitations(&model, &trial);
-    let (record, elapsed_s) = run_fmu_trial(fmu, &model, &trial, &u, progress)?;
+    let (record, times) = run_fmu_trial(fmu, &model, &trial, &u, progress)?;
     let [csv, stiffness_svg, forces_svg] = write_reports(&record, out_dir)?;
-    Ok(TrialRunOutput { record, csv, stiffness_svg, forces_svg, elapsed_s })
+    Ok(TrialRunOutput { record, csv, stiffness_svg, forces_svg, times })
 }
 
 /// `cargo run --release -p fmu_build`'s trial: runs the default trial
@@ -348,10 +355,17 @@ pub fn main_job(out_dir: &Path) -> Result<TrialRunOutput, TrialRunError> {
     let simulated = out.record.time.last().copied().unwrap_or(0.0) - out.record.time.first().copied().unwrap_or(0.0);
     println!(
         "reaching trial: {frames} frames, {simulated:.3} s simulated in {:.2} s ({:.1} µs per frame)",
-        out.elapsed_s,
-        1e6 * out.elapsed_s / frames.max(1) as f64
+        out.times.elapsed_s,
+        1e6 * out.times.elapsed_s / frames.max(1) as f64
     );
     print!("{}", out.record.summary()?);
+    let frame_s = match out.record.time.as_slice() {
+        [a, b, ..] => b - a,
+        _ => 0.0,
+    };
+    if let Some(line) = out.times.summary_line(out.record.time.get(1..).unwrap_or_default(), frame_s) {
+        print!("{line}");
+    }
     for p in [&out.csv, &out.stiffness_svg, &out.forces_svg] {
         println!("wrote {}", p.display());
     }

@@ -44,8 +44,12 @@ fn a_short_reach_through_the_fmu_is_recorded_frame_by_frame_and_reported() {
     let model = default_model();
     let trial = short_trial();
     let u = default_trial_excitations(&model, &trial);
-    let (rec, elapsed) = run_fmu_trial(&fmu, &model, &trial, &u, false).expect("trial run");
-    assert!(elapsed > 0.0);
+    let (rec, times) = run_fmu_trial(&fmu, &model, &trial, &u, false).expect("trial run");
+    assert!(times.elapsed_s > 0.0);
+    // One wall time a communication step, each within the loop's.
+    assert_eq!(times.step_s.len(), trial.time.len() - 1);
+    assert!(times.step_s.iter().all(|&s| s > 0.0 && s.is_finite()), "{:?}", times.step_s);
+    assert!(times.step_s.iter().sum::<f64>() <= times.elapsed_s);
     assert_eq!(rec.frames.len(), trial.time.len());
     assert_eq!(rec.time, trial.time);
     assert_eq!(rec.coordinates.len(), 15);
