@@ -216,6 +216,12 @@ pub struct ActiveSetSolver {
     kkt_perm: Vec<usize>,
     kkt_rhs: Vec<f64>,
     kkt_sol: Vec<f64>,
+    // Working sets of a `pdas` call's one-at-a-time phase, n per iteration (see `pdas`).
+    visited: Vec<Bound>,
+    // Iterations skipped as a cycle's repeats, over the solver's life; the skip is off only in
+    // the tests that compare it with the full run.
+    skipped: u64,
+    skip_cycles: bool,
 }
 
 impl ActiveSetSolver {
@@ -249,7 +255,16 @@ impl ActiveSetSolver {
             kkt_perm: vec![0; n + k],
             kkt_rhs: vec![0.0; n + k],
             kkt_sol: vec![0.0; n + k],
+            visited: Vec::with_capacity(settings.max_iter as usize * n),
+            skipped: 0,
+            skip_cycles: true,
         }
+    }
+
+    /// PDAS iterations skipped as the repeats of a cycle (see `pdas`) since the solver was made:
+    /// counted in every certificate's `iterations` as if run, but not solved.
+    pub fn skipped_iterations(&self) -> u64 {
+        self.skipped
     }
 
     /// G's nonzero pattern as of the last `solve` that passed validation: each column's rows with
@@ -368,10 +383,41 @@ impl ActiveSetSolver {
     }
 
     /// Primal–dual active-set iterations until `iterations` reaches `budget`.
+    ///
+    /// After the first `full_exchange_iterations`, one iteration is a fixed map of the working
+    /// set (`solve_working_set` and `exchange` read nothing else that changes), so a working set
+    /// met again means a cycle that runs to the budget. The equality form does cycle where the
+    /// torques are barely in or out of reach (frames 1066–1082 and 969–973 of the default trial
+    /// played backwards: periods of 2–14 after 12–49 iterations, in both of `solve`'s attempts).
+    /// Then only the working set the cycle would have at the budget is solved and exchanged
+    /// again: x, y and the working set end as the full run leaves them, bit for bit, and
+    /// `iterations` counts the skipped iterations as run, so every budget decides as before.
     fn pdas(&mut self, qp: &BoxQp<'_>, delta: f64, budget: u32, iterations: &mut u32) -> Result<(), NotCertified> {
         let start = *iterations;
+        let n = self.n;
+        // The first iteration whose exchange is one at a time.
+        let single_from = start + self.settings.full_exchange_iterations + 1;
+        self.visited.clear();
         while *iterations < budget {
             *iterations += 1;
+            if *iterations >= single_from && n > 0 && self.skip_cycles {
+                let seen = self.visited.chunks_exact(n).position(|w| w == self.state.as_slice());
+                if let Some(first) = seen {
+                    let (first, now) = (single_from + first as u32, *iterations);
+                    // The working set of iteration `budget` is the one of the same phase in the cycle.
+                    let at = first + (budget - first) % (now - first);
+                    let from = (at - single_from) as usize * n;
+                    self.state.copy_from_slice(&self.visited[from..from + n]);
+                    self.skipped += u64::from(budget - now);
+                    *iterations = budget;
+                    // Solved and exchanged once already in this call: neither can fail now.
+                    if !self.solve_working_set(qp, delta) || !self.exchange(qp, true) {
+                        return Err(NotCertified::Singular);
+                    }
+                    return Err(NotCertified::IterationCap);
+                }
+                self.visited.extend_from_slice(&self.state);
+            }
             if !self.solve_working_set(qp, delta) {
                 return Err(NotCertified::Singular);
             }

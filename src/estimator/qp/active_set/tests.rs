@@ -191,6 +191,40 @@ fn the_iteration_cap_reports_not_certified() {
     assert!(capped >= 10, "only {capped} problems needed several iterations");
 }
 
+/// PDAS cycles on some random problems out of reach (about one solve in five at twice the reach
+/// of the box, none at its reach), in both forms. Skipping a cycle's repeats (`pdas`) leaves
+/// the certificate, x, y and the working set as the full run does, bit for bit, from the same
+/// warm start.
+#[test]
+fn a_skipped_cycle_ends_as_the_full_run_bit_for_bit() {
+    let mut rng = TestRng::new(51);
+    let (mut cycles, mut cases) = (0, 0);
+    for case in 0..100 {
+        let reach = [1.5, 2.0][case % 2];
+        let d = random_data(&mut rng, 39, 15, 5, reach);
+        let start = random_state(&mut rng, &d);
+        for form in [Form::Equality, Form::Penalised { weight: 1e6 }] {
+            let qp = d.qp(form);
+            let mut skip = ActiveSetSolver::new(44, 15, ActiveSetSettings::default());
+            let mut full = ActiveSetSolver::new(44, 15, ActiveSetSettings::default());
+            full.skip_cycles = false;
+            for s in [&mut skip, &mut full] {
+                s.set_active_set(&start).expect("state");
+            }
+            let (a, b) = (skip.solve(&qp).expect("solve"), full.solve(&qp).expect("solve"));
+            assert_eq!(format!("{a:?}"), format!("{b:?}"), "case {case} {form:?}: certificate");
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(skip.x()), bits(full.x()), "case {case} {form:?}: x");
+            assert_eq!(bits(skip.y()), bits(full.y()), "case {case} {form:?}: y");
+            assert_eq!(skip.active_set(), full.active_set(), "case {case} {form:?}: working set");
+            assert_eq!(full.skipped_iterations(), 0);
+            cycles += usize::from(skip.skipped_iterations() > 0);
+            cases += 1;
+        }
+    }
+    assert!(cycles >= 10, "only {cycles} of {cases} solves cycled");
+}
+
 #[test]
 fn an_unreachable_equality_is_proven_infeasible_and_a_reachable_one_never_is() {
     // One row, three variables in [0, 1] with positive coefficients: G x ≤ 0.6 < b.
@@ -612,3 +646,4 @@ fn column_sweep_cholesky_and_forward_give_the_dot_product_forms_bits() {
         }
     }
 }
+
