@@ -394,29 +394,14 @@ impl ActiveSetSolver {
     /// `iterations` counts the skipped iterations as run, so every budget decides as before.
     fn pdas(&mut self, qp: &BoxQp<'_>, delta: f64, budget: u32, iterations: &mut u32) -> Result<(), NotCertified> {
         let start = *iterations;
-        let n = self.n;
         // The first iteration whose exchange is one at a time.
         let single_from = start + self.settings.full_exchange_iterations + 1;
-        self.visited.clear();
         while *iterations < budget {
             *iterations += 1;
-            if *iterations >= single_from && n > 0 && self.skip_cycles {
-                let seen = self.visited.chunks_exact(n).position(|w| w == self.state.as_slice());
-                if let Some(first) = seen {
-                    let (first, now) = (single_from + first as u32, *iterations);
-                    // The working set of iteration `budget` is the one of the same phase in the cycle.
-                    let at = first + (budget - first) % (now - first);
-                    let from = (at - single_from) as usize * n;
-                    self.state.copy_from_slice(&self.visited[from..from + n]);
-                    self.skipped += u64::from(budget - now);
-                    *iterations = budget;
-                    // Solved and exchanged once already in this call: neither can fail now.
-                    if !self.solve_working_set(qp, delta) || !self.exchange(qp, true) {
-                        return Err(NotCertified::Singular);
-                    }
-                    return Err(NotCertified::IterationCap);
+            if *iterations >= single_from && self.skip_cycles {
+                if let Some(end) = self.skip_cycle(qp, delta, single_from, budget, iterations) {
+                    return end;
                 }
-                self.visited.extend_from_slice(&self.state);
             }
             if !self.solve_working_set(qp, delta) {
                 return Err(NotCertified::Singular);
@@ -427,6 +412,37 @@ impl ActiveSetSolver {
             }
         }
         Err(NotCertified::IterationCap)
+    }
+
+    /// `pdas`'s cycle test before iteration `*iterations` of its one-at-a-time phase (from
+    /// `single_from`): the end of the run to `budget` when the working set was met before in
+    /// this phase, else None (the working set is then kept for the tests that follow). Out of
+    /// line: most solves end within the phase of full exchanges, before it.
+    #[inline(never)]
+    fn skip_cycle(&mut self, qp: &BoxQp<'_>, delta: f64, single_from: u32, budget: u32, iterations: &mut u32) -> Option<Result<(), NotCertified>> {
+        let n = self.n;
+        if *iterations == single_from {
+            self.visited.clear();
+        }
+        if n == 0 {
+            return None;
+        }
+        let Some(first) = self.visited.chunks_exact(n).position(|w| w == self.state.as_slice()) else {
+            self.visited.extend_from_slice(&self.state);
+            return None;
+        };
+        let (first, now) = (single_from + first as u32, *iterations);
+        // The working set of iteration `budget` is the one of the same phase in the cycle.
+        let at = first + (budget - first) % (now - first);
+        let from = (at - single_from) as usize * n;
+        self.state.copy_from_slice(&self.visited[from..from + n]);
+        self.skipped += u64::from(budget - now);
+        *iterations = budget;
+        // Solved and exchanged once already in this call: neither can fail now.
+        if !self.solve_working_set(qp, delta) || !self.exchange(qp, true) {
+            return Some(Err(NotCertified::Singular));
+        }
+        Some(Err(NotCertified::IterationCap))
     }
 
     /// Primal active-set iterations (penalised form) from the box projection of the current x:
