@@ -387,8 +387,9 @@ impl ActiveSetSolver {
     /// After the first `full_exchange_iterations`, one iteration is a fixed map of the working
     /// set (`solve_working_set` and `exchange` read nothing else that changes), so a working set
     /// met again means a cycle that runs to the budget. The equality form does cycle where the
-    /// torques are barely in or out of reach (frames 1066–1082 and 969–973 of the default trial
-    /// played backwards: periods of 2–14 after 12–49 iterations, in both of `solve`'s attempts).
+    /// torques are barely in or out of reach (default trial: frames 1102 and 1153 forward,
+    /// 1066–1082 and 969–973 played backwards; periods of 2–14, met within 13–49 iterations of
+    /// an attempt, in both of `solve`'s attempts).
     /// Then only the working set the cycle would have at the budget is solved and exchanged
     /// again: x, y and the working set end as the full run leaves them, bit for bit, and
     /// `iterations` counts the skipped iterations as run, so every budget decides as before.

@@ -646,4 +646,3 @@ fn column_sweep_cholesky_and_forward_give_the_dot_product_forms_bits() {
         }
     }
 }
-
