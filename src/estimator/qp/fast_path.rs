@@ -70,6 +70,12 @@ impl ForceSolver {
     pub fn reused_farkas_proofs(&self) -> u64 {
         self.fast.as_ref().map_or(0, |f| f.reused_proofs())
     }
+
+    /// Steps since construction whose torques the fast path met only by its retry of the
+    /// equality form from the penalised optimum's working set (0 with the fast path off).
+    pub fn equality_retries(&self) -> u64 {
+        self.fast.as_ref().map_or(0, |f| f.equality_retries)
+    }
 }
 
 /// One step's scaled data, as the parent module builds them.
@@ -139,6 +145,8 @@ pub(super) struct FastPath {
     has_proof: bool,
     /// Steps whose infeasibility the last proof proved (since construction).
     reused_proofs: u64,
+    /// Steps solved by `equality_from_penalised` (since construction).
+    equality_retries: u64,
     last_penalised: bool,
     iterations: u32,
 }
@@ -163,6 +171,7 @@ impl FastPath {
             proof: vec![0.0; k],
             has_proof: false,
             reused_proofs: 0,
+            equality_retries: 0,
             unit: vec![1.0; nc],
             equality: ActiveSetSolver::new(n, k, settings),
             penalised: ActiveSetSolver::new(n, k, settings),
@@ -213,6 +222,7 @@ impl FastPath {
                 match self.run_equality() {
                     Verdict::Optimal => FastOutcome::Solved,
                     Verdict::Infeasible if pen => FastOutcome::Penalised,
+                    Verdict::NotCertified(_) if pen && self.equality_from_penalised() => FastOutcome::Solved,
                     _ => FastOutcome::NotCertified,
                 }
             }
@@ -227,8 +237,12 @@ impl FastPath {
                     }
                 }
                 Verdict::NotCertified(_) => {
-                    if self.run_penalised(d.weight) && self.residual_proves_infeasible(d.weight) {
+                    if !self.run_penalised(d.weight) {
+                        FastOutcome::NotCertified
+                    } else if self.residual_proves_infeasible(d.weight) {
                         FastOutcome::Penalised
+                    } else if self.equality_from_penalised() {
+                        FastOutcome::Solved
                     } else {
                         FastOutcome::NotCertified
                     }
@@ -296,6 +310,19 @@ impl FastPath {
             }
             Err(_) => Verdict::NotCertified(NotCertified::Tolerances),
         }
+    }
+
+    /// The equality form once more, from the working set of the penalised optimum just certified:
+    /// when the torques are within reach that optimum tends to the equality one as the weight
+    /// grows, so its working set is usually the equality optimum's. Used where the equality
+    /// form's own attempts were not certified (PDAS cycles near the end of the torques' reach:
+    /// backward frames 1066–1082 and 969–973 of the default trial), instead of going to Clarabel.
+    fn equality_from_penalised(&mut self) -> bool {
+        // Same n: the solvers are built alike, so this cannot fail.
+        let _ = self.equality.set_active_set(self.penalised.active_set());
+        let solved = self.run_equality() == Verdict::Optimal;
+        self.equality_retries += u64::from(solved);
+        solved
     }
 
     /// Farkas test of the penalised answer's residual r = G x − b against the equality form;

@@ -796,6 +796,35 @@ fn penalised_objective(s: &ForceSolver, p: &QpProblem<'_>) -> f64 {
     f
 }
 
+/// Reachable torques with a cap of 4 active-set iterations: from the last step's working set
+/// the equality form is often not certified in time, and the fast path then retries it from the
+/// penalised optimum's working set (`equality_from_penalised`), which is usually the equality
+/// optimum's, instead of going to Clarabel. The answers agree with Clarabel's.
+#[test]
+fn an_uncertified_equality_form_is_retried_from_the_penalised_optimums_working_set() {
+    let mut rng = TestRng::new(31);
+    let (mut by_active_set, mut total) = (0, 0);
+    let mut retried = 0;
+    for case in 0..12 {
+        let (r, phi0, lo, hi) = arm_sized(&mut rng);
+        let mut config = ForceSolverConfig::new(QpMode::MinNorm, phi0.clone());
+        config.fast_path = Some(active_set::ActiveSetSettings { max_iter: 4, ..active_set::ActiveSetSettings::default() });
+        let (mut fast, mut slow) = solver_pair(39, 15, config);
+        for step in 0..4 {
+            let feas: Vec<f64> = (0..39).map(|i| rng.uniform(lo[i], hi[i])).collect();
+            let t = torque_of(&r, &feas);
+            let p = QpProblem { moment_arms: &r, torque: &t, phi_min: &lo, phi_max: &hi, phi_emg: None, contact_columns: None };
+            let rep = assert_paths_agree(&mut fast, &mut slow, &p, &phi0, &format!("case {case} step {step}"));
+            assert_eq!(rep.status, QpStatus::Solved, "case {case} step {step}");
+            total += 1;
+            by_active_set += usize::from(rep.solver == QpSolver::ActiveSet);
+        }
+        retried += fast.equality_retries();
+    }
+    eprintln!("active set solved {by_active_set} of {total}, {retried} of them by the retry");
+    assert!(retried >= 5, "only {retried} of {total} solves were retried from the penalised working set ({by_active_set} by the active set)");
+}
+
 #[test]
 fn fast_path_agrees_with_clarabel_on_random_problems() {
     let mut rng = TestRng::new(21);
