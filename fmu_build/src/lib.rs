@@ -2,6 +2,7 @@
 //! from the model's variable table, the binary as
 //! `binaries/<platform>/<modelIdentifier>.so`, `resources/fmu.json` (which
 //! model the one shared library serves) and `documentation/index.html`.
+pub mod order_stats;
 pub mod report;
 pub mod step_times;
 pub mod trial_run;

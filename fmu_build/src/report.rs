@@ -8,6 +8,8 @@ use std::fmt;
 use std::io::{self, Write};
 
 use armstiff::model::format::CoordinateKind;
+
+use crate::order_stats::median_of_sorted;
 use armstiff::plot::{BarChart, Figure, LinePanel, LineStyle, PlotError, RangeBar, Series};
 
 /// One communication point of the trial: the FMU's outputs at its time.
@@ -360,7 +362,7 @@ impl TrialRecord {
     /// takes over from another). Pairs with a discarded frame are left out; None without a pair.
     pub fn fastest_force_change(&self) -> Result<Option<ForceChange>, ReportError> {
         self.validate()?;
-        let mut changes: Vec<(usize, f64)> = self
+        let changes: Vec<(usize, f64)> = self
             .frames
             .windows(2)
             .enumerate()
@@ -380,9 +382,9 @@ impl TrialRecord {
             .map(|(a, b)| a - b)
             .enumerate()
             .fold((0, 0.0f64), |best, (m, d)| if d.abs() > best.1.abs() { (m, d) } else { best });
-        changes.sort_by(|a, b| a.1.total_cmp(&b.1));
-        let n = changes.len();
-        let median_n = if n % 2 == 1 { changes[n / 2].1 } else { 0.5 * (changes[n / 2 - 1].1 + changes[n / 2].1) };
+        let mut sizes: Vec<f64> = changes.iter().map(|c| c.1).collect();
+        sizes.sort_by(f64::total_cmp);
+        let median_n = median_of_sorted(&sizes);
         Ok(Some(ForceChange { frame, norm_n, muscle, muscle_change_n, median_n }))
     }
 }

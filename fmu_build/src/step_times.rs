@@ -2,6 +2,7 @@
 //! it (fmi2SetReal of the inputs, then fmi2DoStep), and the figures a real-time user asks for:
 //! the median, the 99th percentile and the worst step against the frame step. Only reported,
 //! never asserted on: the times depend on the machine and its load.
+use crate::order_stats::median_of_sorted;
 
 /// Per-step wall times of one run.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -36,7 +37,7 @@ impl StepTimes {
         let mut sorted = self.step_s.clone();
         sorted.sort_by(f64::total_cmp);
         let n = sorted.len();
-        let median_s = if n % 2 == 1 { sorted[n / 2] } else { 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]) };
+        let median_s = median_of_sorted(&sorted);
         // Nearest rank: the smallest time that at least 99 % of the steps do not exceed.
         let p99_s = sorted[(n * 99).div_ceil(100) - 1];
         Some(StepTimeStats { median_s, p99_s, max_s, max_step })
