@@ -347,7 +347,7 @@ impl TrialRecord {
         }
         let (_, ik) = range(&mut self.frames.iter().map(|f| f.ik_residual));
         s.push_str(&format!("  worst IK residual: {ik:.3e}\n"));
-        if let Some(c) = self.fastest_force_change()? {
+        if let Some(c) = self.fastest_force_change_of_valid() {
             s.push_str(&format!(
                 "  fastest change of Φ between frames: {:.3} N (‖ΔΦ‖ over the muscles) into t = {:.4} s, {} by {:+.3} N; median {:.3} N a frame\n",
                 c.norm_n, self.time[c.frame], self.muscles[c.muscle], c.muscle_change_n, c.median_n
@@ -362,6 +362,11 @@ impl TrialRecord {
     /// takes over from another). Pairs with a discarded frame are left out; None without a pair.
     pub fn fastest_force_change(&self) -> Result<Option<ForceChange>, ReportError> {
         self.validate()?;
+        Ok(self.fastest_force_change_of_valid())
+    }
+
+    /// [`Self::fastest_force_change`] of a record already validated (`summary` has done it).
+    fn fastest_force_change_of_valid(&self) -> Option<ForceChange> {
         let changes: Vec<(usize, f64)> = self
             .frames
             .windows(2)
@@ -369,12 +374,8 @@ impl TrialRecord {
             .filter(|(_, w)| w.iter().all(|f| f.qp_status != DISCARDED))
             .map(|(k, w)| (k + 1, w[1].phi.iter().zip(&w[0].phi).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt()))
             .collect();
-        let Some(&(frame, norm_n)) = changes.iter().fold(None, |best: Option<&(usize, f64)>, c| match best {
-            Some(b) if b.1 >= c.1 => Some(b),
-            _ => Some(c),
-        }) else {
-            return Ok(None);
-        };
+        // The first of equal largest changes.
+        let (frame, norm_n) = changes.iter().copied().reduce(|b, c| if b.1 >= c.1 { b } else { c })?;
         let (now, before) = (&self.frames[frame].phi, &self.frames[frame - 1].phi);
         let (muscle, muscle_change_n) = now
             .iter()
@@ -385,7 +386,7 @@ impl TrialRecord {
         let mut sizes: Vec<f64> = changes.iter().map(|c| c.1).collect();
         sizes.sort_by(f64::total_cmp);
         let median_n = median_of_sorted(&sizes);
-        Ok(Some(ForceChange { frame, norm_n, muscle, muscle_change_n, median_n }))
+        Some(ForceChange { frame, norm_n, muscle, muscle_change_n, median_n })
     }
 }
 
