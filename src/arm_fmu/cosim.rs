@@ -7,6 +7,7 @@
 //! `doStep(t, h)` the importer sets y, u and F_ext for time t + h, and the
 //! outputs after the call describe t + h.
 use crate::cosim::{CoSimModel, ModelError, StepError, VariableTable};
+use crate::estimator::joint_pt::JointPt;
 use crate::estimator::pipeline::{Estimator, EstimatorError, EstimatorOptions, StepInput};
 use crate::estimator::qp::QpMode;
 use crate::model::Model;
@@ -188,90 +189,74 @@ impl ArmStiffnessModel {
         }
     }
 
-    fn float_slot(&self, var: usize, element: usize) -> Result<f64, ModelError> {
+    /// Where the Float64 variable `var`'s elements are (None: not a Float64 variable here).
+    fn float_source(&self, var: usize) -> Option<FloatSource<'_>> {
         let i = &self.arm.idx;
-        let unknown = || ModelError::UnknownVariable { var, element };
-        let at = |v: &[f64]| v.get(element).copied().ok_or_else(unknown);
-        let scalar = |x: f64| if element == 0 { Ok(x) } else { Err(unknown()) };
         let s = &self.settings;
-        if var == i.gamma {
-            return scalar(s.gamma);
-        } else if var == i.cutoff_hz {
-            return scalar(s.cutoff_hz);
-        } else if var == i.height {
-            return scalar(s.height);
-        } else if var == i.mass {
-            return scalar(s.mass);
-        } else if var == i.y {
-            return at(&self.inputs.y);
-        } else if var == i.u {
-            return at(&self.inputs.u);
-        } else if var == i.f_ext {
-            return at(&self.inputs.f_ext);
+        let inputs = [(i.y, &self.inputs.y), (i.u, &self.inputs.u), (i.f_ext, &self.inputs.f_ext)];
+        if let Some(&(_, v)) = inputs.iter().find(|(k, _)| *k == var) {
+            return Some(FloatSource::Slice(v));
+        }
+        let parameters = [(i.gamma, s.gamma), (i.cutoff_hz, s.cutoff_hz), (i.height, s.height), (i.mass, s.mass)];
+        if let Some(&(_, x)) = parameters.iter().find(|(k, _)| *k == var) {
+            return Some(FloatSource::Scalar(x));
         }
         let Some(est) = &self.estimator else {
             // Before initialisation the calculated outputs are not computed yet: 0.
-            return if self.is_float_output(var) && element < self.len(var) {
-                Ok(0.0)
-            } else {
-                Err(unknown())
-            };
+            return self.is_float_output(var).then(|| FloatSource::Zeros(self.len(var)));
         };
         let o = est.output();
-        let nq = self.arm.nq;
-        let pt = |f: fn(&crate::estimator::joint_pt::JointPt) -> f64| {
-            o.joint_pt.get(element).map(f).ok_or_else(unknown)
-        };
-        let mat = |m: &nalgebra::DMatrix<f64>| {
-            // Row-major elements R[i,j] ↔ element i·nq + j.
-            if element < nq * nq {
-                Ok(m[(element / nq, element % nq)])
-            } else {
-                Err(unknown())
+        let slices = [
+            (i.q, &o.q),
+            (i.qd, &o.qd),
+            (i.tau, &o.tau),
+            (i.contact_force, &o.contact_force),
+            (i.phi, &o.phi),
+            (i.phi_min, &o.phi_min),
+            (i.phi_max, &o.phi_max),
+            (i.phi_emg, &o.phi_emg),
+        ];
+        if let Some(&(_, v)) = slices.iter().find(|(k, _)| *k == var) {
+            return Some(FloatSource::Slice(v.as_slice()));
+        }
+        let matrices = [(i.r, &o.r), (i.r_min, &o.r_min), (i.r_max, &o.r_max)];
+        if let Some(&(_, m)) = matrices.iter().find(|(k, _)| *k == var) {
+            return Some(FloatSource::Matrix(m));
+        }
+        let pt: [(usize, PtField); 4] = [
+            (i.kappa, |p| p.kappa),
+            (i.c_crit_low, |p| p.c_crit_low),
+            (i.c_crit_high, |p| p.c_crit_high),
+            (i.damping_ratio, |p| p.damping_ratio),
+        ];
+        if let Some(&(_, f)) = pt.iter().find(|(k, _)| *k == var) {
+            return Some(FloatSource::Pt(&o.joint_pt, f));
+        }
+        let scalars = [
+            (i.torque_residual, o.torque_residual),
+            (i.torque_norm, o.torque_norm),
+            (i.ik_residual, o.ik_residual),
+            (i.cond_w, o.cond_w),
+        ];
+        scalars.iter().find(|(k, _)| *k == var).map(|&(_, x)| FloatSource::Scalar(x))
+    }
+
+    /// Elements `first..first + out.len()` of `var` into `out`, as the importer reads them.
+    fn float_run(&self, var: usize, first: usize, out: &mut [f64]) -> Result<(), ModelError> {
+        let source = self.float_source(var).ok_or(ModelError::UnknownVariable { var, element: first })?;
+        let n = source.len(self.arm.nq);
+        if first + out.len() > n {
+            return Err(ModelError::UnknownVariable { var, element: first.max(n) });
+        }
+        source.copy(self.arm.nq, first, out);
+        // The estimator never publishes NaN after a successful step; cond_w is NaN only
+        // before the first one, which initialisation takes.
+        for x in out.iter_mut() {
+            if !x.is_finite() {
+                *x = 0.0;
             }
-        };
-        let x = if var == i.q {
-            at(&o.q)
-        } else if var == i.qd {
-            at(&o.qd)
-        } else if var == i.tau {
-            at(&o.tau)
-        } else if var == i.contact_force {
-            at(&o.contact_force)
-        } else if var == i.phi {
-            at(&o.phi)
-        } else if var == i.phi_min {
-            at(&o.phi_min)
-        } else if var == i.phi_max {
-            at(&o.phi_max)
-        } else if var == i.phi_emg {
-            at(&o.phi_emg)
-        } else if var == i.r {
-            mat(&o.r)
-        } else if var == i.r_min {
-            mat(&o.r_min)
-        } else if var == i.r_max {
-            mat(&o.r_max)
-        } else if var == i.kappa {
-            pt(|p| p.kappa)
-        } else if var == i.c_crit_low {
-            pt(|p| p.c_crit_low)
-        } else if var == i.c_crit_high {
-            pt(|p| p.c_crit_high)
-        } else if var == i.damping_ratio {
-            pt(|p| p.damping_ratio)
-        } else if var == i.torque_residual {
-            scalar(o.torque_residual)
-        } else if var == i.torque_norm {
-            scalar(o.torque_norm)
-        } else if var == i.ik_residual {
-            scalar(o.ik_residual)
-        } else if var == i.cond_w {
-            scalar(o.cond_w)
-        } else {
-            Err(unknown())
-        }?;
-        Ok(x)
+        }
+        Ok(())
     }
 
     fn is_float_output(&self, var: usize) -> bool {
@@ -323,6 +308,53 @@ fn invalid(name: String, value: impl ToString, reason: &str) -> ModelError {
     }
 }
 
+/// One value of a joint's PT analysis.
+type PtField = fn(&JointPt) -> f64;
+
+/// Where a Float64 variable's elements are (`ArmStiffnessModel::float_source`).
+enum FloatSource<'a> {
+    Slice(&'a [f64]),
+    /// nq × nq, FMI elements row-major: R[i,j] is element i·nq + j.
+    Matrix(&'a nalgebra::DMatrix<f64>),
+    /// One value per joint.
+    Pt(&'a [JointPt], PtField),
+    Scalar(f64),
+    /// An output before initialisation computed it, of this many elements.
+    Zeros(usize),
+}
+
+impl FloatSource<'_> {
+    fn len(&self, nq: usize) -> usize {
+        match self {
+            FloatSource::Slice(v) => v.len(),
+            FloatSource::Matrix(_) => nq * nq,
+            FloatSource::Pt(p, _) => p.len(),
+            FloatSource::Scalar(_) => 1,
+            FloatSource::Zeros(n) => *n,
+        }
+    }
+
+    /// Elements `first..first + out.len()`, which the caller checked are within `len`.
+    fn copy(&self, nq: usize, first: usize, out: &mut [f64]) {
+        match self {
+            FloatSource::Slice(v) => out.copy_from_slice(&v[first..first + out.len()]),
+            FloatSource::Matrix(m) => {
+                for (k, o) in out.iter_mut().enumerate() {
+                    let e = first + k;
+                    *o = m[(e / nq, e % nq)];
+                }
+            }
+            FloatSource::Pt(p, f) => {
+                for (o, j) in out.iter_mut().zip(&p[first..]) {
+                    *o = f(j);
+                }
+            }
+            FloatSource::Scalar(x) => out.fill(*x),
+            FloatSource::Zeros(_) => out.fill(0.0),
+        }
+    }
+}
+
 impl CoSimModel for ArmStiffnessModel {
     fn variables(&self) -> &VariableTable {
         &self.arm.table
@@ -333,31 +365,40 @@ impl CoSimModel for ArmStiffnessModel {
     }
 
     fn get_float64(&self, var: usize, element: usize) -> Result<f64, ModelError> {
-        let x = self.float_slot(var, element)?;
-        // The estimator never publishes NaN after a successful step; cond_w is NaN only
-        // before the first one, which initialisation takes.
-        Ok(if x.is_finite() { x } else { 0.0 })
+        let mut x = [0.0];
+        self.float_run(var, element, &mut x)?;
+        Ok(x[0])
+    }
+
+    fn get_float64_run(&self, var: usize, first: usize, out: &mut [f64]) -> Result<(), ModelError> {
+        self.float_run(var, first, out)
     }
 
     fn check_float64(&self, var: usize, element: usize, value: f64) -> Result<(), ModelError> {
+        self.check_float64_run(var, element, &[value])
+    }
+
+    fn check_float64_run(&self, var: usize, first: usize, values: &[f64]) -> Result<(), ModelError> {
         let i = &self.arm.idx;
         let v = self
             .arm
             .table
             .get(var)
-            .ok_or(ModelError::UnknownVariable { var, element })?;
-        if element >= v.element_count() || v.kind != crate::cosim::Kind::Float64 {
-            return Err(ModelError::UnknownVariable { var, element });
+            .ok_or(ModelError::UnknownVariable { var, element: first })?;
+        let n = v.element_count();
+        if first + values.len() > n || v.kind != crate::cosim::Kind::Float64 {
+            return Err(ModelError::UnknownVariable { var, element: first.max(n) });
         }
-        // The name is formatted only for an error: a String per set value was ~2 % of a doStep
+        // Names are formatted only for an error: a String per set value was ~2 % of a doStep
         // (54 inputs) and allocated on every step.
-        let name = || self.name(var, element);
         if [i.gamma, i.cutoff_hz, i.height, i.mass].contains(&var) {
-            if !value.is_finite() {
-                return Err(invalid(name(), value, "not a finite number"));
-            }
-            if value <= 0.0 {
-                return Err(invalid(name(), value, "must be > 0"));
+            for (k, &value) in values.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(invalid(self.name(var, first + k), value, "not a finite number"));
+                }
+                if value <= 0.0 {
+                    return Err(invalid(self.name(var, first + k), value, "must be > 0"));
+                }
             }
             return Ok(());
         }
@@ -366,27 +407,36 @@ impl CoSimModel for ArmStiffnessModel {
             // them (discard, naming the input), so the importer can retry with good values.
             return Ok(());
         }
-        Err(ModelError::NotSettable { name: name() })
+        Err(ModelError::NotSettable { name: self.name(var, first) })
     }
 
     fn set_float64(&mut self, var: usize, element: usize, value: f64) -> Result<(), ModelError> {
-        self.check_float64(var, element, value)?;
+        self.set_float64_run(var, element, &[value])
+    }
+
+    fn set_float64_run(&mut self, var: usize, first: usize, values: &[f64]) -> Result<(), ModelError> {
+        self.check_float64_run(var, first, values)?;
+        if values.is_empty() {
+            return Ok(());
+        }
         let i = self.arm.idx;
         let s = &mut self.settings;
+        let to = first..first + values.len();
+        // check_float64_run let through only these variables, each scalar parameter with one value.
         if var == i.gamma {
-            s.gamma = value;
+            s.gamma = values[0];
         } else if var == i.cutoff_hz {
-            s.cutoff_hz = value;
+            s.cutoff_hz = values[0];
         } else if var == i.height {
-            s.height = value;
+            s.height = values[0];
         } else if var == i.mass {
-            s.mass = value;
+            s.mass = values[0];
         } else if var == i.y {
-            self.inputs.y[element] = value;
+            self.inputs.y[to].copy_from_slice(values);
         } else if var == i.u {
-            self.inputs.u[element] = value;
+            self.inputs.u[to].copy_from_slice(values);
         } else if var == i.f_ext {
-            self.inputs.f_ext[element] = value;
+            self.inputs.f_ext[to].copy_from_slice(values);
         }
         Ok(())
     }
@@ -819,6 +869,109 @@ mod tests {
         assert_eq!(outputs(&m), before, "state and outputs unchanged");
         set_frame(&mut m, &trial.y[1]);
         m.do_step(0.0, h).unwrap();
+    }
+
+    /// Every Float64 variable read whole, in part and element by element is its own source: the
+    /// inputs and parameters as set, the estimator's outputs (R row-major, one PT value a joint).
+    #[test]
+    fn every_float64_variable_reads_its_own_source_whole_in_part_and_by_element() {
+        let trial = default_trial();
+        let mut m = model();
+        set_frame(&mut m, &trial.y[0]);
+        m.initialize(0.0).unwrap();
+        set_frame(&mut m, &trial.y[1]);
+        m.do_step(trial.time[0], trial.time[1] - trial.time[0]).unwrap();
+        let i = *m.idx();
+        let nq = m.arm.nq;
+        let o = m.estimator.as_ref().unwrap().output();
+        let row_major = |a: &nalgebra::DMatrix<f64>| (0..nq * nq).map(|e| a[(e / nq, e % nq)]).collect::<Vec<_>>();
+        let pt = |f: PtField| o.joint_pt.iter().map(f).collect::<Vec<_>>();
+        let s = m.settings;
+        let expected: Vec<(usize, Vec<f64>)> = vec![
+            (i.gamma, vec![s.gamma]),
+            (i.cutoff_hz, vec![s.cutoff_hz]),
+            (i.height, vec![s.height]),
+            (i.mass, vec![s.mass]),
+            (i.y, m.inputs.y.clone()),
+            (i.u, m.inputs.u.clone()),
+            (i.f_ext, m.inputs.f_ext.clone()),
+            (i.q, o.q.as_slice().to_vec()),
+            (i.qd, o.qd.as_slice().to_vec()),
+            (i.tau, o.tau.as_slice().to_vec()),
+            (i.contact_force, o.contact_force.as_slice().to_vec()),
+            (i.phi, o.phi.as_slice().to_vec()),
+            (i.phi_min, o.phi_min.as_slice().to_vec()),
+            (i.phi_max, o.phi_max.as_slice().to_vec()),
+            (i.phi_emg, o.phi_emg.as_slice().to_vec()),
+            (i.r, row_major(&o.r)),
+            (i.r_min, row_major(&o.r_min)),
+            (i.r_max, row_major(&o.r_max)),
+            (i.kappa, pt(|p| p.kappa)),
+            (i.c_crit_low, pt(|p| p.c_crit_low)),
+            (i.c_crit_high, pt(|p| p.c_crit_high)),
+            (i.damping_ratio, pt(|p| p.damping_ratio)),
+            (i.torque_residual, vec![o.torque_residual]),
+            (i.torque_norm, vec![o.torque_norm]),
+            (i.ik_residual, vec![o.ik_residual]),
+            (i.cond_w, vec![o.cond_w]),
+        ];
+        let floats: Vec<usize> = (0..m.arm.table.len())
+            .filter(|&v| v != i.time && m.arm.table.get(v).unwrap().kind == crate::cosim::Kind::Float64)
+            .collect();
+        let mut listed: Vec<usize> = expected.iter().map(|(v, _)| *v).collect();
+        listed.sort_unstable();
+        assert_eq!(listed, floats, "every Float64 variable is checked");
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for (var, want) in &expected {
+            let name = &m.arm.table.get(*var).unwrap().name;
+            let n = want.len();
+            assert_eq!(m.len(*var), n, "{name}");
+            assert!(want.iter().all(|x| x.is_finite()), "{name}: {want:?}");
+            let mut whole = vec![f64::NAN; n];
+            m.get_float64_run(*var, 0, &mut whole).unwrap();
+            assert_eq!(bits(&whole), bits(want), "{name} whole");
+            let single: Vec<f64> = (0..n).map(|e| m.get_float64(*var, e).unwrap()).collect();
+            assert_eq!(bits(&single), bits(want), "{name} by element");
+            if n > 2 {
+                let mut part = vec![f64::NAN; n - 2];
+                m.get_float64_run(*var, 1, &mut part).unwrap();
+                assert_eq!(bits(&part), bits(&want[1..n - 1]), "{name} in part");
+            }
+            // A run past the end names the first element that is not there.
+            let mut over = vec![0.0; n];
+            let err = m.get_float64_run(*var, 1, &mut over).unwrap_err();
+            assert_eq!(err, ModelError::UnknownVariable { var: *var, element: n }, "{name}");
+        }
+    }
+
+    #[test]
+    fn runs_of_inputs_set_what_single_elements_do_and_refuse_what_they_refuse() {
+        let (mut a, mut b) = (model(), model());
+        let i = *a.idx();
+        let y: Vec<f64> = (0..15).map(|k| 0.01 * k as f64 - 0.05).collect();
+        a.set_float64_run(i.y, 0, &y).unwrap();
+        a.set_float64_run(i.u, 5, &[0.1, 0.2, 0.3]).unwrap();
+        for (k, &v) in y.iter().enumerate() {
+            b.set_float64(i.y, k, v).unwrap();
+        }
+        for (k, v) in [0.1, 0.2, 0.3].into_iter().enumerate() {
+            b.set_float64(i.u, 5 + k, v).unwrap();
+        }
+        assert_eq!(a.inputs.y, b.inputs.y);
+        assert_eq!(a.inputs.u, b.inputs.u);
+        assert_eq!(a.inputs.u[4..9], [b.inputs.u[4], 0.1, 0.2, 0.3, b.inputs.u[8]]);
+        // Past the end: the first element that is not there is named, and nothing changes.
+        let before = a.inputs.y.clone();
+        assert_eq!(a.set_float64_run(i.y, 10, &[9.0; 6]), Err(ModelError::UnknownVariable { var: i.y, element: 15 }));
+        assert_eq!(a.inputs.y, before);
+        // A parameter holds one value; a bad one is named with its value.
+        a.set_float64_run(i.gamma, 0, &[20.0]).unwrap();
+        assert_eq!(a.get_float64(i.gamma, 0).unwrap(), 20.0);
+        assert_eq!(a.set_float64_run(i.gamma, 0, &[20.0, 21.0]), Err(ModelError::UnknownVariable { var: i.gamma, element: 1 }));
+        let e = a.set_float64_run(i.mass, 0, &[-70.0]).unwrap_err();
+        assert!(e.to_string().contains("mass") && e.to_string().contains("-70"), "{e}");
+        assert!(matches!(a.set_float64_run(i.phi, 0, &[0.0; 39]), Err(ModelError::NotSettable { .. })));
+        assert_eq!(a.get_float64(i.gamma, 0).unwrap(), 20.0);
     }
 
     #[test]

@@ -98,6 +98,34 @@ pub trait CoSimModel: Send {
 
     fn set_float64(&mut self, var: usize, element: usize, value: f64) -> Result<(), ModelError>;
 
+    /// Elements `first..first + out.len()` of `var` into `out`, each what `get_float64` gives
+    /// (the default asks for them one by one). The FMI layer reads a whole FMI 3 array, or a run
+    /// of consecutive FMI 2 value references within one variable, in one call: a model whose
+    /// per-element lookup costs more than a copy overrides this.
+    fn get_float64_run(&self, var: usize, first: usize, out: &mut [f64]) -> Result<(), ModelError> {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = self.get_float64(var, first + k)?;
+        }
+        Ok(())
+    }
+
+    /// Whether `set_float64_run(var, first, values)` would be accepted, without changing
+    /// anything: the first element `check_float64` refuses, as it would refuse it.
+    fn check_float64_run(&self, var: usize, first: usize, values: &[f64]) -> Result<(), ModelError> {
+        for (k, &x) in values.iter().enumerate() {
+            self.check_float64(var, first + k, x)?;
+        }
+        Ok(())
+    }
+
+    /// Sets elements `first..first + values.len()` of `var`, as `set_float64` would one by one.
+    fn set_float64_run(&mut self, var: usize, first: usize, values: &[f64]) -> Result<(), ModelError> {
+        for (k, &x) in values.iter().enumerate() {
+            self.set_float64(var, first + k, x)?;
+        }
+        Ok(())
+    }
+
     fn get_int32(&self, var: usize, element: usize) -> Result<i32, ModelError> {
         Err(ModelError::UnknownVariable { var, element })
     }

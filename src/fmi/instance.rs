@@ -5,7 +5,7 @@ use std::ffi::CString;
 
 use super::logging::{Logger, Severity};
 use super::state_machine::{allowed, may_set, Call, FmiVersion, Phase};
-use crate::cosim::{Causality, CoSimModel, Kind, ModelError};
+use crate::cosim::{Causality, CoSimModel, Kind, ModelError, VariableTable};
 
 /// Marks a pointer as ours, so a foreign or FMI-version-mismatched pointer is
 /// rejected instead of being used.
@@ -273,11 +273,31 @@ impl Instance {
         n_values: usize,
         mut f: impl FnMut(&Self, usize, usize, usize) -> Result<(), Severity>,
     ) -> Result<(), Severity> {
+        self.for_each_run(vrs, kind, n_values, |me, var, first, k0, len| {
+            (0..len).try_for_each(|j| f(me, var, first + j, k0 + j))
+        })
+    }
+
+    /// What `vrs` addresses as runs of consecutive elements of one variable, in order, for either
+    /// version: `f(self, var, first element, first value index, length)`. A run is a whole FMI 3
+    /// array, or consecutive FMI 2 value references within one variable (an importer's y[1..15]),
+    /// so a model copies it at once instead of being asked element by element (a lookup each of
+    /// 54 inputs was 6 % of a doStep). Checks FMI 3 value counts.
+    fn for_each_run(
+        &self,
+        vrs: &[u32],
+        kind: Kind,
+        n_values: usize,
+        mut f: impl FnMut(&Self, usize, usize, usize, usize) -> Result<(), Severity>,
+    ) -> Result<(), Severity> {
         match self.version {
             FmiVersion::Fmi2 => {
-                for (k, &vr) in vrs.iter().enumerate() {
-                    let (var, e) = self.element2(vr, kind)?;
-                    f(self, var, e, k)?;
+                let mut k = 0;
+                while k < vrs.len() {
+                    let (var, first) = self.element2(vrs[k], kind)?;
+                    let len = fmi2_run_length(self.model.variables(), vrs, k, var, first);
+                    f(self, var, first, k, len)?;
+                    k += len;
                 }
             }
             FmiVersion::Fmi3 => {
@@ -296,10 +316,8 @@ impl Instance {
                 let mut k = 0;
                 for &vr in vrs {
                     let (var, n) = self.variable3(vr, kind)?;
-                    for e in 0..n {
-                        f(self, var, e, k)?;
-                        k += 1;
-                    }
+                    f(self, var, 0, k, n)?;
+                    k += n;
                 }
             }
         }
@@ -316,13 +334,14 @@ impl Instance {
             return s;
         }
         let indep = self.model.variables().independent_index();
-        let r = self.for_each_element(vrs, Kind::Float64, out.len(), |me, var, e, k| {
-            out[k] = if var == indep {
-                me.time
+        let r = self.for_each_run(vrs, Kind::Float64, out.len(), |me, var, first, k0, len| {
+            let out = &mut out[k0..k0 + len];
+            if var == indep {
+                out.fill(me.time);
+                Ok(())
             } else {
-                me.model.get_float64(var, e).map_err(|x| me.model_err(x))?
-            };
-            Ok(())
+                me.model.get_float64_run(var, first, out).map_err(|x| me.model_err(x))
+            }
         });
         r.err().unwrap_or(Severity::Ok)
     }
@@ -405,26 +424,42 @@ impl Instance {
         vrs: &[u32],
         mut f: impl FnMut(&mut dyn CoSimModel, usize, usize, usize) -> Result<(), ModelError>,
     ) -> Severity {
-        let mut k = 0;
-        for &vr in vrs {
+        self.apply_runs(vrs, |m, var, first, k0, len| {
+            (0..len).try_for_each(|j| f(m, var, first + j, k0 + j))
+        })
+    }
+
+    /// `apply` by the runs of [`for_each_run`](Self::for_each_run):
+    /// `f(model, var, first element, first value index, length)`.
+    fn apply_runs(
+        &mut self,
+        vrs: &[u32],
+        mut f: impl FnMut(&mut dyn CoSimModel, usize, usize, usize, usize) -> Result<(), ModelError>,
+    ) -> Severity {
+        // i: the value reference, k: the value (an FMI 3 reference holds a whole array).
+        let (mut i, mut k) = (0, 0);
+        while i < vrs.len() {
             let table = self.model.variables();
-            let (var, first, n) = match self.version {
-                FmiVersion::Fmi2 => match table.from_fmi2_vr(vr) {
-                    Some((v, e)) => (v, e, 1),
-                    None => continue,
+            // Validated by the first pass, so every reference resolves.
+            let (var, first, n, refs) = match self.version {
+                FmiVersion::Fmi2 => match table.from_fmi2_vr(vrs[i]) {
+                    Some((v, e)) => {
+                        let n = fmi2_run_length(table, vrs, i, v, e);
+                        (v, e, n, n)
+                    }
+                    None => return Severity::Error,
                 },
-                FmiVersion::Fmi3 => match table.from_fmi3_vr(vr) {
-                    Some(v) => (v, 0, table.get(v).map(|x| x.element_count()).unwrap_or(0)),
-                    None => continue,
+                FmiVersion::Fmi3 => match table.from_fmi3_vr(vrs[i]) {
+                    Some(v) => (v, 0, table.get(v).map(|x| x.element_count()).unwrap_or(0), 1),
+                    None => return Severity::Error,
                 },
             };
             let is_input = table.get(var).map(|v| v.causality) == Some(Causality::Input);
-            for e in first..first + n {
-                if let Err(err) = f(self.model.as_mut(), var, e, k) {
-                    return self.model_err(err);
-                }
-                k += 1;
+            if let Err(err) = f(self.model.as_mut(), var, first, k, n) {
+                return self.model_err(err);
             }
+            i += refs;
+            k += n;
             if !is_input {
                 self.needs_init = true;
             }
@@ -438,27 +473,30 @@ impl Instance {
     /// the next step, naming the input. The whole call is validated first, so
     /// a rejected call changes nothing.
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Severity {
-        let r = self.for_each_element(vrs, Kind::Float64, values.len(), |me, var, e, k| {
-            me.check_settable(var, e)?;
-            let x = values[k];
+        let r = self.for_each_run(vrs, Kind::Float64, values.len(), |me, var, first, k0, len| {
+            me.check_settable(var, first)?;
+            let xs = &values[k0..k0 + len];
             let v = me.model.variables().get(var).ok_or(Severity::Error)?;
-            if !x.is_finite() && v.causality != Causality::Input {
-                return Err(me.fail(
-                    Severity::Error,
-                    &format!("{} = {x} rejected: not a finite number", v.element_name(e)),
-                ));
+            if v.causality != Causality::Input {
+                if let Some((j, x)) = xs.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                    return Err(me.fail(
+                        Severity::Error,
+                        &format!("{} = {x} rejected: not a finite number", v.element_name(first + j)),
+                    ));
+                }
             }
             me.model
-                .check_float64(var, e, x)
+                .check_float64_run(var, first, xs)
                 .map_err(|err| me.model_err(err))?;
-            if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+            let outside = |x: f64| v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m);
+            if let Some((j, x)) = xs.iter().enumerate().find(|(_, &x)| outside(x)) {
                 let (lo, hi) = (
                     v.min.unwrap_or(f64::NEG_INFINITY),
                     v.max.unwrap_or(f64::INFINITY),
                 );
                 return Err(me.fail(
                     Severity::Error,
-                    &format!("{} = {x} rejected: outside [{lo}, {hi}]", v.element_name(e)),
+                    &format!("{} = {x} rejected: outside [{lo}, {hi}]", v.element_name(first + j)),
                 ));
             }
             Ok(())
@@ -466,7 +504,7 @@ impl Instance {
         if let Err(s) = r {
             return s;
         }
-        self.apply(vrs, |m, var, e, k| m.set_float64(var, e, values[k]))
+        self.apply_runs(vrs, |m, var, first, k0, len| m.set_float64_run(var, first, &values[k0..k0 + len]))
     }
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Severity {
@@ -675,6 +713,18 @@ impl<'a> Reader<'a> {
     }
 }
 
+/// How many value references from `vrs[start]` (which is element `first` of `var`) address
+/// consecutive elements of `var`: 1 at least.
+fn fmi2_run_length(table: &VariableTable, vrs: &[u32], start: usize, var: usize, first: usize) -> usize {
+    let count = table.get(var).map_or(1, |v| v.element_count());
+    let mut len = 1;
+    // vrs[start] + len stays below the table's scalar count (first + len < count), so no overflow.
+    while first + len < count && vrs.get(start + len) == Some(&(vrs[start] + len as u32)) {
+        len += 1;
+    }
+    len
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -832,7 +882,11 @@ mod tests {
         y: [f64; 2],
         gain: f64,
         r: [f64; 4],
+        /// The runs the layer handed over: ('g' get or 's' set, variable, first element, length).
+        runs: RunLog,
     }
+
+    type RunLog = std::sync::Arc<std::sync::Mutex<Vec<(char, usize, usize, usize)>>>;
 
     impl ArrayModel {
         fn new() -> Self {
@@ -847,7 +901,7 @@ mod tests {
                 UnitDefinitions::standard(),
             )
             .unwrap();
-            ArrayModel { table, y: [0.0; 2], gain: 1.0, r: [0.0; 4] }
+            ArrayModel { table, y: [0.0; 2], gain: 1.0, r: [0.0; 4], runs: Default::default() }
         }
     }
 
@@ -868,6 +922,20 @@ mod tests {
                 1 => self.y[e] = value,
                 2 => self.gain = value,
                 _ => return Err(ModelError::NotSettable { name: format!("#{var}") }),
+            }
+            Ok(())
+        }
+        fn get_float64_run(&self, var: usize, first: usize, out: &mut [f64]) -> Result<(), ModelError> {
+            self.runs.lock().unwrap().push(('g', var, first, out.len()));
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = self.get_float64(var, first + k)?;
+            }
+            Ok(())
+        }
+        fn set_float64_run(&mut self, var: usize, first: usize, values: &[f64]) -> Result<(), ModelError> {
+            self.runs.lock().unwrap().push(('s', var, first, values.len()));
+            for (k, &x) in values.iter().enumerate() {
+                self.set_float64(var, first + k, x)?;
             }
             Ok(())
         }
@@ -894,12 +962,55 @@ mod tests {
     }
 
     fn array_instance(version: FmiVersion) -> Instance {
+        array_instance_with_runs(version).0
+    }
+
+    /// The instance, started, and the log of the runs its model is handed from here on.
+    fn array_instance_with_runs(version: FmiVersion) -> (Instance, RunLog) {
         let logger = Logger::fmi3(None, std::ptr::null_mut(), false);
-        let mut i = Instance::new(version, "a", "{a}", logger, Box::new(ArrayModel::new()));
+        let model = ArrayModel::new();
+        let runs = model.runs.clone();
+        let mut i = Instance::new(version, "a", "{a}", logger, Box::new(model));
         i.setup_experiment(0.0, None);
         i.enter_initialization_mode();
         assert_eq!(i.exit_initialization_mode(), Severity::Ok);
-        i
+        runs.lock().unwrap().clear();
+        (i, runs)
+    }
+
+    #[test]
+    fn consecutive_fmi2_references_reach_the_model_as_one_run_per_variable() {
+        // FMI 2: time 0, y[1] 1, y[2] 2, gain 3, R[1,1]..R[2,2] 4..7.
+        let (mut a, runs) = array_instance_with_runs(FmiVersion::Fmi2);
+        // 1, 2, 3 are consecutive references but 3 is another variable; 2, 1 run backwards.
+        assert_eq!(a.set_float64(&[1, 2, 3, 2, 1], &[1.0, 2.0, 10.0, 5.0, 4.0]), Severity::Ok);
+        assert_eq!(*runs.lock().unwrap(), [('s', 1, 0, 2), ('s', 2, 0, 1), ('s', 1, 1, 1), ('s', 1, 0, 1)]);
+        assert_eq!(a.do_step(0.0, 0.1), Severity::Ok);
+        runs.lock().unwrap().clear();
+        // y = [4, 5], gain 10: R = [40, 80, 50, 100]. Time is the layer's; y[2] runs into gain and R.
+        let mut out = [0.0; 8];
+        assert_eq!(a.get_float64(&[0, 2, 3, 4, 5, 6, 7, 5], &mut out), Severity::Ok);
+        assert_eq!(out, [0.1, 5.0, 10.0, 40.0, 80.0, 50.0, 100.0, 80.0]);
+        assert_eq!(*runs.lock().unwrap(), [('g', 1, 1, 1), ('g', 2, 0, 1), ('g', 3, 0, 4), ('g', 3, 1, 1)]);
+        // A rejected reference anywhere in the call leaves every value as it was.
+        assert_eq!(a.set_float64(&[1, 2, 4], &[7.0, 7.0, 7.0]), Severity::Error, "R is an output");
+        let mut y = [0.0; 2];
+        assert_eq!(a.get_float64(&[1, 2], &mut y), Severity::Ok);
+        assert_eq!(y, [4.0, 5.0]);
+    }
+
+    #[test]
+    fn fmi3_arrays_reach_the_model_as_one_run_each() {
+        // FMI 3: y is vr 1 with two values, gain vr 2, R vr 3 with four (row-major).
+        let (mut b, runs) = array_instance_with_runs(FmiVersion::Fmi3);
+        assert_eq!(b.set_float64(&[2, 1, 1], &[10.0, 1.0, 2.0, 4.0, 5.0]), Severity::Ok);
+        assert_eq!(*runs.lock().unwrap(), [('s', 2, 0, 1), ('s', 1, 0, 2), ('s', 1, 0, 2)]);
+        assert_eq!(b.do_step(0.0, 0.1), Severity::Ok);
+        runs.lock().unwrap().clear();
+        let mut out = [0.0; 7];
+        assert_eq!(b.get_float64(&[3, 0, 1], &mut out), Severity::Ok);
+        assert_eq!(out, [40.0, 80.0, 50.0, 100.0, 0.1, 4.0, 5.0]);
+        assert_eq!(*runs.lock().unwrap(), [('g', 3, 0, 4), ('g', 1, 0, 2)]);
     }
 
     #[test]
