@@ -18,9 +18,8 @@ use nalgebra::{DMatrix, DVector};
 /// Scratch buffers for one scalar at a time (sized for all motions).
 #[derive(Clone, Debug)]
 pub struct ScalarScratch {
-    pub(crate) rel: Vec<usize>,
-    /// Per body (index `bodies.len()` for ground), the motions that move it, ascending: what
-    /// `rel` becomes for a marker on that body (a copy instead of a test of every motion).
+    /// Per body (index `bodies.len()` for ground), the motions that move it, ascending: the
+    /// motions a marker on that body depends on (a lookup instead of a test of every motion).
     moving: Vec<Vec<usize>>,
     pub(crate) d0: Vec<V3>,
     pub(crate) d1: Vec<V3>,
@@ -37,7 +36,7 @@ impl ScalarScratch {
         let ne = model.elems.len();
         let bodies = (0..model.bodies.len()).map(Some).chain([None]);
         let moving = bodies.map(|b| (0..ne).filter(|&k| model.moves(k, b)).collect()).collect();
-        ScalarScratch { rel: Vec::with_capacity(ne), moving, d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne], cross: vec![V3::zeros(); ne * ne], cached: None }
+        ScalarScratch { moving, d0: vec![V3::zeros(); ne], d1: vec![V3::zeros(); ne], g: vec![0.0; ne], h: vec![0.0; ne * ne], cross: vec![V3::zeros(); ne * ne], cached: None }
     }
 }
 
@@ -59,9 +58,10 @@ pub(crate) fn marker_coordinates(
             MarkerCoordinateKind::Position { marker, .. } => model.markers[*marker].body,
             MarkerCoordinateKind::Orientation { body, .. } => *body,
         };
-        s.rel.clear();
-        s.rel.extend_from_slice(&s.moving[body.unwrap_or(model.bodies.len())]);
-        let r = s.rel.len();
+        // Borrowed, not copied into a scratch list: a memcpy call per marker coordinate and
+        // inverse-kinematics iteration (~128 a step).
+        let rel: &[usize] = &s.moving[body.unwrap_or(model.bodies.len())];
+        let r = rel.len();
         let want_h = hy.is_some();
         // y alone (a start the inverse kinematics only tests): no derivatives.
         let want_w = w.is_some() || want_h;
@@ -79,13 +79,13 @@ pub(crate) fn marker_coordinates(
                     None => true,
                 };
                 if fresh {
-                    for (a, &k) in s.rel.iter().enumerate() {
+                    for (a, &k) in rel.iter().enumerate() {
                         s.d0[a] = fk.point_derivative(model, k, &p);
                     }
                     if want_h {
-                        for a in 0..r {
-                            let rot = model.elems[s.rel[a]].kind == ElemKind::Rotation;
-                            let ax = fk.axis[s.rel[a]];
+                        for (a, &k) in rel.iter().enumerate() {
+                            let rot = model.elems[k].kind == ElemKind::Rotation;
+                            let ax = fk.axis[k];
                             for b in a..r {
                                 s.cross[a * r + b] = if rot { ax.cross(&s.d0[b]) } else { V3::zeros() };
                             }
@@ -119,7 +119,7 @@ pub(crate) fn marker_coordinates(
                 let c0: V3 = rrel.column(col0).into();
                 let c1: V3 = rrel.column(col1).into();
                 if want_w {
-                    for (a, &k) in s.rel.iter().enumerate() {
+                    for (a, &k) in rel.iter().enumerate() {
                         let (e0, e1) = if model.elems[k].kind == ElemKind::Rotation { (fk.axis[k].cross(&c0), fk.axis[k].cross(&c1)) } else { (V3::zeros(), V3::zeros()) };
                         s.d0[a] = e0;
                         s.d1[a] = e1;
@@ -141,9 +141,9 @@ pub(crate) fn marker_coordinates(
                         s.g[a] = f1 * s.d0[a][0];
                     }
                     if want_h {
-                        for a in 0..r {
+                        for (a, &k) in rel.iter().enumerate() {
                             for b in a..r {
-                                let second = if model.elems[s.rel[a]].kind == ElemKind::Rotation { fk.axis[s.rel[a]].cross(&s.d0[b])[0] } else { 0.0 };
+                                let second = if model.elems[k].kind == ElemKind::Rotation { fk.axis[k].cross(&s.d0[b])[0] } else { 0.0 };
                                 let v = f2 * s.d0[a][0] * s.d0[b][0] + f1 * second;
                                 s.h[a * r + b] = v;
                                 s.h[b * r + a] = v;
@@ -169,13 +169,13 @@ pub(crate) fn marker_coordinates(
                         s.g[a] = fa * sign0 * s.d0[a][row0] + fb * s.d1[a][row1];
                     }
                     if want_h {
-                        for a in 0..r {
+                        for (a, &k) in rel.iter().enumerate() {
                             let (aa, ba) = (sign0 * s.d0[a][row0], s.d1[a][row1]);
-                            let rot = model.elems[s.rel[a]].kind == ElemKind::Rotation;
+                            let rot = model.elems[k].kind == ElemKind::Rotation;
                             for b in a..r {
                                 let (ab, bb) = (sign0 * s.d0[b][row0], s.d1[b][row1]);
                                 let (a2, b2) = if rot {
-                                    let ax = fk.axis[s.rel[a]];
+                                    let ax = fk.axis[k];
                                     (sign0 * ax.cross(&s.d0[b])[row0], ax.cross(&s.d1[b])[row1])
                                 } else {
                                     (0.0, 0.0)
@@ -189,7 +189,6 @@ pub(crate) fn marker_coordinates(
                 }
             }
         }
-        let rel = &s.rel[..];
         let hslice = if want_h { Some(&s.h[..r * r]) } else { None };
         let hm = hy.as_deref_mut().map(|h| &mut h[i]);
         if let Some(w) = w.as_deref_mut() {
