@@ -385,8 +385,11 @@ impl CoSimModel for ArmStiffnessModel {
             .table
             .get(var)
             .ok_or(ModelError::UnknownVariable { var, element: first })?;
+        if v.kind != crate::cosim::Kind::Float64 {
+            return Err(ModelError::UnknownVariable { var, element: first });
+        }
         let n = v.element_count();
-        if first + values.len() > n || v.kind != crate::cosim::Kind::Float64 {
+        if first + values.len() > n {
             return Err(ModelError::UnknownVariable { var, element: first.max(n) });
         }
         // Names are formatted only for an error: a String per set value was ~2 % of a doStep
@@ -971,6 +974,7 @@ mod tests {
         let e = a.set_float64_run(i.mass, 0, &[-70.0]).unwrap_err();
         assert!(e.to_string().contains("mass") && e.to_string().contains("-70"), "{e}");
         assert!(matches!(a.set_float64_run(i.phi, 0, &[0.0; 39]), Err(ModelError::NotSettable { .. })));
+        assert_eq!(a.check_float64(i.mode, 0, 1.0), Err(ModelError::UnknownVariable { var: i.mode, element: 0 }), "an Int32");
         assert_eq!(a.get_float64(i.gamma, 0).unwrap(), 20.0);
     }
 
