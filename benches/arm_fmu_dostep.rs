@@ -6,76 +6,33 @@
 //! same frames held for four steps of 0.1 ms each (a zero-order hold).
 use std::hint::black_box;
 
-use armstiff::arm_fmu::ArmStiffnessModel;
-use armstiff::cosim::CoSimModel;
-use armstiff::estimator::pipeline::default_trial_excitations;
 use armstiff::fmi::fmi2::*;
 use armstiff::fmi::types::*;
-use armstiff::fmu_models::{token, ModelKind};
 use armstiff::model::default::default_model;
-use armstiff::trial::default_trial;
 use criterion::{criterion_group, criterion_main, Criterion};
 
 mod common;
+#[path = "common/arm_trial.rs"]
+mod arm_trial;
 
-/// The trial's inputs and where they go.
-struct Frames<'a> {
-    y: &'a [[f64; 15]],
-    u: &'a [Vec<f64>],
-    y_vrs: &'a [u32],
-    u_vrs: &'a [u32],
-    /// The trial's frame step, s.
-    h: f64,
-}
-
-impl Frames<'_> {
-    /// Sets frame k's y and u.
-    unsafe fn set(&self, comp: Fmi2Component, k: usize) {
-        fmi2SetReal(comp, self.y_vrs.as_ptr(), 15, self.y[k].as_ptr());
-        fmi2SetReal(comp, self.u_vrs.as_ptr(), 39, self.u[k].as_ptr());
-    }
-}
-
-/// An instance initialised at frame 0 and stepped through frames 1..=last at the trial's step;
-/// returns it with its time, s. NULL resource location: the embedded default model, found by
-/// its GUID.
-unsafe fn approach(guid: &str, frames: &Frames<'_>, last: usize) -> (common::Instance, f64) {
-    let inst = common::instantiate(guid);
-    let comp = inst.comp;
-    frames.set(comp, 0);
-    assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
-    assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
-    let mut t = 0.0;
-    for k in 1..=last {
-        frames.set(comp, k);
-        assert_eq!(fmi2DoStep(comp, t, frames.h, 1), Fmi2Status::Ok, "approach frame {k}");
-        t += frames.h;
-    }
-    (inst, t)
-}
+use arm_trial::ArmTrial;
 
 fn bench(c: &mut Criterion) {
-    let trial = default_trial();
-    let excitations = default_trial_excitations(&default_model(), &trial);
-    let h = trial.time[1] - trial.time[0];
-    let model = ArmStiffnessModel::default_arm().expect("default ArmStiffness model");
-    let idx = *model.idx();
-    let table = model.variables().clone();
-    let y_vrs: Vec<u32> = (0..15).map(|k| table.fmi2_vr(idx.y, k)).collect();
-    let u_vrs: Vec<u32> = (0..39).map(|k| table.fmi2_vr(idx.u, k)).collect();
+    let frames = ArmTrial::default_trial();
+    let idx = frames.idx;
+    let table = &frames.table;
     let elbow = default_model().coordinate_index("elbow_rz").expect("elbow_rz");
     let r_elbow = table.fmi2_vr(idx.r, elbow * 15 + elbow);
-    let guid = token(ModelKind::ArmStiffness, &model);
-    let frames = Frames { y: &trial.y, u: &excitations, y_vrs: &y_vrs, u_vrs: &u_vrs, h };
+    let h = frames.h;
     // The whole trial (forward then backward: the backward half is a different, time-reversed
     // motion), and frames 1201–1599 forward only, rewound by fmi2SetFMUstate as
     // `estimator_step` rewinds its estimator, so that the two benches compare like for like.
     for (label, lo, hi) in [
-        ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms", 0usize, trial.time.len() - 1),
+        ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms", 0usize, frames.y.len() - 1),
         ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms frames 1201-1599", 1200, 1600),
     ] {
         unsafe {
-            let (inst, mut t) = approach(&guid, &frames, lo);
+            let (inst, mut t) = frames.approach(lo);
             let comp = inst.comp;
             let rewind = lo > 0;
             let mut saved: Fmi2FmuState = std::ptr::null_mut();
@@ -119,7 +76,7 @@ fn bench(c: &mut Criterion) {
     // inputs"), the first step of each frame does not.
     const HOLD: usize = 4;
     unsafe {
-        let (inst, mut t) = approach(&guid, &frames, 1200);
+        let (inst, mut t) = frames.approach(1200);
         let comp = inst.comp;
         let mut saved: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(comp, &mut saved), Fmi2Status::Ok);

@@ -13,15 +13,13 @@
 //! ```
 #[path = "../benches/common/mod.rs"]
 mod common;
+#[path = "../benches/common/arm_trial.rs"]
+mod arm_trial;
 
-use armstiff::arm_fmu::ArmStiffnessModel;
-use armstiff::cosim::{Causality, CoSimModel, Kind};
-use armstiff::estimator::pipeline::default_trial_excitations;
+use arm_trial::ArmTrial;
+use armstiff::cosim::{Causality, Kind};
 use armstiff::fmi::fmi2::*;
 use armstiff::fmi::types::*;
-use armstiff::fmu_models::{token, ModelKind};
-use armstiff::model::default::default_model;
-use armstiff::trial::default_trial;
 
 fn main() {
     let passes: usize = match std::env::args().nth(1) {
@@ -33,14 +31,8 @@ fn main() {
         Some("all") => true,
         Some(other) => panic!("the second argument can only be `all`, got {other:?}"),
     };
-    let trial = default_trial();
-    let u = default_trial_excitations(&default_model(), &trial);
-    let h = trial.time[1] - trial.time[0];
-    let model = ArmStiffnessModel::default_arm().expect("the default ArmStiffness model");
-    let idx = *model.idx();
-    let table = model.variables().clone();
-    let y_vrs: Vec<u32> = (0..15).map(|k| table.fmi2_vr(idx.y, k)).collect();
-    let u_vrs: Vec<u32> = (0..39).map(|k| table.fmi2_vr(idx.u, k)).collect();
+    let frames = ArmTrial::default_trial();
+    let table = &frames.table;
     let out_vrs: Vec<u32> = table
         .iter()
         .enumerate()
@@ -49,24 +41,11 @@ fn main() {
         .map(|(i, e)| table.fmi2_vr(i, e))
         .collect();
     let mut out = vec![0.0; out_vrs.len()];
-    let guid = token(ModelKind::ArmStiffness, &model);
+    let h = frames.h;
     // SAFETY: every pointer passed lives until the instance is freed at the end.
     unsafe {
-        let inst = common::instantiate(&guid);
+        let (inst, mut t) = frames.approach(1200);
         let comp = inst.comp;
-        let set = |k: usize| {
-            assert_eq!(fmi2SetReal(comp, y_vrs.as_ptr(), 15, trial.y[k].as_ptr()), Fmi2Status::Ok);
-            assert_eq!(fmi2SetReal(comp, u_vrs.as_ptr(), 39, u[k].as_ptr()), Fmi2Status::Ok);
-        };
-        set(0);
-        assert_eq!(fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
-        let mut t = 0.0;
-        for k in 1..=1200 {
-            set(k);
-            assert_eq!(fmi2DoStep(comp, t, h, 1), Fmi2Status::Ok, "frame {k}");
-            t += h;
-        }
         let mut saved: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(comp, &mut saved), Fmi2Status::Ok);
         let t_saved = t;
@@ -76,7 +55,7 @@ fn main() {
             t = t_saved;
             let t0 = std::time::Instant::now();
             for k in 1201..1600 {
-                set(k);
+                frames.set(comp, k);
                 assert_eq!(fmi2DoStep(comp, t, h, 1), Fmi2Status::Ok, "frame {k}");
                 t += h;
                 if read_all {
