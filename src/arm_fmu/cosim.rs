@@ -971,9 +971,12 @@ mod tests {
         a.set_float64_run(i.gamma, 0, &[20.0]).unwrap();
         assert_eq!(a.get_float64(i.gamma, 0).unwrap(), 20.0);
         assert_eq!(a.set_float64_run(i.gamma, 0, &[20.0, 21.0]), Err(ModelError::UnknownVariable { var: i.gamma, element: 1 }));
+        assert_eq!(b.set_float64(i.gamma, 1, 21.0), Err(ModelError::UnknownVariable { var: i.gamma, element: 1 }));
         let e = a.set_float64_run(i.mass, 0, &[-70.0]).unwrap_err();
         assert!(e.to_string().contains("mass") && e.to_string().contains("-70"), "{e}");
+        assert_eq!(Err(e), b.set_float64(i.mass, 0, -70.0), "the same refusal as a single element's");
         assert!(matches!(a.set_float64_run(i.phi, 0, &[0.0; 39]), Err(ModelError::NotSettable { .. })));
+        assert_eq!(a.set_float64_run(i.phi, 3, &[0.0; 2]), b.set_float64(i.phi, 3, 0.0), "an output, by name");
         assert_eq!(a.check_float64(i.mode, 0, 1.0), Err(ModelError::UnknownVariable { var: i.mode, element: 0 }), "an Int32");
         assert_eq!(a.get_float64(i.gamma, 0).unwrap(), 20.0);
     }
