@@ -3,7 +3,9 @@
 //! through the exported C functions as an importer calls them. Each iteration
 //! sets the next frame of the reaching trial (y and the synthetic excitations u;
 //! the frames run forward then backward so consecutive inputs stay one frame apart), and the
-//! same frames held for four steps of 0.1 ms each (a zero-order hold).
+//! same frames held for four steps of 0.1 ms each (a zero-order hold). A fixed arithmetic kernel
+//! is timed before and after them (`host_reference`): its median tells a run slowed by other
+//! tenants on the host from a slower step (`tools/dostep_series.py` divides one by the other).
 use std::hint::black_box;
 
 use armstiff::fmi::fmi2::*;
@@ -14,10 +16,18 @@ use criterion::{criterion_group, criterion_main, Criterion};
 mod common;
 #[path = "common/arm_trial.rs"]
 mod arm_trial;
+#[path = "common/host_reference.rs"]
+mod host_reference;
 
 use arm_trial::ArmTrial;
 
+/// Times the host reference kernel under `label`.
+fn host_reference(c: &mut Criterion, label: &str) {
+    c.bench_function(label, |b| b.iter(|| host_reference::multiply_add_chains(black_box(host_reference::ITERATIONS))));
+}
+
 fn bench(c: &mut Criterion) {
+    host_reference(c, "host reference: 16 multiply-add chains, before");
     let frames = ArmTrial::default_trial();
     let idx = frames.idx;
     let table = &frames.table;
@@ -103,6 +113,7 @@ fn bench(c: &mut Criterion) {
         fmi2FreeFMUstate(comp, &mut saved);
         fmi2FreeInstance(comp);
     }
+    host_reference(c, "host reference: 16 multiply-add chains, after");
 }
 
 criterion_group!(benches, bench);

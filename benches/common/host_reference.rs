@@ -1,0 +1,28 @@
+//! A fixed amount of arithmetic timed beside the `doStep` benches, so that a slow run can be told
+//! from a slow step. On a VM whose host shares the physical core with other tenants, every figure
+//! of a run is slower by the same factor and the guest counts no steal time (README, "Speed"):
+//! this kernel's median says how much of the core the run had.
+//!
+//! Sixteen independent multiply-add chains keep the floating-point units as busy as the
+//! estimator does (it retires 3–4 instructions a cycle) and touch no memory, so the kernel's time
+//! depends on nothing but the share of the core.
+use std::hint::black_box;
+
+/// Iterations of one call: about 0.3 ms on an idle core of this machine kind.
+pub const ITERATIONS: usize = 100_000;
+
+/// Runs the sixteen chains for `iterations` steps and returns their sum (for `black_box`).
+pub fn multiply_add_chains(iterations: usize) -> f64 {
+    let mut x = [0.0f64; 16];
+    for (j, v) in x.iter_mut().enumerate() {
+        *v = 1.0 + j as f64 * 1e-3;
+    }
+    // Opaque factors: the compiler cannot fold the chains.
+    let (a, b) = (black_box(1.000_000_1), black_box(1e-9));
+    for _ in 0..iterations {
+        for v in &mut x {
+            *v = *v * a + b;
+        }
+    }
+    x.iter().sum()
+}
