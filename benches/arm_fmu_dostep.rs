@@ -4,8 +4,8 @@
 //! sets the next frame of the reaching trial (y and the synthetic excitations u;
 //! the frames run forward then backward so consecutive inputs stay one frame apart), and the
 //! same frames held for four steps of 0.1 ms each (a zero-order hold). A fixed arithmetic kernel
-//! is timed before and after them (`host_reference`): its median tells a run slowed by other
-//! tenants on the host from a slower step (`tools/dostep_series.py` divides one by the other).
+//! is timed before, between and after them (`host_reference`): its medians tell a run slowed by
+//! other tenants on the host from a slower step (`tools/dostep_series.py` sets them side by side).
 use std::hint::black_box;
 
 use armstiff::fmi::fmi2::*;
@@ -21,13 +21,18 @@ mod host_reference;
 
 use arm_trial::ArmTrial;
 
-/// Times the host reference kernel under `label`.
-fn host_reference(c: &mut Criterion, label: &str) {
-    c.bench_function(label, |b| b.iter(|| host_reference::multiply_add_chains(black_box(host_reference::ITERATIONS))));
+/// Times the host reference kernel as reading `n` (0 before the first doStep bench, 3 after the
+/// last), briefly: the host's load changes within seconds, so a short reading close to each
+/// doStep bench says more than a long one.
+fn host_reference(c: &mut Criterion, n: usize) {
+    let mut group = c.benchmark_group("host reference: 16 multiply-add chains");
+    group.warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2)).sample_size(50);
+    group.bench_function(n.to_string(), |b| b.iter(|| host_reference::multiply_add_chains(black_box(host_reference::ITERATIONS))));
+    group.finish();
 }
 
 fn bench(c: &mut Criterion) {
-    host_reference(c, "host reference: 16 multiply-add chains, before");
+    host_reference(c, 0);
     let frames = ArmTrial::default_trial();
     let idx = frames.idx;
     let table = &frames.table;
@@ -37,10 +42,16 @@ fn bench(c: &mut Criterion) {
     // The whole trial (forward then backward: the backward half is a different, time-reversed
     // motion), and frames 1201–1599 forward only, rewound by fmi2SetFMUstate as
     // `estimator_step` rewinds its estimator, so that the two benches compare like for like.
-    for (label, lo, hi) in [
+    for (n, (label, lo, hi)) in [
         ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms", 0usize, frames.y.len() - 1),
         ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms frames 1201-1599", 1200, 1600),
-    ] {
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        if n > 0 {
+            host_reference(c, n);
+        }
         unsafe {
             let (inst, mut t) = frames.approach(lo);
             let comp = inst.comp;
@@ -85,6 +96,7 @@ fn bench(c: &mut Criterion) {
     // rewound at frame 1600: the held steps reuse the model evaluation at their q (README, "Held
     // inputs"), the first step of each frame does not.
     const HOLD: usize = 4;
+    host_reference(c, 2);
     unsafe {
         let (inst, mut t) = frames.approach(1200);
         let comp = inst.comp;
@@ -113,7 +125,7 @@ fn bench(c: &mut Criterion) {
         fmi2FreeFMUstate(comp, &mut saved);
         fmi2FreeInstance(comp);
     }
-    host_reference(c, "host reference: 16 multiply-add chains, after");
+    host_reference(c, 3);
 }
 
 criterion_group!(benches, bench);

@@ -1,21 +1,23 @@
 #!/usr/bin/env python3
-"""Runs the `arm_fmu_dostep` criterion bench several times and tabulates its medians beside the
-host reference kernel's (benches/common/host_reference.rs), timed before and after the doStep
-benches in the same run.
+"""Runs the `arm_fmu_dostep` criterion bench several times and tabulates its doStep medians beside
+the host reference kernel's (benches/common/host_reference.rs), which the bench times before,
+between and after its three doStep benches.
 
 On a VM shared with other tenants a run can be slowed by a factor of two or three with nothing
-running in the guest and no steal time counted; the reference kernel slows by the same factor.
-Each row therefore also gives the doStep medians scaled by (quietest reference of the series /
-this run's reference), i.e. what the run would have measured with the core as quiet as the
-quietest moment of the series. Only the unscaled medians are measurements; the scaled ones show
-whether a slow run was a slow step or a busy host.
+running in the guest and no steal time counted; the reference kernel slows with it. A doStep
+bench is *quiet* when both readings around it are within 10 % of the quickest reading of the
+series; the summary gives the medians of all benches and of the quiet ones (measured, not
+scaled). Each row also gives the medians scaled by (quickest reading of the series / the
+quicker reading around the bench): what the bench would have measured with the core as quiet
+as the quietest moment of the series, had it slowed as the kernel did. The scaled medians only
+show whether a slow run was a slow step or a busy host.
 
     python3 tools/dostep_series.py                 # 5 runs of `cargo bench --bench arm_fmu_dostep`
     python3 tools/dostep_series.py --runs 20 --pause 60 --csv target/dostep_series.csv
     python3 tools/dostep_series.py --bin PATH      # a bench binary built before (A/B comparisons)
     python3 tools/dostep_series.py -- --measurement-time 10   # criterion options after `--`
 
-Only the Python standard library is needed.
+Only the Python standard library is needed. The CSV gets a row after each run.
 """
 import argparse
 import csv
@@ -31,22 +33,24 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The target of the doStep median (issue #6), µs.
 TARGET_US = 50.0
-# A run is quiet when both its reference readings are within this fraction of the series' quickest.
+# A bench is quiet when both readings around it are within this fraction of the series' quickest.
 QUIET_SLACK = 0.10
-REFERENCE_BEFORE = "host reference: 16 multiply-add chains, before"
-REFERENCE_AFTER = "host reference: 16 multiply-add chains, after"
-# The doStep benches of benches/arm_fmu_dostep.rs, with the short names of the table.
+# Reading n of the host reference kernel (n = 0…3: before, between and after the doStep benches).
+REFERENCE = "host reference: 16 multiply-add chains/{}"
+# The doStep benches of benches/arm_fmu_dostep.rs in the order they run, with the table's names:
+# bench i lies between readings i and i + 1.
 DOSTEP = [
     ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms", "all frames"),
     ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.4ms frames 1201-1599", "frames 1201-1599"),
     ("ArmStiffness fmi2SetReal(y, u) + fmi2DoStep h=0.1ms, inputs held 4 steps, frames 1201-1599", "held inputs"),
 ]
+READINGS = [REFERENCE.format(n) for n in range(len(DOSTEP) + 1)]
 
 
 def medians_us(criterion_home: pathlib.Path) -> dict:
     """Criterion's median point estimate of every benchmark under `criterion_home`, in µs, by title."""
     out = {}
-    for bench in criterion_home.glob("*/new/benchmark.json"):
+    for bench in criterion_home.rglob("new/benchmark.json"):
         title = json.loads(bench.read_text())["title"]
         estimates = json.loads((bench.parent / "estimates.json").read_text())
         out[title] = estimates["median"]["point_estimate"] / 1000.0
@@ -63,7 +67,7 @@ def run_once(binary, criterion_args, criterion_home: pathlib.Path) -> dict:
     if done.returncode != 0:
         sys.exit(f"dostep_series: `{' '.join(cmd)}` failed (exit {done.returncode}):\n{done.stderr[-4000:]}")
     got = medians_us(criterion_home)
-    missing = [t for t in [REFERENCE_BEFORE, REFERENCE_AFTER] + [t for t, _ in DOSTEP] if t not in got]
+    missing = [t for t in READINGS + [t for t, _ in DOSTEP] if t not in got]
     if missing:
         sys.exit(f"dostep_series: the run wrote no estimates for {missing} under {criterion_home}")
     return got
@@ -87,61 +91,76 @@ def main() -> None:
         if not os.access(binary, os.X_OK):
             ap.error(f"--bin {args.bin}: not an executable file")
 
-    rows = []
     names = [short for _, short in DOSTEP]
-    print(f"{'time':8}  {'reference µs':>15}  " + "  ".join(f"{n:>16}" for n in names) + "   (medians, µs)", flush=True)
+    ref_cols = [f"reference_{n}_us" for n in range(len(READINGS))]
+    csv_file = None
+    if args.csv:
+        path = pathlib.Path(args.csv)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        csv_file = path.open("w", newline="")
+        writer = csv.DictWriter(csv_file, fieldnames=["time"] + ref_cols + names)
+        writer.writeheader()
+    rows = []
+    print(f"{'time':8}  {'reference readings 0-3, µs':>31}  " + "  ".join(f"{n:>16}" for n in names) + "   (medians, µs)", flush=True)
     with tempfile.TemporaryDirectory(prefix="dostep_series_") as tmp:
         for r in range(args.runs):
             if r and args.pause:
                 time.sleep(args.pause)
             start = datetime.datetime.now().strftime("%H:%M:%S")
-            home = pathlib.Path(tmp) / f"run{r}"
-            got = run_once(binary, args.criterion_args, home)
-            row = {
-                "time": start,
-                "reference_before_us": got[REFERENCE_BEFORE],
-                "reference_after_us": got[REFERENCE_AFTER],
-            }
-            for title, short in DOSTEP:
-                row[short] = got[title]
+            got = run_once(binary, args.criterion_args, pathlib.Path(tmp) / f"run{r}")
+            row = {"time": start}
+            row.update({col: got[title] for col, title in zip(ref_cols, READINGS)})
+            row.update({short: got[title] for title, short in DOSTEP})
             rows.append(row)
-            print(
-                f"{start:8}  {row['reference_before_us']:7.1f} {row['reference_after_us']:7.1f}  "
-                + "  ".join(f"{row[n]:16.1f}" for n in names),
-                flush=True,
-            )
+            if csv_file:
+                writer.writerow(row)
+                csv_file.flush()
+            print(f"{start:8}  " + " ".join(f"{row[c]:7.1f}" for c in ref_cols) + "  " + "  ".join(f"{row[n]:16.1f}" for n in names), flush=True)
+    if csv_file:
+        csv_file.close()
+        print(f"wrote {args.csv}")
 
-    # A run's reference is the quicker of its two readings: the host was at most that busy for
-    # part of the run, so the scaled medians err on the slow side (unless the doStep benches ran
-    # quieter than both readings).
-    def reference(row):
-        return min(row["reference_before_us"], row["reference_after_us"])
+    for line in summary(rows, names, ref_cols):
+        print(line)
 
-    quiet = min(reference(row) for row in rows)
-    print(f"\nscaled to the quietest reference of the series ({quiet:.1f} µs):")
+
+def assess(rows, names, ref_cols):
+    """Per row and doStep bench, the median scaled to the quickest reading of the series and
+    whether the bench was quiet (see the module documentation); and that quickest reading."""
+    quickest = min(row[c] for row in rows for c in ref_cols)
+    out = []
     for row in rows:
-        row["host_factor"] = max(row["reference_before_us"], row["reference_after_us"]) / quiet
+        cells = {}
+        for i, n in enumerate(names):
+            around = (row[ref_cols[i]], row[ref_cols[i + 1]])
+            cells[n] = (row[n] * quickest / min(around), max(around) <= (1.0 + QUIET_SLACK) * quickest)
+        out.append(cells)
+    return out, quickest
+
+
+def summary(rows, names, ref_cols):
+    """The scaled rows and the summary lines."""
+    assessed, quickest = assess(rows, names, ref_cols)
+    lines = ["", f"scaled to the quickest reading of the series ({quickest:.1f} µs; q: quiet):"]
+    for row, cells in zip(rows, assessed):
+        lines.append(f"{row['time']:8}  " + "  ".join(f"{cells[n][0]:15.1f}{'q' if cells[n][1] else ' '}" for n in names))
+    picks = [
+        ("all runs", lambda n: [row[n] for row in rows]),
+        (
+            f"quiet benches (both readings around them within {QUIET_SLACK:.0%} of the quickest)",
+            lambda n: [row[n] for row, cells in zip(rows, assessed) if cells[n][1]],
+        ),
+    ]
+    for label, pick in picks:
+        lines += ["", f"{label}:"]
         for n in names:
-            row[f"{n} scaled"] = row[n] * quiet / reference(row)
-        print(f"{row['time']:8}  host ×{row['host_factor']:4.2f}  " + "  ".join(f"{row[n + ' scaled']:16.1f}" for n in names))
-    # Quiet runs: both readings within QUIET_SLACK of the quietest. Their medians are measured, not scaled.
-    quiet_rows = [row for row in rows if row["host_factor"] <= 1.0 + QUIET_SLACK]
-    for label, subset in [("all runs", rows), (f"quiet runs (both references within {QUIET_SLACK:.0%} of the quietest)", quiet_rows)]:
-        print(f"\n{label}: {len(subset)}")
-        for n in names:
-            values = sorted(row[n] for row in subset)
+            values = sorted(pick(n))
             if values:
                 under = sum(v < TARGET_US for v in values)
-                print(f"{n:>16}: medians {values[0]:.1f}–{values[-1]:.1f} µs, {under} of {len(values)} under {TARGET_US:.0f} µs")
-    if args.csv:
-        path = pathlib.Path(args.csv)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with path.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-        print(f"wrote {path}")
-
+                lines.append(f"{n:>16}: medians {values[0]:.1f}–{values[-1]:.1f} µs, {under} of {len(values)} under {TARGET_US:.0f} µs")
+            else:
+                lines.append(f"{n:>16}: none")
+    return lines
 
 if __name__ == "__main__":
     main()

@@ -29,7 +29,7 @@ def bench_binary():
     pytest.fail("cargo reported no arm_fmu_dostep bench executable")
 
 
-def test_a_series_tabulates_every_dostep_median_beside_the_host_reference_and_scales_by_it(bench_binary, tmp_path):
+def test_a_series_tabulates_every_dostep_median_beside_the_four_host_reference_readings(bench_binary, tmp_path):
     out = tmp_path / "series.csv"
     done = subprocess.run(
         [sys.executable, str(TOOL), "--runs", "2", "--bin", bench_binary, "--csv", str(out)] + SHORT,
@@ -38,21 +38,45 @@ def test_a_series_tabulates_every_dostep_median_beside_the_host_reference_and_sc
     assert done.returncode == 0, done.stderr
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 2
-    quiet = min(min(float(r["reference_before_us"]), float(r["reference_after_us"])) for r in rows)
     for r in rows:
-        before, after = float(r["reference_before_us"]), float(r["reference_after_us"])
-        # 100 000 iterations of 16 chains: well above a microsecond, well below a second.
-        assert 10.0 < before < 1e6 and 10.0 < after < 1e6, r
-        reference = min(before, after)
-        assert math.isclose(float(r["host_factor"]), max(before, after) / quiet, rel_tol=1e-12)
+        assert list(r) == ["time"] + [f"reference_{n}_us" for n in range(4)] + DOSTEP
+        for n in range(4):
+            # 100 000 iterations of 16 chains: well above 10 µs, well below a second.
+            assert 10.0 < float(r[f"reference_{n}_us"]) < 1e6, r
         for name in DOSTEP:
-            median = float(r[name])
             # A doStep runs the whole estimator: microseconds, not nanoseconds or seconds.
-            assert 1.0 < median < 1e5, (name, r)
-            assert math.isclose(float(r[name + " scaled"]), median * quiet / reference, rel_tol=1e-12), (name, r)
+            assert 1.0 < float(r[name]) < 1e5, (name, r)
     for name in DOSTEP:
         assert f"{name:>16}: medians " in done.stdout, done.stdout
-    assert "quiet runs (both references within 10% of the quietest)" in done.stdout
+    assert "quiet benches (both readings around them within 10% of the quickest)" in done.stdout
+
+
+def test_each_bench_is_scaled_and_judged_quiet_by_the_two_readings_around_it():
+    sys.path.insert(0, str(TOOL.parent))
+    try:
+        import dostep_series as ds
+    finally:
+        sys.path.pop(0)
+    names = ["a", "b", "c"]
+    cols = [f"r{n}" for n in range(4)]
+    rows = [
+        # The quickest reading of the series is 100 µs (row 0, reading 1).
+        {"time": "t0", "r0": 105.0, "r1": 100.0, "r2": 250.0, "r3": 110.0, "a": 40.0, "b": 90.0, "c": 60.0},
+        {"time": "t1", "r0": 300.0, "r1": 200.0, "r2": 109.0, "r3": 111.0, "a": 120.0, "b": 70.0, "c": 45.0},
+    ]
+    assessed, quickest = ds.assess(rows, names, cols)
+    assert quickest == 100.0
+    # Bench i lies between readings i and i + 1, scaled by the quicker of the two.
+    assert assessed[0]["a"] == (40.0 * 100.0 / 100.0, True)
+    assert assessed[0]["b"] == (90.0 * 100.0 / 100.0, False)  # 250 µs after it
+    assert assessed[0]["c"] == (60.0 * 100.0 / 110.0, False)  # 250 µs before it
+    assert assessed[1]["a"] == (120.0 * 100.0 / 200.0, False)
+    assert assessed[1]["b"] == (70.0 * 100.0 / 109.0, False)  # 200 µs before it
+    assert assessed[1]["c"] == (45.0 * 100.0 / 109.0, False)  # 111 µs: 11 % slower than the quickest
+    lines = ds.summary(rows, names, cols)
+    quiet_at = lines.index("quiet benches (both readings around them within 10% of the quickest):")
+    assert lines[quiet_at + 1 :] == ["               a: medians 40.0–40.0 µs, 1 of 1 under 50 µs", "               b: none", "               c: none"]
+    assert "               c: medians 45.0–60.0 µs, 1 of 2 under 50 µs" in lines[:quiet_at]
 
 
 def test_a_failing_bench_run_stops_the_series_with_its_command_and_exit_code(tmp_path):
