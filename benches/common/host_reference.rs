@@ -1,14 +1,15 @@
-//! A fixed amount of arithmetic timed beside the `doStep` benches, so that a slow run can be told
-//! from a slow step. On a VM whose host shares the physical core with other tenants, every figure
-//! of a run is slower by the same factor and the guest counts no steal time (README, "Speed"):
-//! this kernel's median says how much of the core the run had.
+//! A fixed amount of arithmetic timed before, between and after the `doStep` benches, so that a
+//! slow run can be told from a slow step. On a VM whose host shares the physical core with other
+//! tenants, a run slows by up to 3× with nothing running in the guest and no steal time counted,
+//! and this kernel slows with it (README, "Speed"): its median says how much of the core the run
+//! had.
 //!
 //! Sixteen independent multiply-add chains keep the floating-point units as busy as the
 //! estimator does (it retires 3–4 instructions a cycle) and touch no memory, so the kernel's time
-//! depends on nothing but the share of the core.
+//! depends on nothing but the clock and the share of the core the guest gets.
 use std::hint::black_box;
 
-/// Iterations of one call: about 0.3 ms on an idle core of this machine kind.
+/// Iterations of one call: about 0.17 ms on an idle core of this machine kind.
 pub const ITERATIONS: usize = 100_000;
 
 /// Runs the sixteen chains for `iterations` steps and returns their sum (for `black_box`).
