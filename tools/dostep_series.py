@@ -4,16 +4,19 @@ the host reference kernel's (benches/common/host_reference.rs), which the bench 
 between and after its three doStep benches.
 
 On a VM shared with other tenants a run can be slowed by a factor of two or three with nothing
-running in the guest and no steal time counted; the reference kernel slows with it. A doStep
-bench is *quiet* when both readings around it are within 10 % of the quickest reading of the
-series; the summary gives the medians of all benches and of the quiet ones (measured, not
-scaled). Each row also gives the medians scaled by (quickest reading of the series / the
-quicker reading around the bench): what the bench would have measured with the core as quiet
-as the quietest moment of the series, had it slowed as the kernel did. The scaled medians only
-show whether a slow run was a slow step or a busy host.
+running in the guest and no steal time counted; the reference kernel slows with it. The
+baseline is the quickest reading of the series, or `--idle-reference-us` (the kernel's reading
+on an idle core) when that is quicker: a series run wholly in a busy stretch then has no quiet
+benches instead of judging them against a busy baseline. A doStep bench is *quiet* when both
+readings around it are within 10 % of the baseline; the summary gives the medians of all
+benches and of the quiet ones (measured, not scaled). Each row also gives the medians scaled by
+(baseline / the quicker reading around the bench): what the bench would have measured on a core
+as quiet as the baseline, had it slowed as the kernel did. The scaled medians only show whether
+a slow run was a slow step or a busy host.
 
     python3 tools/dostep_series.py                 # 5 runs of `cargo bench --bench arm_fmu_dostep`
     python3 tools/dostep_series.py --runs 20 --pause 60 --csv target/dostep_series.csv
+    python3 tools/dostep_series.py --idle-reference-us 171   # this machine kind's idle reading
     python3 tools/dostep_series.py --bin PATH      # a bench binary built before (A/B comparisons)
     python3 tools/dostep_series.py -- --measurement-time 10   # criterion options after `--`
 
@@ -23,6 +26,7 @@ import argparse
 import csv
 import datetime
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -33,7 +37,7 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The target of the doStep median (issue #6), µs.
 TARGET_US = 50.0
-# A bench is quiet when both readings around it are within this fraction of the series' quickest.
+# A bench is quiet when both readings around it are within this fraction of the baseline.
 QUIET_SLACK = 0.10
 # Reading n of the host reference kernel (n = 0…3: before, between and after the doStep benches).
 REFERENCE = "host reference: 16 multiply-add chains/{}"
@@ -79,12 +83,15 @@ def main() -> None:
     ap.add_argument("--pause", type=float, default=0.0, help="seconds between runs (default 0)")
     ap.add_argument("--bin", help="a built arm_fmu_dostep bench binary to run instead of `cargo bench`")
     ap.add_argument("--csv", help="also write the rows to this CSV file")
+    ap.add_argument("--idle-reference-us", type=float, help="the reference kernel's median on an idle core, µs (default: none; the series' quickest reading is the baseline)")
     ap.add_argument("criterion_args", nargs="*", help="options for criterion, after `--`")
     args = ap.parse_args()
     if args.runs < 1:
         ap.error("--runs must be at least 1")
     if args.pause < 0:
         ap.error("--pause must be ≥ 0 s")
+    if args.idle_reference_us is not None and not (args.idle_reference_us > 0 and math.isfinite(args.idle_reference_us)):
+        ap.error(f"--idle-reference-us must be a positive number of µs, got {args.idle_reference_us}")
     binary = None
     if args.bin is not None:
         binary = str(pathlib.Path(args.bin).resolve())
@@ -120,14 +127,16 @@ def main() -> None:
         csv_file.close()
         print(f"wrote {args.csv}")
 
-    for line in summary(rows, names, ref_cols):
+    for line in summary(rows, names, ref_cols, args.idle_reference_us):
         print(line)
 
 
-def assess(rows, names, ref_cols):
-    """Per row and doStep bench, the median scaled to the quickest reading of the series and
-    whether the bench was quiet (see the module documentation); and that quickest reading."""
+def assess(rows, names, ref_cols, idle=None):
+    """Per row and doStep bench, the median scaled to the baseline and whether the bench was
+    quiet (see the module documentation); and the baseline, µs."""
     quickest = min(row[c] for row in rows for c in ref_cols)
+    if idle is not None:
+        quickest = min(quickest, idle)
     out = []
     for row in rows:
         cells = {}
@@ -138,16 +147,17 @@ def assess(rows, names, ref_cols):
     return out, quickest
 
 
-def summary(rows, names, ref_cols):
+def summary(rows, names, ref_cols, idle=None):
     """The scaled rows and the summary lines."""
-    assessed, quickest = assess(rows, names, ref_cols)
-    lines = ["", f"scaled to the quickest reading of the series ({quickest:.1f} µs; q: quiet):"]
+    assessed, baseline = assess(rows, names, ref_cols, idle)
+    which = "the idle reading given" if idle is not None and baseline == idle else "the quickest reading of the series"
+    lines = ["", f"scaled to the baseline, {which} ({baseline:.1f} µs; q: quiet):"]
     for row, cells in zip(rows, assessed):
         lines.append(f"{row['time']:8}  " + "  ".join(f"{cells[n][0]:15.1f}{'q' if cells[n][1] else ' '}" for n in names))
     picks = [
         ("all runs", lambda n: [row[n] for row in rows]),
         (
-            f"quiet benches (both readings around them within {QUIET_SLACK:.0%} of the quickest)",
+            f"quiet benches (both readings around them within {QUIET_SLACK:.0%} of the baseline)",
             lambda n: [row[n] for row, cells in zip(rows, assessed) if cells[n][1]],
         ),
     ]

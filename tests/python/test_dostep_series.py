@@ -48,7 +48,7 @@ def test_a_series_tabulates_every_dostep_median_beside_the_four_host_reference_r
             assert 1.0 < float(r[name]) < 1e5, (name, r)
     for name in DOSTEP:
         assert f"{name:>16}: medians " in done.stdout, done.stdout
-    assert "quiet benches (both readings around them within 10% of the quickest)" in done.stdout
+    assert "quiet benches (both readings around them within 10% of the baseline)" in done.stdout
 
 
 def test_each_bench_is_scaled_and_judged_quiet_by_the_two_readings_around_it():
@@ -74,9 +74,19 @@ def test_each_bench_is_scaled_and_judged_quiet_by_the_two_readings_around_it():
     assert assessed[1]["b"] == (70.0 * 100.0 / 109.0, False)  # 200 µs before it
     assert assessed[1]["c"] == (45.0 * 100.0 / 109.0, False)  # 111 µs: 11 % slower than the quickest
     lines = ds.summary(rows, names, cols)
-    quiet_at = lines.index("quiet benches (both readings around them within 10% of the quickest):")
+    assert "scaled to the baseline, the quickest reading of the series (100.0 µs; q: quiet):" in lines
+    quiet_at = lines.index("quiet benches (both readings around them within 10% of the baseline):")
     assert lines[quiet_at + 1 :] == ["               a: medians 40.0–40.0 µs, 1 of 1 under 50 µs", "               b: none", "               c: none"]
     assert "               c: medians 45.0–60.0 µs, 1 of 2 under 50 µs" in lines[:quiet_at]
+    # An idle reading quicker than every reading of the series becomes the baseline: at 90 µs
+    # nothing is within 10 % (99 µs), and row 1's last bench scales by 90 / 109.
+    assessed, baseline = ds.assess(rows, names, cols, idle=90.0)
+    assert baseline == 90.0
+    assert not any(quiet for cells in assessed for _, quiet in cells.values())
+    assert assessed[1]["c"] == (45.0 * 90.0 / 109.0, False)
+    assert "scaled to the baseline, the idle reading given (90.0 µs; q: quiet):" in ds.summary(rows, names, cols, 90.0)
+    # A slower one does not replace the series' own quickest.
+    assert ds.assess(rows, names, cols, idle=150.0) == ds.assess(rows, names, cols)
 
 
 def test_a_failing_bench_run_stops_the_series_with_its_command_and_exit_code(tmp_path):
@@ -95,6 +105,8 @@ def test_a_failing_bench_run_stops_the_series_with_its_command_and_exit_code(tmp
         (["--runs", "0"], "--runs must be at least 1"),
         (["--pause", "-1"], "--pause must be ≥ 0 s"),
         (["--bin", "/nonexistent/bench"], "--bin /nonexistent/bench: not an executable file"),
+        (["--idle-reference-us", "0"], "--idle-reference-us must be a positive number of µs, got 0.0"),
+        (["--idle-reference-us", "nan"], "--idle-reference-us must be a positive number of µs, got nan"),
     ],
 )
 def test_bad_options_are_refused_by_name(args, message):
