@@ -136,17 +136,17 @@ def main() -> None:
 def assess(rows, names, ref_cols, idle=None):
     """Per row and doStep bench, the median scaled to the baseline and whether the bench was
     quiet (see the module documentation); and the baseline, µs."""
-    quickest = min(row[c] for row in rows for c in ref_cols)
+    baseline = min(row[c] for row in rows for c in ref_cols)
     if idle is not None:
-        quickest = min(quickest, idle)
+        baseline = min(baseline, idle)
     out = []
     for row in rows:
         cells = {}
         for i, n in enumerate(names):
             around = (row[ref_cols[i]], row[ref_cols[i + 1]])
-            cells[n] = (row[n] * quickest / min(around), max(around) <= (1.0 + QUIET_SLACK) * quickest)
+            cells[n] = (row[n] * baseline / min(around), max(around) <= (1.0 + QUIET_SLACK) * baseline)
         out.append(cells)
-    return out, quickest
+    return out, baseline
 
 
 def summary(rows, names, ref_cols, idle=None):
@@ -173,6 +173,7 @@ def summary(rows, names, ref_cols, idle=None):
             else:
                 lines.append(f"{n:>16}: none")
     return lines
+
 
 if __name__ == "__main__":
     main()

@@ -1,6 +1,6 @@
 //! A fixed amount of arithmetic timed before, between and after the `doStep` benches, so that a
 //! slow run can be told from a slow step. On a VM whose host shares the physical core with other
-//! tenants, a run slows by up to 3× with nothing running in the guest and no steal time counted,
+//! tenants, a run slows by up to 3.6× with nothing running in the guest and no steal time counted,
 //! and this kernel slows with it (README, "Speed"): its median says how much of the core the run
 //! had.
 //!

@@ -2,7 +2,6 @@
 `cargo bench --no-run`), with criterion told to take short samples."""
 import csv
 import json
-import math
 import subprocess
 import sys
 
