@@ -739,6 +739,14 @@ mod tests {
         ArmStiffnessModel::default_arm().unwrap()
     }
 
+    /// The default-arm model initialised at the trial's first frame.
+    fn initialised(trial: &Trial) -> ArmStiffnessModel {
+        let mut m = model();
+        set_frame(&mut m, &trial.y[0]);
+        m.initialize(0.0).unwrap();
+        m
+    }
+
     fn set_frame(m: &mut ArmStiffnessModel, y: &[f64]) {
         let iy = m.idx().y;
         for (k, &v) in y.iter().enumerate() {
@@ -769,9 +777,7 @@ mod tests {
     #[test]
     fn steps_the_trial_and_reports_forces_within_bounds() {
         let trial = default_trial();
-        let mut m = model();
-        set_frame(&mut m, &trial.y[0]);
-        m.initialize(0.0).unwrap();
+        let mut m = initialised(&trial);
         let h = trial.time[1] - trial.time[0];
         let i = *m.idx();
         for k in 1..6 {
@@ -827,12 +833,7 @@ mod tests {
     fn a_nan_marker_is_refused_by_name_and_the_next_good_step_equals_a_clean_run() {
         let trial = default_trial();
         let h = trial.time[1] - trial.time[0];
-        let mut clean = model();
-        let mut bad = model();
-        for m in [&mut clean, &mut bad] {
-            set_frame(m, &trial.y[0]);
-            m.initialize(0.0).unwrap();
-        }
+        let (mut clean, mut bad) = (initialised(&trial), initialised(&trial));
         let iy = bad.idx().y;
         let mut y = trial.y[1];
         y[7] = f64::NAN;
@@ -856,9 +857,7 @@ mod tests {
     fn unreachable_markers_are_a_recoverable_discard() {
         let trial = default_trial();
         let h = trial.time[1] - trial.time[0];
-        let mut m = model();
-        set_frame(&mut m, &trial.y[0]);
-        m.initialize(0.0).unwrap();
+        let mut m = initialised(&trial);
         let before = outputs(&m);
         let mut y = trial.y[1];
         y[0] += 2.0; // fingertip 2 m away from the rest of the arm
@@ -879,9 +878,7 @@ mod tests {
     #[test]
     fn every_float64_variable_reads_its_own_source_whole_in_part_and_by_element() {
         let trial = default_trial();
-        let mut m = model();
-        set_frame(&mut m, &trial.y[0]);
-        m.initialize(0.0).unwrap();
+        let mut m = initialised(&trial);
         set_frame(&mut m, &trial.y[1]);
         m.do_step(trial.time[0], trial.time[1] - trial.time[0]).unwrap();
         let i = *m.idx();
@@ -1010,9 +1007,7 @@ mod tests {
     fn state_round_trip_continues_bit_identically() {
         let trial = default_trial();
         let h = trial.time[1] - trial.time[0];
-        let mut m = model();
-        set_frame(&mut m, &trial.y[0]);
-        m.initialize(0.0).unwrap();
+        let mut m = initialised(&trial);
         set_frame(&mut m, &trial.y[1]);
         m.do_step(0.0, h).unwrap();
         let saved = m.save_state();
@@ -1065,12 +1060,7 @@ mod tests {
     fn input_derivatives_of_y_replace_the_differentiator_once_complete() {
         let trial = default_trial();
         let h = trial.time[1] - trial.time[0];
-        let mut with = model();
-        let mut without = model();
-        for m in [&mut with, &mut without] {
-            set_frame(m, &trial.y[0]);
-            m.initialize(0.0).unwrap();
-        }
+        let (mut with, mut without) = (initialised(&trial), initialised(&trial));
         let i = *with.idx();
         assert_eq!(with.max_input_derivative_order(), 2);
         assert!(matches!(
