@@ -214,6 +214,21 @@ fn common_attrs(v: &Variable) -> String {
     a
 }
 
+/// FMI 2.0 attributes without the spec's defaults (section 2.2.7: variability "continuous",
+/// and `initial` "calculated" for an output). ArmStiffness has about a thousand outputs, and
+/// spelling the defaults out on each adds 46 kB to its model description.
+fn fmi2_attrs(v: &Variable) -> String {
+    let mut a = format!(" causality=\"{}\"", causality(v.causality));
+    if v.variability != Variability::Continuous {
+        let _ = write!(a, " variability=\"{}\"", variability(v.variability));
+    }
+    let default_initial = v.causality == Causality::Output && v.initial == Initial::Calculated;
+    if let Some(i) = initial(v.initial).filter(|_| !default_initial) {
+        let _ = write!(a, " initial=\"{i}\"");
+    }
+    a
+}
+
 fn bounds(v: &Variable) -> String {
     let mut a = String::new();
     if matches!(v.kind, Kind::Float64 | Kind::Int32) {
@@ -261,7 +276,7 @@ pub fn fmi2_xml(info: &FmuInfo, table: &VariableTable, guid: &str) -> String {
                 esc(&v.element_name(e)),
                 table.fmi2_vr(vi, e),
                 esc(&v.element_description(e)),
-                common_attrs(v)
+                fmi2_attrs(v)
             );
             let tag = match v.kind {
                 Kind::Float64 => "Real",
@@ -277,7 +292,7 @@ pub fn fmi2_xml(info: &FmuInfo, table: &VariableTable, guid: &str) -> String {
                 let _ = write!(attrs, " unit=\"{}\"", esc(u));
             }
             attrs.push_str(&bounds(v));
-            let _ = writeln!(out, "      <{tag}{attrs}/>\n    </ScalarVariable>");
+            let _ = writeln!(out, "      <{tag}{attrs}/></ScalarVariable>");
         }
     }
     out.push_str("  </ModelVariables>\n  <ModelStructure>\n");
