@@ -7,4 +7,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 cargo build --release --bin armstiff
-cargo run --release -p fmu_build
+cargo run --release -p fmu_build -- --win64

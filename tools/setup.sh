@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks for building and testing armstiff:
-# libclang (bindgen, used by the `fmi` import crate) and the pinned Python
-# virtual environment in .venv. Safe to run again: it skips what is there.
+# libclang (bindgen, used by the `fmi` import crate), the Windows DLLs' toolchain
+# (Rust's x86_64-pc-windows-gnu target, mingw-w64) and wine64 to test them, and the
+# pinned Python virtual environment in .venv. Safe to run again: it skips what is there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,6 +16,11 @@ fi
 if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
   need_apt+=(python3-venv)
 fi
+# The FMUs carry a Windows DLL (fmu_build --win64), linked by mingw-w64 and tested under wine.
+command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || need_apt+=(gcc-mingw-w64-x86-64)
+if ! command -v wine64 >/dev/null 2>&1 && [ ! -x /usr/lib/wine/wine64 ]; then
+  need_apt+=(wine64)
+fi
 if [ ${#need_apt[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ]; then
     echo "setup: installing ${need_apt[*]} with apt-get"
@@ -23,6 +29,17 @@ if [ ${#need_apt[@]} -gt 0 ]; then
     apt-get install -y -qq "${need_apt[@]}"
   else
     echo "setup: please install ${need_apt[*]} (apt-get install ${need_apt[*]})" >&2
+    exit 1
+  fi
+fi
+
+win_target=x86_64-pc-windows-gnu
+if [ ! -d "$(rustc --print target-libdir --target "$win_target" 2>/dev/null)" ]; then
+  if command -v rustup >/dev/null 2>&1; then
+    echo "setup: adding Rust's $win_target target with rustup"
+    rustup target add "$win_target"
+  else
+    echo "setup: Rust's $win_target standard library is missing and there is no rustup to add it" >&2
     exit 1
   fi
 fi

@@ -8,7 +8,7 @@ bash tools/setup.sh
 
 if [ -d fmu_build ]; then
   echo "== main job: building FMUs (and the default trial)"
-  cargo run --release -q -p fmu_build
+  cargo run --release -q -p fmu_build -- --win64
   # The paper's checks in tests/python run on the built-in Table C model (docs/models.md).
   cargo run --release -q -p fmu_build -- --model resources/table_c_arm.json --out target/fmu/ArmStiffness_table_c.fmu
 fi

@@ -398,7 +398,7 @@ pub fn arm_table(model: &Model) -> Result<ArmTable, String> {
                 Continuous,
                 "Marker coordinate at the end of the communication step",
             )
-            .start(Start::Float64(y0)),
+            .start_computed_from_model(Start::Float64(y0)),
             &[ny],
             &y_units,
             y_labels.clone(),

@@ -141,6 +141,11 @@ pub struct Variable {
     /// in m and rad). FMI 2.0 writes them per ScalarVariable; FMI 3.0 has one
     /// unit per array and uses `unit`, so say the exceptions in the description.
     pub element_units: Option<Vec<String>>,
+    /// The start values are computed from the model file (e.g. the marker coordinates of the
+    /// default pose, by forward kinematics). The GUID / instantiation token hashes the model
+    /// file instead of them: their last bits depend on the C library's sin and cos, which
+    /// differ between Linux and Windows, and the token must be the same for both binaries.
+    pub start_from_model: bool,
 }
 
 impl Variable {
@@ -173,6 +178,7 @@ impl Variable {
             dependencies: None,
             element_labels: None,
             element_units: None,
+            start_from_model: false,
         }
     }
 
@@ -236,6 +242,13 @@ impl Variable {
     /// Sets the start values.
     pub fn start(mut self, start: Start) -> Self {
         self.start = Some(start);
+        self
+    }
+
+    /// Sets start values computed from the model file ([`Variable::start_from_model`]).
+    pub fn start_computed_from_model(mut self, start: Start) -> Self {
+        self.start = Some(start);
+        self.start_from_model = true;
         self
     }
 
@@ -610,7 +623,7 @@ impl VariableTable {
                 v.initial,
                 v.kind,
                 v.unit,
-                v.start,
+                if v.start_from_model { &None } else { &v.start },
                 v.min,
                 v.max,
                 v.description,
@@ -871,6 +884,22 @@ mod tests {
             VariableTable::new(out_of_bounds, units),
             Err(TableError::StartOutOfBounds { .. })
         ));
+    }
+
+    #[test]
+    fn the_canonical_text_leaves_out_start_values_computed_from_the_model_only() {
+        let units = UnitDefinitions::standard();
+        let with = |start: f64, from_model: bool| {
+            let v = Variable::float64("y", Causality::Input, Variability::Continuous, "markers").unit("m");
+            let start = Start::Float64(vec![start]);
+            let v = if from_model { v.start_computed_from_model(start) } else { v.start(start) };
+            VariableTable::new(vec![Variable::time(), v], units.clone()).unwrap().canonical_text()
+        };
+        // One ulp apart, as sin and cos of two C libraries can be.
+        let (a, b) = (0.2810058399580949, f64::from_bits(0.2810058399580949f64.to_bits() + 1));
+        assert_eq!(with(a, true), with(b, true));
+        assert_ne!(with(a, false), with(b, false));
+        assert_ne!(with(a, true), with(a, false));
     }
 
     #[test]
