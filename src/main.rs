@@ -29,6 +29,8 @@ enum Cli {
     Scale(cli::scale::ScaleArgs),
     /// Convert an OpenSim .osim model into the project's JSON model format.
     ImportOsim(cli::import_osim::ImportOsimArgs),
+    /// Write a model (the default arm, a JSON model or an .osim file) as an OpenSim 4.x model.
+    ExportOsim(cli::export_osim::ExportOsimArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Cli::Emg(args) => cli::emg::run(&args).map_err(Into::into),
         Cli::Scale(args) => cli::scale::run(&args).map_err(Into::into),
         Cli::ImportOsim(args) => cli::import_osim::run(&args).map_err(Into::into),
+        Cli::ExportOsim(args) => cli::export_osim::run(&args).map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

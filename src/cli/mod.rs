@@ -2,6 +2,7 @@
 //! its clap args struct and `run()`.
 pub mod emg;
 pub mod estimate;
+pub mod export_osim;
 pub mod fit_lengths;
 pub mod import_osim;
 pub mod lump;

@@ -5,7 +5,9 @@
 //! format, which the engine (`crate::model`, `crate::kinematics`) evaluates
 //! as OpenSim does. Unsupported elements are reported by name
 //! and location; a model that needs one is refused unless `allow_unsupported`.
+//! [`export`] writes any model back as an `.osim` document.
 pub mod error;
+pub mod export;
 pub mod frame;
 pub mod function;
 pub mod ir;
@@ -13,8 +15,10 @@ pub mod marker_choice;
 pub mod parse;
 pub mod to_model;
 mod xml;
+mod xml_writer;
 
 pub use error::{ImportReport, Location, OsimError, Unsupported};
+pub use export::{export_osim, write_osim, ExportError, ExportOptions, ExportReport, OsimMuscleModel};
 pub use ir::OsimModel;
 pub use parse::{parse_osim_str, ImportOptions, MarkerCoordinateChoice};
 
