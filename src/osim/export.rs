@@ -114,10 +114,10 @@ fn bad_name(name: &str) -> bool {
     name.is_empty() || name.chars().any(|c| c.is_whitespace() || matches!(c, '/' | '\\' | '*' | '+'))
 }
 
-/// Three independent unit axes whose first `used.len()` are `used` (≤ 3, unit): OpenSim's
-/// SpatialTransform always has three rotation and three translation axes; the unused ones
-/// get a zero constant motion, so any independent choice is exact. None when the used
-/// axes are dependent.
+/// Three unit axes whose first `used.len()` are `used` (≤ 3, unit): OpenSim's
+/// SpatialTransform always has three rotation and three translation axes; the unused ones get
+/// a zero constant motion, so any choice independent of the used ones is exact (OpenSim itself
+/// completes two axes with their cross product). None when two used axes are parallel.
 fn complete_axes(used: &[[f64; 3]]) -> Option<[[f64; 3]; 3]> {
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let cross = |a: [f64; 3], b: [f64; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -135,10 +135,9 @@ fn complete_axes(used: &[[f64; 3]]) -> Option<[[f64; 3]; 3]> {
             Some([*a, b, unit(cross(*a, b))?])
         }
         [a, b] => Some([*a, *b, unit(cross(*a, *b))?]),
-        [a, b, c] => {
-            let det = dot(*a, cross(*b, *c));
-            (det.abs() > 1e-9).then_some([*a, *b, *c])
-        }
+        // Three used axes are OpenSim's own, whatever they are: each rotates about the frame the
+        // rotations before it turned, so coplanar axes as written are still a valid sequence.
+        [a, b, c] => Some([*a, *b, *c]),
         _ => None,
     }
 }
@@ -399,6 +398,13 @@ impl<'a> Exporter<'a> {
                 let axes = moving_axes.unwrap_or([&None, &None, &None]);
                 // An axis without a function keeps its location; its socket still needs a coordinate.
                 let any = axes.iter().find_map(|a| a.as_ref().map(|a| a.coordinate.clone())).unwrap_or_default();
+                if axes.iter().filter_map(|a| a.as_ref()).any(|a| a.coordinate != any) {
+                    self.problems.push(format!(
+                        "muscle {} point {}: moves with more than one coordinate (OpenSim's MovingPathPoint follows one coordinate on all three axes)",
+                        mu.name,
+                        k + 1
+                    ));
+                }
                 w.open_named("MovingPathPoint", &name);
                 w.leaf("socket_parent_frame", &frame);
                 for (i, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -638,7 +644,8 @@ mod tests {
             assert!(det.abs() > 0.5, "{used:?} → {a:?}");
         }
         assert!(complete_axes(&[[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]]).is_none());
-        assert!(complete_axes(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [s, s, 0.0]]).is_none());
+        let three = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [s, s, 0.0]];
+        assert_eq!(complete_axes(&three), Some(three));
     }
 
     #[test]

@@ -258,15 +258,21 @@ impl<'a, 'i> Parser<'a, 'i> {
                         };
                         // Without a coordinate only a constant function makes sense.
                         let function = if coordinate.is_none() { OsimFunction::Constant(function.value(0.0)) } else { function };
-                        if let Some(ci) = coordinate {
-                            if kind == AxisKind::Translation {
-                                coordinates[ci].motion = MotionType::Translational;
-                            }
-                        }
                         axes.push(TransformAxis { kind, axis, coordinate, function });
                     }
                     // OpenSim lists rotations before translations; keep rotations first.
                     axes.sort_by_key(|a| a.kind == AxisKind::Translation);
+                    // A coordinate is a length only when it drives translations alone: one that
+                    // also turns the joint (a knee angle moving the tibia along a spline) is an
+                    // angle, as OpenSim's own motion type says.
+                    for a in &axes {
+                        if let Some(ci) = a.coordinate {
+                            let rotates = axes.iter().any(|b| b.kind == AxisKind::Rotation && b.coordinate == Some(ci));
+                            if a.kind == AxisKind::Translation && !rotates {
+                                coordinates[ci].motion = MotionType::Translational;
+                            }
+                        }
+                    }
                     axes
                 }
                 _ => {
