@@ -28,11 +28,22 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 req=tests/python/requirements.txt
+# OpenSim (tests/python/test_opensim_export.py, tools/bench_opensim.py) is a 72 MB wheel that
+# not every platform and Python version has: required under CI=true, optional elsewhere (the
+# test is then skipped).
+req_opensim=tests/python/requirements-opensim.txt
 stamp=.venv/.requirements.sha256
-want=$(sha256sum "$req" | cut -d' ' -f1)
+want=$(cat "$req" "$req_opensim" | sha256sum | cut -d' ' -f1)
 if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "setup: creating .venv from $req"
   python3 -m venv .venv
   .venv/bin/python -m pip install -q --disable-pip-version-check -r "$req"
+  if ! .venv/bin/python -m pip install -q --disable-pip-version-check -r "$req_opensim"; then
+    if [ "${CI:-}" = true ]; then
+      echo "setup: $req_opensim did not install, and CI=true needs it" >&2
+      exit 1
+    fi
+    echo "setup: OpenSim ($req_opensim) is not installed: tests/python/test_opensim_export.py will be skipped" >&2
+  fi
   echo "$want" > "$stamp"
 fi

@@ -2,9 +2,9 @@
 exported file, and its muscle-tendon lengths and moment arms (Muscle.computeMomentArm) equal
 armstiff's (`armstiff model --json`) within 1e-6 m over a grid of poses.
 
-OpenSim is a 72 MB wheel (280 MB installed), so it is not in requirements.txt: install
-tests/python/requirements-opensim.txt into the test environment to run this file. Without
-OpenSim the file is skipped, unless ARMSTIFF_REQUIRE_OPENSIM=1 makes a missing OpenSim a failure.
+OpenSim comes from tests/python/requirements-opensim.txt, which tools/setup.sh installs (a
+72 MB wheel that not every platform has): without it this file is skipped, except under
+CI=true or ARMSTIFF_REQUIRE_OPENSIM=1, where a missing OpenSim is a failure.
 """
 import json
 import math
@@ -17,7 +17,7 @@ import pytest
 try:
     import opensim
 except ImportError:
-    if os.environ.get("ARMSTIFF_REQUIRE_OPENSIM") == "1":
+    if os.environ.get("ARMSTIFF_REQUIRE_OPENSIM") == "1" or os.environ.get("CI") == "true":
         raise
     pytest.skip("opensim is not installed (tests/python/requirements-opensim.txt)", allow_module_level=True)
 
@@ -171,4 +171,5 @@ def test_moving_conditional_and_spline_paths_equal_opensims(armstiff_exe, tmp_pa
     run(armstiff_exe, "export-osim", "--model", str(model), "--out", str(out))
     # OpenSim's computeMomentArm misses a MovingPathPoint's own motion (elbow_via about el_rx at
     # the default pose: -1.16e-2 m against its own -dL/dq of -1.223e-3 m, armstiff's value).
-    compare(armstiff_exe, str(model), out, 6, compute_moment_arm=lambda muscle: muscle not in moving)
+    worst, _ = compare(armstiff_exe, str(model), out, 6, compute_moment_arm=lambda muscle: muscle not in moving)
+    print(f"fixture: worst length {worst[0]:.1e} m, -dL/dq {worst[1]:.1e} m, computeMomentArm {worst[2]:.1e} m")
