@@ -1,5 +1,6 @@
 //! modelDescription.xml for FMI 2.0 and FMI 3.0, generated from the one
 //! variable table (no timestamp, so the checked-in files stay comparable).
+use crate::xml_text::escape as esc;
 use std::fmt::Write;
 
 use super::logging::Category;
@@ -35,22 +36,6 @@ pub struct FmuInfo {
     pub default_experiment: Option<DefaultExperiment>,
     /// FMI 2 `canInterpolateInputs` (the model takes first input derivatives).
     pub can_interpolate_inputs: bool,
-}
-
-fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&apos;"),
-            '\n' => o.push_str("&#10;"),
-            _ => o.push(c),
-        }
-    }
-    o
 }
 
 /// Shortest text that reads back to the same f64 (valid xs:double).

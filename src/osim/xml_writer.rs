@@ -11,21 +11,7 @@ pub struct XmlWriter {
     open: Vec<String>,
 }
 
-/// `s` with the five XML special characters escaped (text and attribute values).
-pub fn escape(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&apos;"),
-            _ => o.push(c),
-        }
-    }
-    o
-}
+use crate::xml_text::escape;
 
 /// Shortest text that reads back to the same f64.
 pub fn number(x: f64) -> String {
