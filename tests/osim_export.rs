@@ -20,11 +20,11 @@ fn reimport(text: &str) -> Model {
     Model::from_opensim_spec(file).expect("the re-imported model compiles")
 }
 
-/// Poses spread over the ranges: the default pose, then each coordinate at a different
-/// fraction of its range per pose (locked coordinates stay at their defaults).
-fn poses(m: &Model) -> Vec<Vec<f64>> {
+/// Poses spread over the ranges: the default pose, then n poses with each coordinate at a
+/// different fraction of its range (locked coordinates stay at their defaults).
+fn poses(m: &Model, n: usize) -> Vec<Vec<f64>> {
     let mut out = vec![m.default_q()];
-    for k in 0..4 {
+    for k in 0..n {
         out.push(
             m.coordinates
                 .iter()
@@ -38,7 +38,7 @@ fn poses(m: &Model) -> Vec<Vec<f64>> {
 
 /// Same coordinates, muscles and parameters, and the same lengths and moment arms; returns the
 /// worst length and moment-arm differences, m.
-fn assert_same_model(a: &Model, b: &Model) -> (f64, f64) {
+fn assert_same_model(a: &Model, b: &Model, n_poses: usize) -> (f64, f64) {
     assert_eq!(a.nq(), b.nq());
     assert_eq!(a.nm(), b.nm());
     assert_eq!(a.bodies.len(), b.bodies.len());
@@ -66,7 +66,7 @@ fn assert_same_model(a: &Model, b: &Model) -> (f64, f64) {
     }
     let (mut wa, mut wb) = (a.workspace(), b.workspace());
     let (mut worst_l, mut worst_r) = (0.0f64, 0.0f64);
-    for q in poses(a) {
+    for q in poses(a, n_poses) {
         let mut qb = vec![0.0; b.nq()];
         for (i, &j) in map.iter().enumerate() {
             qb[j] = q[i];
@@ -99,7 +99,7 @@ fn default_model_round_trips_through_osim() {
         assert!(text.contains(&format!(" {name} ")), "{name} in the file's comment");
     }
     let back = reimport(&text);
-    let (dl, dr) = assert_same_model(&m, &back);
+    let (dl, dr) = assert_same_model(&m, &back, 4);
     eprintln!("default model: worst length difference {dl:.2e} m, worst moment-arm difference {dr:.2e} m");
     assert!(text.contains("<Thelen2003Muscle name="));
 }
@@ -179,7 +179,7 @@ fn moving_conditional_and_spline_paths_round_trip_and_a_natural_spline_is_refuse
     let (text, report) = export_osim(&m, &ExportOptions::default()).unwrap();
     assert!(report.omitted.is_empty(), "{:?}", report.omitted);
     let back = reimport(&text);
-    assert_same_model(&m, &back);
+    assert_same_model(&m, &back, 4);
     // The conditional point switches at the same coordinate values (OpenSim widens by 1e-5).
     let (c0, c1) = (&m.spec.muscles, &back.spec.muscles);
     let cond = |ms: &[armstiff::model::format::MuscleSpec]| ms.iter().flat_map(|mu| mu.path.iter()).find_map(|p| p.conditional.clone()).unwrap();
@@ -210,7 +210,7 @@ fn arm26_round_trips_through_osim() {
     let (text, report) = export_osim(&m, &ExportOptions::default()).unwrap();
     assert!(report.omitted.is_empty(), "{:?}", report.omitted);
     let back = reimport(&text);
-    let (dl, dr) = assert_same_model(&m, &back);
+    let (dl, dr) = assert_same_model(&m, &back, 4);
     eprintln!("arm26: worst length difference {dl:.2e} m, worst moment-arm difference {dr:.2e} m");
 }
 
@@ -241,4 +241,24 @@ fn cli_writes_the_file_and_names_bad_input() {
     let (ok, err) = armstiff(&["export-osim", "--strict", "--out", strict.to_str().unwrap()]);
     assert!(!ok && err.contains("nothing written") && !strict.exists(), "{err}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn das4_round_trips_through_osim() {
+    let Some(dir) = common::test_models_dir() else { return };
+    // The import drops DAS4's tori and couplers (allow_unsupported); its non-physical inertias
+    // are replaced, as in tests/osim_das4.rs (paths and kinematics do not use them). At the
+    // default pose only: 164 muscles over 41 coordinates, and each further pose costs seconds
+    // in a debug build.
+    let options = ImportOptions { allow_unsupported: true, ..Default::default() };
+    let (mut file, _) = armstiff::osim::import_osim_with(dir.join("das4_v4.osim"), &options).unwrap();
+    for b in &mut file.bodies {
+        b.inertia_kg_m2 = [1e-4, 1e-4, 1e-4, 0.0, 0.0, 0.0];
+    }
+    let m = Model::from_opensim_spec(file).unwrap();
+    let (text, report) = export_osim(&m, &ExportOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(report.omitted.is_empty(), "{:?}", report.omitted);
+    let back = reimport(&text);
+    let (dl, dr) = assert_same_model(&m, &back, 0);
+    eprintln!("DAS4: worst length difference {dl:.2e} m, worst moment-arm difference {dr:.2e} m");
 }
