@@ -6,8 +6,8 @@
 //! Everything that decides muscle lengths and moment arms is written exactly or the model is
 //! refused ([`ExportError::Inexpressible`], every feature named): a joint with more than three
 //! rotations or translations, a coordinate that drives no joint or two joints, a natural cubic
-//! `spline` function, a path point that is both conditional and moving, names OpenSim's
-//! component paths cannot hold. Elements that only add forces and that OpenSim cannot express
+//! `spline` function, a moving path point that follows more than one coordinate (OpenSim 4.6
+//! refuses to load one) or is also conditional, names OpenSim's component paths cannot hold. Elements that only add forces and that OpenSim cannot express
 //! exactly (scapulothoracic contacts, the tension-only ligaments, a soft limit with a zero
 //! stiffness) are left out, each one listed in [`ExportReport::omitted`] and in a comment at
 //! the top of the file; `ExportOptions::strict` refuses them instead. Soft limits map exactly
@@ -147,7 +147,7 @@ struct Exporter<'a> {
     options: &'a ExportOptions,
     problems: Vec<String>,
     omitted: Vec<String>,
-    /// Coordinate name → (joint name, kind).
+    /// Coordinate name → the name of the joint it belongs to.
     coordinate_joint: HashMap<&'a str, &'a str>,
 }
 
