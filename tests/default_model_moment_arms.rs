@@ -114,19 +114,11 @@ fn flexors_and_extensors_have_opposite_signs() {
 /// coordinate, angle (deg), the first word of the row's source, the model's value (cm) and why.
 /// They are not asserted in their bands (docs/model.md lists them with the published values);
 /// each keeps its value to 0.05 cm and must stay outside its band, so that a change of the paths
-/// that moves one makes this list (and docs/model.md) be revised.
-const EXPECTED_OUTSIDE: [(&str, &str, f64, &str, f64, &str); 10] = [
-    ("brachioradialis", "elbow_rz", 30.0, "Pigeon", 5.26, "DAS4's brachioradialis path (its elements flex by 5.0 to 8.1 cm at 90°) keeps a large arm near extension, where the polynomial falls to 2.5 cm"),
-    ("brachioradialis", "elbow_rz", 60.0, "Pigeon", 6.76, "as at 30°: DAS4's path, 6.8 cm against 3.8 cm"),
-    ("brachioradialis", "elbow_rz", 120.0, "Pigeon", 4.44, "the model's arm peaks near 75° and falls with flexion where the polynomial keeps rising to 6.8 cm"),
-    ("extensor_carpi_radialis_longus", "elbow_rz", 30.0, "Pigeon", 0.77, "DAS4's ECRL path: 0.77 cm against 1.20 cm"),
-    ("extensor_carpi_radialis_longus", "elbow_rz", 60.0, "Pigeon", 2.01, "DAS4's ECRL path rises faster with flexion than the polynomial (2.01 against 1.56 cm)"),
-    ("extensor_carpi_radialis_longus", "elbow_rz", 90.0, "Pigeon", 2.90, "DAS4's ECRL flexes by 2.86 cm at 90° (OpenSim), the polynomial 2.21 cm"),
-    ("pronator_teres", "elbow_rz", 30.0, "Pigeon", 0.20, "DAS4's pronator teres path passes close to the elbow axis near extension"),
-    ("pronator_teres", "elbow_rz", 120.0, "Pigeon", 1.63, "the model's arm keeps rising with flexion where the polynomial falls to 1.02 cm"),
-    ("anconeus", "elbow_rz", 90.0, "Pigeon", -0.64, "DAS4's anconeus elements extend by 0.47 to 0.82 cm at 90° (OpenSim) against the polynomial's 0.97 cm"),
-    ("anconeus", "elbow_rz", 120.0, "Pigeon", -0.42, "the model's arm falls with flexion where the polynomial's rises to 1.03 cm"),
-];
+/// that moves one makes this list (and docs/model.md) be revised. Today every row is met: the
+/// ten rows of Pigeon, Yahia & Feldman 1996 that DAS4's brachioradialis, extensor carpi radialis
+/// longus, pronator teres and anconeus paths missed came in with the elbow via points and the
+/// anconeus's sphere of tools/make_default_model.py (ELBOW_VIAS, ANCONEUS_SPHERE).
+const EXPECTED_OUTSIDE: [(&str, &str, f64, &str, f64, &str); 0] = [];
 
 /// Every row of tests/data/moment_arms_published.csv (published moment arms; its README
 /// names each source, figure or table, and how each band was set) lies within its band, except
@@ -168,13 +160,13 @@ fn moment_arms_lie_within_the_published_bands_of_the_validation_table() {
 }
 
 /// The middle and posterior deltoids, supraspinatus, infraspinatus and teres minor wrap a humeral-head
-/// sphere and the triceps heads the elbow sphere, so that their paths do not cut through the
+/// sphere, the triceps heads the elbow sphere and the anconeus the smaller lateral-condyle sphere, so that their paths do not cut through the
 /// bones away from the default pose: the middle deltoid (deltoid_acromial) keeps abducting up
 /// to 80° of abduction, where its earlier via-point path had −0.16 cm.
 #[test]
 fn shoulder_and_triceps_paths_wrap_and_the_middle_deltoid_abducts_up_to_80_degrees() {
     let model = default_model();
-    for name in ["deltoid_acromial", "deltoid_spinal", "supraspinatus", "infraspinatus", "teres_minor", "triceps_long_head", "triceps_lateral_head", "triceps_medial_head"] {
+    for name in ["deltoid_acromial", "deltoid_spinal", "supraspinatus", "infraspinatus", "teres_minor", "triceps_long_head", "triceps_lateral_head", "triceps_medial_head", "anconeus"] {
         let m = model.muscle_index(name).unwrap();
         assert_eq!(model.muscles[m].wraps.len(), 1, "{name} wraps one sphere");
         assert!(model.muscles[m].envelope_b, "{name}: a single sphere gives the exact B (envelope theorem)");

@@ -640,6 +640,16 @@ ELEMENT = {
     "triceps_long_head": "tric_long_3", "triceps_medial_head": "tric_med_3",
 }
 
+# Muscles whose insertion is that of another DAS4 element of the muscle. Infraspinatus: DAS4's six
+# elements insert at four points of the greater tuberosity; infra_4's (the middle element, whose
+# origin is kept) is the highest, 2.0 cm above the head centre at q = 0, level with the
+# supraspinatus's, and with it the wrapped path rotated externally by 1.31 cm at gh 0 (Ackland &
+# Pandy 2011, J Orthop Res 29:658: 2.83 cm peak of the inferior part) and turned internal from
+# about +45 deg of internal rotation. infra_1's, the lowest and most posterior (1.1 cm above the
+# centre, on the posterior face of the tuberosity), gives 2.04 cm at gh 0 and stays external up
+# to +30 deg (docs/model.md).
+INSERTION_ELEMENT = {"infraspinatus": "infra_1"}
+
 # DAS4 wrap surfaces that a straight path would cut; replaced by one via point where the path at
 # the default pose passes inside (surface point above the deepest point of the segment, +2 mm).
 # Humeral head spheres ("deltoid" r 27.2 mm, "inf_sup_sub" r 23.1 mm) and the thorax ellipsoid
@@ -660,10 +670,19 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # tendon on the trochlea does. Both numbers from Sugisaki et al. 2010 (J Biomech 43:2844, MRI of
 # 18 subjects: 2.39 cm at 30 deg, 1.74 cm at 110 deg): R = 2.39 / cos(20 deg) = 2.54 cm, the
 # sphere's radius 1.74 cm. Peak 2.53 cm, 1.10 x the Murray et al. 2002 peak (2.3 cm, Piovesan,
-# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: R = 1.0 cm (DAS4 anconeus_3, -0.88 cm at
-# extension, das4_reference.csv), no sphere.
+# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: R = 0.96 cm (DAS4 anconeus_3 has -0.88 cm at
+# extension, das4_reference.csv) and ANCONEUS_SPHERE (radius ANCONEUS_SPHERE_R, at the elbow
+# centre), which holds r once the chord falls to it (from about 40 deg of flexion on). Pigeon,
+# Yahia & Feldman 1996 (J Biomech 29:1365, fifth-order polynomial) give -0.77, -0.82, -0.97 and
+# -1.03 cm at 30, 60, 90 and 120 deg, an arm that rises slowly with flexion. DAS4's straight
+# anconeus elements and the chord alone fall with flexion (-0.64 cm at 90 deg, -0.42 at 120, with
+# R = 1.0 cm), and no single chord between a humerus and a forearm point keeps the four values
+# within +-25 % (its arm, R_h R_f sin(angle) / length, falls to 0.71 of its peak 45 deg either
+# side of it): the muscle runs over the posterior lateral condyle and the humeroradial joint
+# capsule to the olecranon, which the sphere stands for. Its radius is the mean of Pigeon et
+# al.'s four values, 0.90 cm.
 EXTENSOR_R = {"triceps_lateral_head": 0.0254, "triceps_long_head": 0.0254, "triceps_medial_head": 0.0254,
-              "anconeus": 0.010}
+              "anconeus": 0.0096}
 # Brachialis (DAS4 "elbow_circ" wrap): a humerus via point on the anterior distal humerus,
 # 4 cm from the elbow centre and 30 deg anterior of the humeral axis, then a forearm via point on
 # the forearm axis at the level of the coronoid insertion. Peak r = the insertion's distance
@@ -677,10 +696,49 @@ BRACHIALIS_VIA_ANGLE = math.radians(30.0)
 # keeps them anterior over the whole range. The distance sets the peak moment arm (reached near
 # 90 deg): biceps 5.5 cm, beyond the radial tuberosity's 5.3 cm from the axis, so the peak is the
 # tuberosity's distance, as in DAS4 (5.3 cm at 90 deg; Murray et al. 2002: 4.7 cm; iterated),
-# brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
-# lateral supracondylar ridge, about 7 cm above the epicondyle).
-FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0)),
-              "brachioradialis": (0.07, math.radians(20.0))}
+FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0))}
+
+# Via points of the muscles whose DAS4 paths missed the elbow-flexion moment arms of Pigeon, Yahia
+# & Feldman 1996 (J Biomech 29:1365, fifth-order polynomials, +-25 %; tests/data/
+# moment_arms_published.csv): brachioradialis, extensor carpi radialis longus, pronator teres.
+# Inserted after the origin, in this order, each as (body, x, y, z) in the elbow frame at q = 0
+# (x proximal along the forearm axis, y posterior, z the flexion axis, lateral), a humerus point
+# given as (distance from the elbow centre, angle anterior of the proximal axis) in the plane
+# z = the origin's or the insertion's z. Only the segment between the last humerus point and the
+# first forearm point sets the elbow moment arm, r = R_h R_f sin(angle) / length: the nearer the
+# forearm point to the elbow, the later in flexion the arm peaks.
+# - Brachioradialis: a straight path (DAS4's) or one humerus via point (the former path, 7 cm
+#   and 20 deg anterior) peaks near 75-105 deg and has 5.3 cm or more at 60 deg, against
+#   Pigeon et al.'s arm that rises through 120 deg (2.47, 3.82, 5.44, 6.84 cm at 30, 60, 90,
+#   120 deg). The belly lies in front of its origin on the lateral supracondylar ridge (the
+#   humerus point, 7 cm above the elbow centre and 1.5 cm anterior of the DAS4 origin) and along
+#   the radial side of the proximal forearm to its musculotendinous junction near mid-forearm
+#   (the forearm point, 10 cm distal and 1 cm anterior of the forearm axis, near enough to the
+#   axis that the muscle stays a flexor at full supination). At 90 deg Pigeon et al.'s 5.44 cm
+#   and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech 35:19) disagree; their +-25 %
+#   bands overlap in 5.78-6.80 cm, where the path lies (docs/model.md).
+# - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge straight to
+#   the radius rose faster with flexion than the polynomial (0.77 / 2.01 / 2.90 cm at
+#   30 / 60 / 90 deg against 1.20 / 1.56 / 2.21). The belly passes in front of the lateral
+#   epicondyle (the humerus point, 2.5 cm above the elbow centre, 20 deg anterior, in the
+#   origin's plane) and over the lateral side of the radial head (the forearm point, 3 cm distal
+#   of the elbow centre, 1.5 cm lateral of the forearm axis).
+# - Pronator teres: its humeral head arises from the medial supracondylar ridge and the anterior
+#   face of the medial epicondyle (Gray's Anatomy, 41st ed., 2016); DAS4's origin lies 1 cm
+#   posterior of the flexion axis, which put the arm at 0.20 cm at 30 deg and made it rise
+#   through 120 deg (1.63 cm), where the polynomial peaks near 90 deg and falls (0.73, 1.06,
+#   1.25, 1.02 cm). The humerus point, 1.25 cm above the elbow centre on the anterior face of the
+#   epicondyle in the origin's plane, 1 cm anterior of DAS4's origin, makes the arm peak at 90 deg.
+def _humerus_point(dist, angle_deg, z):
+    a = math.radians(angle_deg)
+    return ("humerus", dist * math.cos(a), -dist * math.sin(a), z)
+
+
+ELBOW_VIAS = {
+    "brachioradialis": [_humerus_point(0.07, 0.0, "insertion"), ("forearm", -0.10, -0.01, 0.0)],
+    "extensor_carpi_radialis_longus": [_humerus_point(0.025, 20.0, "origin"), ("forearm", -0.03, 0.0, 0.015)],
+    "pronator_teres": [_humerus_point(0.0125, 0.0, "origin")],
+}
 
 # Subclavius (no DAS4 element). Gray's Anatomy (41st ed., 2016, pectoral girdle): arises from the
 # junction of the first rib and its costal cartilage, inserts into the subclavian groove on the
@@ -917,6 +975,7 @@ def build(das):
     q_def = [c["default"] for c in model["coordinates"]]
     surfaces = wrap_surfaces(das, F)
     surfaces[ELBOW_SPHERE] = ("humerus", F.to_body("humerus", F.origin["forearm"]), eye(), [ELBOW_SPHERE_R] * 3)
+    surfaces[ANCONEUS_SPHERE] = ("humerus", F.to_body("humerus", F.origin["forearm"]), eye(), [ANCONEUS_SPHERE_R] * 3)
     tori = torus_centres(das, F)
     sc_len = norm(vsub(F.origin["scapula"], F.origin["clavicle"]))
     for row in TABLE_C:
@@ -946,19 +1005,27 @@ def build(das):
                 mus["path"].append({"body": b, "location_m": l})
             if mus["path"][0]["body"] in ("forearm", "hand") and mus["path"][-1]["body"] in ("scapula", "humerus"):
                 mus["path"].reverse()  # origin first (DAS4 lists tric_long from the insertion)
+            if name in INSERTION_ELEMENT:
+                ins = das.muscles[INSERTION_ELEMENT[name]][-1]
+                b, l = F.das_point(ins["body"], ins["loc"])
+                assert b == mus["path"][-1]["body"], (name, b)
+                mus["path"][-1] = {"body": b, "location_m": l}
+                mus.setdefault("_notes", []).append("insertion of DAS4 %s" % INSERTION_ELEMENT[name])
             if name in EXTENSOR_R:
                 add_extensor_vias(F, mus, EXTENSOR_R[name])
             if name == "brachialis":
                 add_brachialis_vias(F, mus)
             if name in FLEXOR_VIA:
                 add_flexor_via(F, mus, *FLEXOR_VIA[name])
+            if name in ELBOW_VIAS:
+                add_elbow_vias(F, mus, ELBOW_VIAS[name])
             add_retinaculum_vias(F, mus, das.wraps[el], tori)
             wrapped = [SPHERE_WRAPS[name]] if name in SPHERE_WRAPS else []
             if wrapped:
                 mus["wraps"] = [{"wrap_object": wrapped[0], "method": "hybrid"}]
-                mus.setdefault("_notes", []).append("wraps DAS4 sphere '%s'" % wrapped[0])
+                mus.setdefault("_notes", []).append("wraps sphere '%s'" % wrapped[0])
             lift_through_surfaces(fk, q_def, mus, surfaces, [w for w in das.wraps[el] if w not in wrapped])
-            if wrapped and wrapped[0] == ELBOW_SPHERE:
+            if wrapped and wrapped[0] in (ELBOW_SPHERE, ANCONEUS_SPHERE):
                 # Only between the two elbow via points: DAS4's ulna insertion of the long head
                 # lies distal of the axis in this single-body forearm, so the segment from the
                 # forearm via point to it passes the sphere too (on one body, it has no moment arm).
@@ -997,10 +1064,12 @@ SPHERE_WRAPS = {
     "deltoid_acromial": "deltoid", "deltoid_spinal": "deltoid",
     "supraspinatus": "inf_sup_sub", "infraspinatus": "inf_sup_sub", "teres_minor": "inf_sup_sub",
     "triceps_long_head": "elbow_trochlea", "triceps_lateral_head": "elbow_trochlea",
-    "triceps_medial_head": "elbow_trochlea",
+    "triceps_medial_head": "elbow_trochlea", "anconeus": "elbow_lateral_condyle",
 }
 ELBOW_SPHERE = "elbow_trochlea"
 ELBOW_SPHERE_R = 0.0174
+ANCONEUS_SPHERE = "elbow_lateral_condyle"
+ANCONEUS_SPHERE_R = 0.009
 
 
 # Scapulothoracic contact (DAS: Blana et al. 2008; the Delft shoulder model's gliding plane): the
@@ -1201,7 +1270,7 @@ def elbow_to(F, body, p_elbow):
 
 def add_extensor_vias(F, mus, R):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
-    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.3f m" % R)
+    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.4f m" % R)
     a = math.radians(10.0)
     # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
     # on the other side of the axis so that the chord lengthens from extension on.
@@ -1219,6 +1288,22 @@ def add_flexor_via(F, mus, dist, angle):
     z = F.to_body("forearm", vadd(F.origin[ins["body"]], mvec(F.E[ins["body"]], ins["location_m"])))[2]
     v_h = elbow_to(F, "humerus", [dist * math.cos(angle), -dist * math.sin(angle), z])
     mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
+
+
+def add_elbow_vias(F, mus, vias):
+    """The ELBOW_VIAS of one muscle, after its origin."""
+    mus.setdefault("_notes", []).append("elbow via points fitted to Pigeon et al. 1996 (ELBOW_VIAS)")
+
+    def elbow_z(p):
+        return F.to_body("forearm", vadd(F.origin[p["body"]], mvec(F.E[p["body"]], p["location_m"])))[2]
+    pts = []
+    for body, x, y, z in vias:
+        if z == "origin":
+            z = elbow_z(mus["path"][0])
+        elif z == "insertion":
+            z = elbow_z(mus["path"][-1])
+        pts.append({"body": body, "location_m": elbow_to(F, body, [x, y, z])})
+    mus["path"][1:1] = pts
 
 
 def add_brachialis_vias(F, mus):
