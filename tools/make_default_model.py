@@ -711,10 +711,16 @@ FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_hea
 #   and 20 deg anterior) peaks near 75-105 deg and has 5.3 cm or more at 60 deg, against
 #   Pigeon et al.'s arm that rises through 120 deg (2.47, 3.82, 5.44, 6.84 cm at 30, 60, 90,
 #   120 deg). The belly lies in front of its origin on the lateral supracondylar ridge (the
-#   humerus point, 7 cm above the elbow centre and 1.5 cm anterior of the DAS4 origin) and along
-#   the radial side of the proximal forearm to its musculotendinous junction near mid-forearm
-#   (the forearm point, 10 cm distal and 1 cm anterior of the forearm axis, near enough to the
-#   axis that the muscle stays a flexor at full supination). At 90 deg Pigeon et al.'s 5.44 cm
+#   humerus point, 7 cm above the elbow centre and 10 deg anterior, 2.7 cm in front of the DAS4
+#   origin) and over the radial side of the proximal forearm (the forearm point, 8 cm distal of
+#   the elbow centre and 1 cm anterior of the forearm axis). In this single-body forearm that
+#   point turns with prono-supination, which gives the muscle its prono-supination arm
+#   (+1.1 cm at 90 deg of flexion from full supination to the default, -1.1 cm at full
+#   pronation). The end of the default reach (elbow at 11 deg) is sensitive to it: on the axis,
+#   the pronation torque went to the wrist muscles (wrist R up to 27 N.m/rad); 0.5 cm anterior,
+#   the elbow's R fell to 0.7 N.m/rad; 10 cm distal with the humerus point 0 deg anterior, the
+#   minimum-norm force sharing loaded the brachioradialis to 82 N and the elbow's R fell below
+#   zero (-0.8 N.m/rad). At 90 deg Pigeon et al.'s 5.44 cm
 #   and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech 35:19) disagree; their +-25 %
 #   bands overlap in 5.78-6.80 cm, where the path lies (docs/model.md).
 # - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge straight to
@@ -735,7 +741,7 @@ def _humerus_point(dist, angle_deg, z):
 
 
 ELBOW_VIAS = {
-    "brachioradialis": [_humerus_point(0.07, 0.0, "insertion"), ("forearm", -0.10, -0.01, 0.0)],
+    "brachioradialis": [_humerus_point(0.07, 10.0, "insertion"), ("forearm", -0.08, -0.01, 0.0)],
     "extensor_carpi_radialis_longus": [_humerus_point(0.025, 20.0, "origin"), ("forearm", -0.03, 0.0, 0.015)],
     "pronator_teres": [_humerus_point(0.0125, 0.0, "origin")],
 }
