@@ -670,19 +670,23 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # tendon on the trochlea does. Both numbers from Sugisaki et al. 2010 (J Biomech 43:2844, MRI of
 # 18 subjects: 2.39 cm at 30 deg, 1.74 cm at 110 deg): R = 2.39 / cos(20 deg) = 2.54 cm, the
 # sphere's radius 1.74 cm. Peak 2.53 cm, 1.10 x the Murray et al. 2002 peak (2.3 cm, Piovesan,
-# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: R = 0.96 cm (DAS4 anconeus_3 has -0.88 cm at
-# extension, das4_reference.csv) and ANCONEUS_SPHERE (radius ANCONEUS_SPHERE_R, at the elbow
-# centre), which holds r once the chord falls to it (from about 40 deg of flexion on). Pigeon,
-# Yahia & Feldman 1996 (J Biomech 29:1365, fifth-order polynomial) give -0.77, -0.82, -0.97 and
-# -1.03 cm at 30, 60, 90 and 120 deg, an arm that rises slowly with flexion. DAS4's straight
-# anconeus elements and the chord alone fall with flexion (-0.64 cm at 90 deg, -0.42 at 120, with
-# R = 1.0 cm), and no single chord between a humerus and a forearm point keeps the four values
-# within +-25 % (its arm, R_h R_f sin(angle) / length, falls to 0.71 of its peak 45 deg either
-# side of it): the muscle runs over the posterior lateral condyle and the humeroradial joint
-# capsule to the olecranon, which the sphere stands for. Its radius is the mean of Pigeon et
-# al.'s four values, 0.90 cm.
+# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: ANCONEUS_SPHERE (radius ANCONEUS_SPHERE_R, at
+# the elbow centre) between its two via points. Pigeon, Yahia & Feldman 1996 (J Biomech 29:1365,
+# fifth-order polynomial) give -0.77, -0.82, -0.97 and -1.03 cm at 30, 60, 90 and 120 deg, an arm
+# that rises slowly with flexion. DAS4's straight anconeus elements and the chord alone fall with
+# flexion (-0.64 cm at 90 deg, -0.42 at 120, with R = 1.0 cm and 10 deg), and no single chord
+# between a humerus and a forearm point keeps the four values within +-25 % (its arm,
+# R_h R_f sin(angle) / length, falls to 0.71 of its peak 45 deg either side of it): the muscle
+# runs over the posterior lateral condyle and the humeroradial joint capsule to the olecranon,
+# which the sphere stands for. Its radius is the mean of Pigeon et al.'s four values, 0.90 cm.
+# The via points lie at R = 1.08 cm, the humerus one 30 deg ahead (given with R below), so that
+# the chord (1.08 cos((30 deg + theta)/2)) meets the sphere from 37 deg of flexion on and gives
+# -0.94 cm at 30 deg. With the points at 0.96 cm and 10 deg ahead (0.6 mm outside the sphere),
+# central differences of the length missed B about elbow_px by 1.3e-6 at a test pose, where
+# tests/model_derivatives.rs asks 1e-8; 50 deg ahead, the chord turned past 180 deg from 130 deg
+# of flexion on and the path went round the sphere's front (a flexor).
 EXTENSOR_R = {"triceps_lateral_head": 0.0254, "triceps_long_head": 0.0254, "triceps_medial_head": 0.0254,
-              "anconeus": 0.0096}
+              "anconeus": (0.0108, 30.0)}
 # Brachialis (DAS4 "elbow_circ" wrap): a humerus via point on the anterior distal humerus,
 # 4 cm from the elbow centre and 30 deg anterior of the humeral axis, then a forearm via point on
 # the forearm axis at the level of the coronoid insertion. Peak r = the insertion's distance
@@ -1018,7 +1022,7 @@ def build(das):
                 mus["path"][-1] = {"body": b, "location_m": l}
                 mus.setdefault("_notes", []).append("insertion of DAS4 %s" % INSERTION_ELEMENT[name])
             if name in EXTENSOR_R:
-                add_extensor_vias(F, mus, EXTENSOR_R[name])
+                add_extensor_vias(F, mus, *EXTENSOR_R[name]) if isinstance(EXTENSOR_R[name], tuple) else add_extensor_vias(F, mus, EXTENSOR_R[name])
             if name == "brachialis":
                 add_brachialis_vias(F, mus)
             if name in FLEXOR_VIA:
@@ -1274,12 +1278,12 @@ def elbow_to(F, body, p_elbow):
     return F.to_body(body, vadd(F.origin["forearm"], mvec(F.E["forearm"], p_elbow)))
 
 
-def add_extensor_vias(F, mus, R):
+def add_extensor_vias(F, mus, R, ahead_deg=10.0):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
-    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.4f m" % R)
-    a = math.radians(10.0)
-    # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
-    # on the other side of the axis so that the chord lengthens from extension on.
+    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.4f m, %g deg" % (R, ahead_deg))
+    a = math.radians(ahead_deg)
+    # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies
+    # ahead_deg on the other side of the axis so that the chord lengthens from extension on.
     v_h = elbow_to(F, "humerus", [R * math.cos(a), -R * math.sin(a), 0.0])
     v_f = [R, 0.0, 0.0]
     mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
