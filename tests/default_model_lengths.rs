@@ -77,12 +77,9 @@ fn every_length_over_the_sweeps_and_the_trial_is_within_the_scaled_x_path() {
 /// - deltoid_spinal (delt_scap_3: 0.148 m vs 0.240 m), latissimus_dorsi_sacral
 ///   (lat_dorsi_6: 0.279 vs 0.519): one DAS4 element is much shorter than the
 ///   whole muscle Table C describes.
-/// - infraspinatus (infra_4: 0.141 vs 0.210): wrapped over the humeral head, with infra_4's
-///   origin and the lower insertion of infra_1 on the greater tuberosity
-///   (tools/make_default_model.py, INSERTION_ELEMENT), its longest path is 0.152 m, scale
-///   0.724 (0.764 with infra_4's own insertion).
-/// - (triceps_medial_head, tric_med_3: 0.077 vs 0.170, was here; wrapped over the elbow
-///   sphere its longest path is 0.132 m, scale 0.775.)
+/// - (infraspinatus, infra_4: 0.141 vs 0.210, and triceps_medial_head, tric_med_3:
+///   0.077 vs 0.170, were here; wrapped over the humeral head and the elbow sphere
+///   their longest paths are 0.161 and 0.132 m, scales 0.764 and 0.775.)
 /// - levator_scapulae (lev_scap_2: 0.181 vs 0.120) and rhomboid_minor
 ///   (rhomboid_1: 0.150 vs 0.130, and the model's scapular ranges add to it):
 ///   DAS4's cervical and thoracic origins lie further from the scapula.
@@ -91,7 +88,7 @@ fn every_length_over_the_sweeps_and_the_trial_is_within_the_scaled_x_path() {
 /// - pronator_quadratus (pron_quad_2: 0.040 vs 0.060): in addition, the
 ///   forearm is one body here (Piovesan & Bortoletto 2020: prono-supination is the elbow's Rx),
 ///   so this ulna-to-radius path has one constant length, 0.026 m.
-const FAR_FROM_ONE: [&str; 6] = ["deltoid_spinal", "infraspinatus", "latissimus_dorsi_sacral", "levator_scapulae", "pronator_quadratus", "rhomboid_minor"];
+const FAR_FROM_ONE: [&str; 5] = ["deltoid_spinal", "latissimus_dorsi_sacral", "levator_scapulae", "pronator_quadratus", "rhomboid_minor"];
 
 #[test]
 fn length_scales_lie_in_a_plausible_band_and_the_far_ones_are_the_listed_muscles() {

@@ -640,16 +640,6 @@ ELEMENT = {
     "triceps_long_head": "tric_long_3", "triceps_medial_head": "tric_med_3",
 }
 
-# Muscles whose insertion is that of another DAS4 element of the muscle. Infraspinatus: DAS4's six
-# elements insert at four points of the greater tuberosity; infra_4's (the middle element, whose
-# origin is kept) is the highest, 2.0 cm above the head centre at q = 0, level with the
-# supraspinatus's, and with it the wrapped path rotated externally by 1.31 cm at gh 0 (Ackland &
-# Pandy 2011, J Orthop Res 29:658: 2.83 cm peak of the inferior part) and turned internal from
-# about +45 deg of internal rotation. infra_1's, the lowest and most posterior (1.1 cm above the
-# centre, on the posterior face of the tuberosity), gives 2.04 cm at gh 0 and stays external up
-# to +30 deg (docs/model.md).
-INSERTION_ELEMENT = {"infraspinatus": "infra_1"}
-
 # DAS4 wrap surfaces that a straight path would cut; replaced by one via point where the path at
 # the default pose passes inside (surface point above the deepest point of the segment, +2 mm).
 # Humeral head spheres ("deltoid" r 27.2 mm, "inf_sup_sub" r 23.1 mm) and the thorax ellipsoid
@@ -663,7 +653,8 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # Triceps heads and anconeus wrap DAS4's cylinder "elbow" (ulna, on the flexion axis, radius
 # 19 mm). Emulation: a humerus via point and a forearm via point, both at EXTENSOR_R from the
 # flexion axis, the forearm one on the forearm axis (proximal, at the olecranon), the humerus one
-# 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment); the chord
+# 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment; EXTENSOR_R
+# gives R and that angle); the chord
 # between them gives r = R cos((10 deg + theta)/2), R at extension and 0.26 R at 140 deg.
 # The triceps heads also wrap ELBOW_SPHERE (radius ELBOW_SPHERE_R, at the elbow centre), which
 # holds r at that radius once the chord falls to it (from about 80 deg of flexion on), as the
@@ -685,8 +676,8 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # central differences of the length missed B about elbow_px by 1.3e-6 at a test pose, where
 # tests/model_derivatives.rs asks 1e-8; 50 deg ahead, the chord turned past 180 deg from 130 deg
 # of flexion on and the path went round the sphere's front (a flexor).
-EXTENSOR_R = {"triceps_lateral_head": 0.0254, "triceps_long_head": 0.0254, "triceps_medial_head": 0.0254,
-              "anconeus": (0.0108, 30.0)}
+EXTENSOR_R = {"triceps_lateral_head": (0.0254, 10.0), "triceps_long_head": (0.0254, 10.0),
+              "triceps_medial_head": (0.0254, 10.0), "anconeus": (0.0108, 30.0)}
 # Brachialis (DAS4 "elbow_circ" wrap): a humerus via point on the anterior distal humerus,
 # 4 cm from the elbow centre and 30 deg anterior of the humeral axis, then a forearm via point on
 # the forearm axis at the level of the coronoid insertion. Peak r = the insertion's distance
@@ -700,53 +691,48 @@ BRACHIALIS_VIA_ANGLE = math.radians(30.0)
 # keeps them anterior over the whole range. The distance sets the peak moment arm (reached near
 # 90 deg): biceps 5.5 cm, beyond the radial tuberosity's 5.3 cm from the axis, so the peak is the
 # tuberosity's distance, as in DAS4 (5.3 cm at 90 deg; Murray et al. 2002: 4.7 cm; iterated),
-FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0))}
+# brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
+# lateral supracondylar ridge, about 7 cm above the epicondyle). With this single via point the
+# brachioradialis misses Pigeon, Yahia & Feldman 1996 at 30, 60 and 120 deg (see ELBOW_VIAS).
+FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0)),
+              "brachioradialis": (0.07, math.radians(20.0))}
 
 # Via points of the muscles whose DAS4 paths missed the elbow-flexion moment arms of Pigeon, Yahia
 # & Feldman 1996 (J Biomech 29:1365, fifth-order polynomials, +-25 %; tests/data/
-# moment_arms_published.csv): brachioradialis, extensor carpi radialis longus, pronator teres.
-# Inserted after the origin, in this order, each as (body, x, y, z) in the elbow frame at q = 0
-# (x proximal along the forearm axis, y posterior, z the flexion axis, lateral), a humerus point
-# given as (distance from the elbow centre, angle anterior of the proximal axis) in the plane
-# z = the origin's or the insertion's z. Only the segment between the last humerus point and the
-# first forearm point sets the elbow moment arm, r = R_h R_f sin(angle) / length: the nearer the
-# forearm point to the elbow, the later in flexion the arm peaks.
-# - Brachioradialis: a straight path (DAS4's) or one humerus via point (the former path, 7 cm
-#   and 20 deg anterior) peaks near 75-105 deg and has 5.3 cm or more at 60 deg, against
-#   Pigeon et al.'s arm that rises through 120 deg (2.47, 3.82, 5.44, 6.84 cm at 30, 60, 90,
-#   120 deg). The belly lies in front of its origin on the lateral supracondylar ridge (the
-#   humerus point, 7 cm above the elbow centre and 10 deg anterior, 2.7 cm in front of the DAS4
-#   origin) and over the radial side of the proximal forearm (the forearm point, 8 cm distal of
-#   the elbow centre and 1 cm anterior of the forearm axis). In this single-body forearm that
-#   point turns with prono-supination, which gives the muscle its prono-supination arm
-#   (+1.1 cm at 90 deg of flexion from full supination to the default, -1.1 cm at full
-#   pronation). The end of the default reach (elbow at 11 deg) is sensitive to it: on the axis,
-#   the pronation torque went to the wrist muscles (wrist R up to 27 N.m/rad); 0.5 cm anterior,
-#   the elbow's R fell to 0.7 N.m/rad; 10 cm distal with the humerus point 0 deg anterior, the
-#   minimum-norm force sharing loaded the brachioradialis to 82 N and the elbow's R fell below
-#   zero (-0.8 N.m/rad). At 90 deg Pigeon et al.'s 5.44 cm
-#   and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech 35:19) disagree; their +-25 %
-#   bands overlap in 5.78-6.80 cm, where the path lies (docs/model.md).
-# - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge straight to
-#   the radius rose faster with flexion than the polynomial (0.77 / 2.01 / 2.90 cm at
-#   30 / 60 / 90 deg against 1.20 / 1.56 / 2.21). The belly passes in front of the lateral
-#   epicondyle (the humerus point, 2.5 cm above the elbow centre, 20 deg anterior, in the
-#   origin's plane) and over the lateral side of the radial head (the forearm point, 3 cm distal
-#   of the elbow centre, 1.5 cm lateral of the forearm axis).
+# moment_arms_published.csv): extensor carpi radialis longus and pronator teres. Inserted after
+# the origin, each as (body, x, y, z) in the elbow frame at q = 0 (x proximal along the forearm
+# axis, y posterior, z the flexion axis, lateral), a humerus point given as (distance from the
+# elbow centre, angle anterior of the proximal axis) in the plane z = the origin's z. Only the segment between the last humerus point and the first forearm point
+# sets the elbow moment arm, r = R_h R_f sin(angle) / length.
+# - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge rose faster
+#   with flexion than the polynomial (0.77 / 2.01 / 2.90 cm at 30 / 60 / 90 deg against
+#   1.20 / 1.56 / 2.21). The muscle leaves the ridge 0.65 cm in front of and 0.4 cm below DAS4's
+#   origin point (the humerus point, 2.5 cm above the elbow centre, 15 deg posterior of the
+#   proximal axis, in the origin's plane). DAS4's forearm points are kept: a forearm point near
+#   the elbow (3-4 cm distal, on or 1.5 cm off the forearm axis) met the polynomial too, but took
+#   the muscle's prono-supination arm away and the forearm's prono-supination torque went to the
+#   wrist muscles (wrist R up to 19-27 N.m/rad over the default reach, against 9.5).
 # - Pronator teres: its humeral head arises from the medial supracondylar ridge and the anterior
 #   face of the medial epicondyle (Gray's Anatomy, 41st ed., 2016); DAS4's origin lies 1 cm
 #   posterior of the flexion axis, which put the arm at 0.20 cm at 30 deg and made it rise
 #   through 120 deg (1.63 cm), where the polynomial peaks near 90 deg and falls (0.73, 1.06,
 #   1.25, 1.02 cm). The humerus point, 1.25 cm above the elbow centre on the anterior face of the
 #   epicondyle in the origin's plane, 1 cm anterior of DAS4's origin, makes the arm peak at 90 deg.
+# - Brachioradialis (FLEXOR_VIA, not here): Pigeon et al.'s arm rises through 120 deg (2.47,
+#   3.82, 5.44, 6.84 cm at 30, 60, 90, 120 deg), the former path's peaks near 75 deg. A humerus
+#   point 6.5-7.5 cm above the elbow centre and a forearm point 8-20 cm distal on or 1 cm off the
+#   forearm axis met all four values and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech
+#   35:19), but with every one tried, R_e (R with gravity's stiffness, estimator::hand) was
+#   indefinite on 1319-2368 of the 3000 frames of the default reach, where the former path leaves
+#   it positive definite on all (its lowest eigenvalue is 0.06-0.35 N.m/rad), and the elbow's R
+#   at the end of the reach fell from 6.5 to between -0.8 and 1.6 N.m/rad (docs/model.md).
 def _humerus_point(dist, angle_deg, z):
     a = math.radians(angle_deg)
     return ("humerus", dist * math.cos(a), -dist * math.sin(a), z)
 
 
 ELBOW_VIAS = {
-    "brachioradialis": [_humerus_point(0.07, 10.0, "insertion"), ("forearm", -0.08, -0.01, 0.0)],
-    "extensor_carpi_radialis_longus": [_humerus_point(0.025, 20.0, "origin"), ("forearm", -0.03, 0.0, 0.015)],
+    "extensor_carpi_radialis_longus": [_humerus_point(0.025, -15.0, "origin")],
     "pronator_teres": [_humerus_point(0.0125, 0.0, "origin")],
 }
 
@@ -1015,14 +1001,8 @@ def build(das):
                 mus["path"].append({"body": b, "location_m": l})
             if mus["path"][0]["body"] in ("forearm", "hand") and mus["path"][-1]["body"] in ("scapula", "humerus"):
                 mus["path"].reverse()  # origin first (DAS4 lists tric_long from the insertion)
-            if name in INSERTION_ELEMENT:
-                ins = das.muscles[INSERTION_ELEMENT[name]][-1]
-                b, l = F.das_point(ins["body"], ins["loc"])
-                assert b == mus["path"][-1]["body"], (name, b)
-                mus["path"][-1] = {"body": b, "location_m": l}
-                mus.setdefault("_notes", []).append("insertion of DAS4 %s" % INSERTION_ELEMENT[name])
             if name in EXTENSOR_R:
-                add_extensor_vias(F, mus, *EXTENSOR_R[name]) if isinstance(EXTENSOR_R[name], tuple) else add_extensor_vias(F, mus, EXTENSOR_R[name])
+                add_extensor_vias(F, mus, *EXTENSOR_R[name])
             if name == "brachialis":
                 add_brachialis_vias(F, mus)
             if name in FLEXOR_VIA:
@@ -1278,7 +1258,7 @@ def elbow_to(F, body, p_elbow):
     return F.to_body(body, vadd(F.origin["forearm"], mvec(F.E["forearm"], p_elbow)))
 
 
-def add_extensor_vias(F, mus, R, ahead_deg=10.0):
+def add_extensor_vias(F, mus, R, ahead_deg):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
     mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.4f m, %g deg" % (R, ahead_deg))
     a = math.radians(ahead_deg)
@@ -1310,8 +1290,6 @@ def add_elbow_vias(F, mus, vias):
     for body, x, y, z in vias:
         if z == "origin":
             z = elbow_z(mus["path"][0])
-        elif z == "insertion":
-            z = elbow_z(mus["path"][-1])
         pts.append({"body": body, "location_m": elbow_to(F, body, [x, y, z])})
     mus["path"][1:1] = pts
 
