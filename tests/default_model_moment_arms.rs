@@ -116,7 +116,7 @@ fn flexors_and_extensors_have_opposite_signs() {
 /// each keeps its value to 0.05 cm and must stay outside its band, so that a change of the paths
 /// that moves one makes this list (and docs/model.md) be revised.
 const EXPECTED_OUTSIDE: [(&str, &str, f64, &str, f64, &str); 3] = [
-    ("brachioradialis", "elbow_rz", 30.0, "Pigeon", 5.26, "the path (DAS4's points, one humerus via point) keeps a large arm near extension, where the polynomial falls to 2.5 cm; paths that follow the polynomial left R with gravity's stiffness indefinite on 1319-2368 of the default reach's 3000 frames (tools/make_default_model.py, ELBOW_VIAS)"),
+    ("brachioradialis", "elbow_rz", 30.0, "Pigeon", 5.26, "the path (DAS4's points, one humerus via point) keeps a large arm near extension, where the polynomial falls to 2.5 cm; paths that follow the polynomial left R with gravity's stiffness indefinite on 1645-2368 of the default reach's 3000 frames (tools/make_default_model.py, ELBOW_VIAS)"),
     ("brachioradialis", "elbow_rz", 60.0, "Pigeon", 6.76, "as at 30°: 6.8 cm against 3.8 cm"),
     ("brachioradialis", "elbow_rz", 120.0, "Pigeon", 4.44, "the model's arm peaks near 75° and falls with flexion where the polynomial keeps rising to 6.8 cm"),
 ];

@@ -183,7 +183,7 @@ fn elbow_extensors_at_the_published_forces_fall_short_of_the_extension_minimum()
     let now = target_moment(&model, t, &mut StrengthWorkspace::new(&model).unwrap()).unwrap();
     eprintln!("elbow extension: default {now:.2} N·m, extensors at published forces {m:.2} N·m");
     assert!(now >= t.value && m < t.value, "default {now:.2}, published forces {m:.2} N·m against {}", t.value);
-    assert!((m / 30.45 - 1.0).abs() <= 0.02, "{m:.2} N·m; revise docs/strength.md");
+    assert!((m / 30.49 - 1.0).abs() <= 0.02, "{m:.2} N·m; revise docs/strength.md");
 }
 
 /// The unmet wrist targets are not a matter of weak wrist muscles: each of the default model's

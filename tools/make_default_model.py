@@ -720,10 +720,10 @@ FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_hea
 #   epicondyle in the origin's plane, 1 cm anterior of DAS4's origin, makes the arm peak at 90 deg.
 # - Brachioradialis (FLEXOR_VIA, not here): Pigeon et al.'s arm rises through 120 deg (2.47,
 #   3.82, 5.44, 6.84 cm at 30, 60, 90, 120 deg), the former path's peaks near 75 deg. A humerus
-#   point 6.5-7.5 cm above the elbow centre and a forearm point 8-20 cm distal on or 1 cm off the
-#   forearm axis met all four values and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech
+#   point 6.5-7.5 cm above the elbow centre and a forearm point 8-20 cm distal, on or up to 1 cm
+#   anterior of the forearm axis, met all four values and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech
 #   35:19), but with every one tried, R_e (R with gravity's stiffness, estimator::hand) was
-#   indefinite on 1319-2368 of the 3000 frames of the default reach, where the former path leaves
+#   indefinite on 1645-2368 of the 3000 frames of the default reach, where the former path leaves
 #   it positive definite on all (its lowest eigenvalue is 0.06-0.35 N.m/rad), and the elbow's R
 #   at the end of the reach fell from 6.5 to between -0.8 and 1.6 N.m/rad (docs/model.md).
 def _humerus_point(dist, angle_deg, z):
