@@ -53,8 +53,8 @@ def full_reach(trial):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "issue 33's target is not met on the default reach: the cut is 28.6 % (60.78 N -> 43.40 N), 44 % over "
-    "0.35-0.9 s but 2 % over 0.9-1.2 s, where brachioradialis and triceps_lateral_head co-contract for "
+    "issue 33's target is not met on the default reach: the cut is 27.1 % (63.19 N -> 46.09 N), 44 % over "
+    "0.35-0.9 s but 0 % over 0.9-1.2 s, where brachioradialis and triceps_lateral_head co-contract for "
     "the other coordinates and the exo's elbow_rz torque leaves more of brachioradialis's flexion to the "
     "triceps (docs/exoskeleton.md)"))
 def test_alpha_half_torque_assist_cuts_the_elbow_muscle_force_by_30_percent(full_reach):
