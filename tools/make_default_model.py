@@ -654,8 +654,8 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # 19 mm). Emulation: a humerus via point and a forearm via point, both at EXTENSOR_R from the
 # flexion axis, the forearm one on the forearm axis (proximal, at the olecranon), the humerus one
 # 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment; EXTENSOR_R
-# gives R and that angle); the chord
-# between them gives r = R cos((10 deg + theta)/2), R at extension and 0.26 R at 140 deg.
+# gives R and that angle); the chord between them gives r = R cos((10 deg + theta)/2), R at
+# extension and 0.26 R at 140 deg.
 # The triceps heads also wrap ELBOW_SPHERE (radius ELBOW_SPHERE_R, at the elbow centre), which
 # holds r at that radius once the chord falls to it (from about 80 deg of flexion on), as the
 # tendon on the trochlea does. Both numbers from Sugisaki et al. 2010 (J Biomech 43:2844, MRI of
@@ -702,8 +702,9 @@ FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_hea
 # moment_arms_published.csv): extensor carpi radialis longus and pronator teres. Inserted after
 # the origin, each as (body, x, y, z) in the elbow frame at q = 0 (x proximal along the forearm
 # axis, y posterior, z the flexion axis, lateral), a humerus point given as (distance from the
-# elbow centre, angle anterior of the proximal axis) in the plane z = the origin's z. Only the segment between the last humerus point and the first forearm point
-# sets the elbow moment arm, r = R_h R_f sin(angle) / length.
+# elbow centre, angle anterior of the proximal axis) in the plane z = the origin's z. Only the
+# segment between the last humerus point and the first forearm point sets the elbow moment arm,
+# r = R_h R_f sin(angle) / length.
 # - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge rose faster
 #   with flexion than the polynomial (0.77 / 2.01 / 2.90 cm at 30 / 60 / 90 deg against
 #   1.20 / 1.56 / 2.21). The muscle leaves the ridge 0.65 cm in front of and 0.4 cm below DAS4's
@@ -721,8 +722,8 @@ FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_hea
 # - Brachioradialis (FLEXOR_VIA, not here): Pigeon et al.'s arm rises through 120 deg (2.47,
 #   3.82, 5.44, 6.84 cm at 30, 60, 90, 120 deg), the former path's peaks near 75 deg. A humerus
 #   point 6.5-7.5 cm above the elbow centre and a forearm point 8-20 cm distal, on or up to 1 cm
-#   anterior of the forearm axis, met all four values and Murray, Buchanan & Delp 2002's 7.7 cm peak (J Biomech
-#   35:19), but with every one tried, R_e (R with gravity's stiffness, estimator::hand) was
+#   anterior of the forearm axis, met all four values and Murray, Buchanan & Delp 2002's 7.7 cm
+#   peak (J Biomech 35:19), but with every one tried, R_e (R with gravity's stiffness, estimator::hand) was
 #   indefinite on 1645-2368 of the 3000 frames of the default reach, where the former path leaves
 #   it positive definite on all (its lowest eigenvalue is 0.06-0.35 N.m/rad), and the elbow's R
 #   at the end of the reach fell from 6.5 to between -0.8 and 1.6 N.m/rad (docs/model.md).
@@ -1049,7 +1050,8 @@ def build(das):
 # coordinates) and the subscapularis meet theirs with the via point and keep it. Teres minor,
 # which DAS4 wraps over a cylinder on the posterior humeral head ("ter_min_cyl"), wraps the cuff's
 # sphere: its external-rotation arm at gh 0 goes from 1.18 cm (straight) to 1.39 cm, against the
-# 2.65 cm peak of Ackland & Pandy 2011.
+# 2.65 cm peak of Ackland & Pandy 2011. The anconeus wraps its own small sphere at the elbow
+# centre (ANCONEUS_SPHERE, see EXTENSOR_R).
 SPHERE_WRAPS = {
     "deltoid_acromial": "deltoid", "deltoid_spinal": "deltoid",
     "supraspinatus": "inf_sup_sub", "infraspinatus": "inf_sup_sub", "teres_minor": "inf_sup_sub",
