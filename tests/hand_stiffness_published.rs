@@ -18,14 +18,14 @@ use armstiff::trial::default_trial;
 const NOT_MET: [(&str, f64, f64, &str); 2] = [
     (
         "shape_ratio",
-        11.41,
+        11.33,
         0.05,
-        "min-norm force sharing gives almost no co-contraction: the minor axis is 22 N/m against a \
-         major axis of 237 N/m (with gravity's stiffness, R_e's lowest eigenvalue is 0.06–0.35 N·m/rad)",
+        "min-norm force sharing gives almost no co-contraction: the minor axis is 21 N/m against a \
+         major axis of 234 N/m (with gravity's stiffness, R_e's lowest eigenvalue is 0.035–0.38 N·m/rad)",
     ),
     (
         "major_axis",
-        236.9,
+        234.1,
         0.05,
         "the published ellipses were measured with the arm supported at shoulder height; the default \
          reach starts with the arm hanging and the fingertip 25–30 cm lower, where gravity's stiffness \
