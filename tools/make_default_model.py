@@ -653,17 +653,31 @@ SURFACES = {"deltoid", "inf_sup_sub", "serr_ant"}
 # Triceps heads and anconeus wrap DAS4's cylinder "elbow" (ulna, on the flexion axis, radius
 # 19 mm). Emulation: a humerus via point and a forearm via point, both at EXTENSOR_R from the
 # flexion axis, the forearm one on the forearm axis (proximal, at the olecranon), the humerus one
-# 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment); the chord
-# between them gives r = R cos((10 deg + theta)/2), R at extension and 0.26 R at 140 deg.
+# 10 deg anterior of it (inside the trochlea: an emulation point, not an attachment; EXTENSOR_R
+# gives R and that angle); the chord between them gives r = R cos((10 deg + theta)/2), R at
+# extension and 0.26 R at 140 deg.
 # The triceps heads also wrap ELBOW_SPHERE (radius ELBOW_SPHERE_R, at the elbow centre), which
 # holds r at that radius once the chord falls to it (from about 80 deg of flexion on), as the
 # tendon on the trochlea does. Both numbers from Sugisaki et al. 2010 (J Biomech 43:2844, MRI of
 # 18 subjects: 2.39 cm at 30 deg, 1.74 cm at 110 deg): R = 2.39 / cos(20 deg) = 2.54 cm, the
 # sphere's radius 1.74 cm. Peak 2.53 cm, 1.10 x the Murray et al. 2002 peak (2.3 cm, Piovesan,
-# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: R = 1.0 cm (DAS4 anconeus_3, -0.88 cm at
-# extension, das4_reference.csv), no sphere.
-EXTENSOR_R = {"triceps_lateral_head": 0.0254, "triceps_long_head": 0.0254, "triceps_medial_head": 0.0254,
-              "anconeus": 0.010}
+# Pierobon & Mussa-Ivaldi 2012 Table 2). Anconeus: ANCONEUS_SPHERE (radius ANCONEUS_SPHERE_R, at
+# the elbow centre) between its two via points. Pigeon, Yahia & Feldman 1996 (J Biomech 29:1365,
+# fifth-order polynomial) give -0.77, -0.82, -0.97 and -1.03 cm at 30, 60, 90 and 120 deg, an arm
+# that rises slowly with flexion. DAS4's straight anconeus elements and the chord alone fall with
+# flexion (-0.64 cm at 90 deg, -0.42 at 120, with R = 1.0 cm and 10 deg), and no single chord
+# between a humerus and a forearm point keeps the four values within +-25 % (its arm,
+# R_h R_f sin(angle) / length, falls to 0.71 of its peak 45 deg either side of it): the muscle
+# runs over the posterior lateral condyle and the humeroradial joint capsule to the olecranon,
+# which the sphere stands for. Its radius is the mean of Pigeon et al.'s four values, 0.90 cm.
+# The via points lie at R = 1.08 cm, the humerus one 30 deg ahead (given with R below), so that
+# the chord (1.08 cos((30 deg + theta)/2)) meets the sphere from 37 deg of flexion on and gives
+# -0.94 cm at 30 deg. With the points at 0.96 cm and 10 deg ahead (0.6 mm outside the sphere),
+# central differences of the length missed B about elbow_px by 1.3e-6 at a test pose, where
+# tests/model_derivatives.rs asks 1e-8; 50 deg ahead, the chord turned past 180 deg from 130 deg
+# of flexion on and the path went round the sphere's front (a flexor).
+EXTENSOR_R = {"triceps_lateral_head": (0.0254, 10.0), "triceps_long_head": (0.0254, 10.0),
+              "triceps_medial_head": (0.0254, 10.0), "anconeus": (0.0108, 30.0)}
 # Brachialis (DAS4 "elbow_circ" wrap): a humerus via point on the anterior distal humerus,
 # 4 cm from the elbow centre and 30 deg anterior of the humeral axis, then a forearm via point on
 # the forearm axis at the level of the coronoid insertion. Peak r = the insertion's distance
@@ -678,9 +692,50 @@ BRACHIALIS_VIA_ANGLE = math.radians(30.0)
 # 90 deg): biceps 5.5 cm, beyond the radial tuberosity's 5.3 cm from the axis, so the peak is the
 # tuberosity's distance, as in DAS4 (5.3 cm at 90 deg; Murray et al. 2002: 4.7 cm; iterated),
 # brachioradialis 7 cm (its belly on the antero-lateral humerus, level with its origin on the
-# lateral supracondylar ridge, about 7 cm above the epicondyle).
+# lateral supracondylar ridge, about 7 cm above the epicondyle). With this single via point the
+# brachioradialis misses Pigeon, Yahia & Feldman 1996 at 30, 60 and 120 deg (see ELBOW_VIAS).
 FLEXOR_VIA = {"biceps_long_head": (0.055, math.radians(20.0)), "biceps_short_head": (0.055, math.radians(20.0)),
               "brachioradialis": (0.07, math.radians(20.0))}
+
+# Via points of the muscles whose DAS4 paths missed the elbow-flexion moment arms of Pigeon, Yahia
+# & Feldman 1996 (J Biomech 29:1365, fifth-order polynomials, +-25 %; tests/data/
+# moment_arms_published.csv): extensor carpi radialis longus and pronator teres. Inserted after
+# the origin, each as (body, x, y, z) in the elbow frame at q = 0 (x proximal along the forearm
+# axis, y posterior, z the flexion axis, lateral), a humerus point given as (distance from the
+# elbow centre, angle anterior of the proximal axis) in the plane z = the origin's z. Only the
+# segment between the last humerus point and the first forearm point sets the elbow moment arm,
+# r = R_h R_f sin(angle) / length.
+# - Extensor carpi radialis longus: DAS4's path from the lateral supracondylar ridge rose faster
+#   with flexion than the polynomial (0.77 / 2.01 / 2.90 cm at 30 / 60 / 90 deg against
+#   1.20 / 1.56 / 2.21). The muscle leaves the ridge 0.65 cm in front of and 0.4 cm below DAS4's
+#   origin point (the humerus point, 2.5 cm above the elbow centre, 15 deg posterior of the
+#   proximal axis, in the origin's plane). DAS4's forearm points are kept: a forearm point near
+#   the elbow (3-4 cm distal, on or 1.5 cm off the forearm axis) met the polynomial too, but took
+#   the muscle's prono-supination arm away and the forearm's prono-supination torque went to the
+#   wrist muscles (wrist R up to 19-27 N.m/rad over the default reach, against 9.5).
+# - Pronator teres: its humeral head arises from the medial supracondylar ridge and the anterior
+#   face of the medial epicondyle (Gray's Anatomy, 41st ed., 2016); DAS4's origin lies 1 cm
+#   posterior of the flexion axis, which put the arm at 0.20 cm at 30 deg and made it rise
+#   through 120 deg (1.63 cm), where the polynomial peaks near 90 deg and falls (0.73, 1.06,
+#   1.25, 1.02 cm). The humerus point, 1.25 cm above the elbow centre on the anterior face of the
+#   epicondyle in the origin's plane, 1 cm anterior of DAS4's origin, makes the arm peak at 90 deg.
+# - Brachioradialis (FLEXOR_VIA, not here): Pigeon et al.'s arm rises through 120 deg (2.47,
+#   3.82, 5.44, 6.84 cm at 30, 60, 90, 120 deg), the former path's peaks near 75 deg. A humerus
+#   point 6.5-7.5 cm above the elbow centre and a forearm point 8-20 cm distal, on or up to 1 cm
+#   anterior of the forearm axis, met all four values and Murray, Buchanan & Delp 2002's 7.7 cm
+#   peak (J Biomech 35:19), but with every one tried, R_e (R with gravity's stiffness, estimator::hand) was
+#   indefinite on 1645-2368 of the 3000 frames of the default reach, where the former path leaves
+#   it positive definite on all (its lowest eigenvalue is 0.06-0.35 N.m/rad), and the elbow's R
+#   at the end of the reach fell from 6.5 to between -0.8 and 1.6 N.m/rad (docs/model.md).
+def _humerus_point(dist, angle_deg, z):
+    a = math.radians(angle_deg)
+    return ("humerus", dist * math.cos(a), -dist * math.sin(a), z)
+
+
+ELBOW_VIAS = {
+    "extensor_carpi_radialis_longus": [_humerus_point(0.025, -15.0, "origin")],
+    "pronator_teres": [_humerus_point(0.0125, 0.0, "origin")],
+}
 
 # Subclavius (no DAS4 element). Gray's Anatomy (41st ed., 2016, pectoral girdle): arises from the
 # junction of the first rib and its costal cartilage, inserts into the subclavian groove on the
@@ -917,6 +972,7 @@ def build(das):
     q_def = [c["default"] for c in model["coordinates"]]
     surfaces = wrap_surfaces(das, F)
     surfaces[ELBOW_SPHERE] = ("humerus", F.to_body("humerus", F.origin["forearm"]), eye(), [ELBOW_SPHERE_R] * 3)
+    surfaces[ANCONEUS_SPHERE] = ("humerus", F.to_body("humerus", F.origin["forearm"]), eye(), [ANCONEUS_SPHERE_R] * 3)
     tori = torus_centres(das, F)
     sc_len = norm(vsub(F.origin["scapula"], F.origin["clavicle"]))
     for row in TABLE_C:
@@ -947,18 +1003,20 @@ def build(das):
             if mus["path"][0]["body"] in ("forearm", "hand") and mus["path"][-1]["body"] in ("scapula", "humerus"):
                 mus["path"].reverse()  # origin first (DAS4 lists tric_long from the insertion)
             if name in EXTENSOR_R:
-                add_extensor_vias(F, mus, EXTENSOR_R[name])
+                add_extensor_vias(F, mus, *EXTENSOR_R[name])
             if name == "brachialis":
                 add_brachialis_vias(F, mus)
             if name in FLEXOR_VIA:
                 add_flexor_via(F, mus, *FLEXOR_VIA[name])
+            if name in ELBOW_VIAS:
+                add_elbow_vias(F, mus, ELBOW_VIAS[name])
             add_retinaculum_vias(F, mus, das.wraps[el], tori)
             wrapped = [SPHERE_WRAPS[name]] if name in SPHERE_WRAPS else []
             if wrapped:
                 mus["wraps"] = [{"wrap_object": wrapped[0], "method": "hybrid"}]
-                mus.setdefault("_notes", []).append("wraps DAS4 sphere '%s'" % wrapped[0])
+                mus.setdefault("_notes", []).append("wraps sphere '%s'" % wrapped[0])
             lift_through_surfaces(fk, q_def, mus, surfaces, [w for w in das.wraps[el] if w not in wrapped])
-            if wrapped and wrapped[0] == ELBOW_SPHERE:
+            if wrapped and wrapped[0] in (ELBOW_SPHERE, ANCONEUS_SPHERE):
                 # Only between the two elbow via points: DAS4's ulna insertion of the long head
                 # lies distal of the axis in this single-body forearm, so the segment from the
                 # forearm via point to it passes the sphere too (on one body, it has no moment arm).
@@ -992,15 +1050,18 @@ def build(das):
 # coordinates) and the subscapularis meet theirs with the via point and keep it. Teres minor,
 # which DAS4 wraps over a cylinder on the posterior humeral head ("ter_min_cyl"), wraps the cuff's
 # sphere: its external-rotation arm at gh 0 goes from 1.18 cm (straight) to 1.39 cm, against the
-# 2.65 cm peak of Ackland & Pandy 2011.
+# 2.65 cm peak of Ackland & Pandy 2011. The anconeus wraps its own small sphere at the elbow
+# centre (ANCONEUS_SPHERE, see EXTENSOR_R).
 SPHERE_WRAPS = {
     "deltoid_acromial": "deltoid", "deltoid_spinal": "deltoid",
     "supraspinatus": "inf_sup_sub", "infraspinatus": "inf_sup_sub", "teres_minor": "inf_sup_sub",
     "triceps_long_head": "elbow_trochlea", "triceps_lateral_head": "elbow_trochlea",
-    "triceps_medial_head": "elbow_trochlea",
+    "triceps_medial_head": "elbow_trochlea", "anconeus": "elbow_lateral_condyle",
 }
 ELBOW_SPHERE = "elbow_trochlea"
 ELBOW_SPHERE_R = 0.0174
+ANCONEUS_SPHERE = "elbow_lateral_condyle"
+ANCONEUS_SPHERE_R = 0.009
 
 
 # Scapulothoracic contact (DAS: Blana et al. 2008; the Delft shoulder model's gliding plane): the
@@ -1199,12 +1260,12 @@ def elbow_to(F, body, p_elbow):
     return F.to_body(body, vadd(F.origin["forearm"], mvec(F.E["forearm"], p_elbow)))
 
 
-def add_extensor_vias(F, mus, R):
+def add_extensor_vias(F, mus, R, ahead_deg):
     """Two via points about the elbow axis (see EXTENSOR_R), before the ulna insertion."""
-    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.3f m" % R)
-    a = math.radians(10.0)
-    # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies 10 deg
-    # on the other side of the axis so that the chord lengthens from extension on.
+    mus.setdefault("_notes", []).append("elbow extensor via points (humerus, forearm axis), R = %.4f m, %g deg" % (R, ahead_deg))
+    a = math.radians(ahead_deg)
+    # Flexion turns forearm points from +x towards +y (posterior): the humerus point lies
+    # ahead_deg on the other side of the axis so that the chord lengthens from extension on.
     v_h = elbow_to(F, "humerus", [R * math.cos(a), -R * math.sin(a), 0.0])
     v_f = [R, 0.0, 0.0]
     mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
@@ -1219,6 +1280,20 @@ def add_flexor_via(F, mus, dist, angle):
     z = F.to_body("forearm", vadd(F.origin[ins["body"]], mvec(F.E[ins["body"]], ins["location_m"])))[2]
     v_h = elbow_to(F, "humerus", [dist * math.cos(angle), -dist * math.sin(angle), z])
     mus["path"].insert(len(mus["path"]) - 1, {"body": "humerus", "location_m": v_h})
+
+
+def add_elbow_vias(F, mus, vias):
+    """The ELBOW_VIAS of one muscle, after its origin."""
+    mus.setdefault("_notes", []).append("elbow via points fitted to Pigeon et al. 1996 (ELBOW_VIAS)")
+
+    def elbow_z(p):
+        return F.to_body("forearm", vadd(F.origin[p["body"]], mvec(F.E[p["body"]], p["location_m"])))[2]
+    pts = []
+    for body, x, y, z in vias:
+        if z == "origin":
+            z = elbow_z(mus["path"][0])
+        pts.append({"body": body, "location_m": elbow_to(F, body, [x, y, z])})
+    mus["path"][1:1] = pts
 
 
 def add_brachialis_vias(F, mus):
