@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ArmStiffness" guid="{7c0d903e-848f-13fb-cf18-6ad9d3d088e7}" description="Arm stiffness estimator (Piovesan &amp; Bortoletto 2020): marker coordinates y and muscle excitations u in; inverse kinematics, inverse dynamics, bounded force-sharing QP, joint stiffness R, R_min, R_max and per-joint Poynting-Thomson analysis out. Inputs are sampled at the end of each communication step." author="armstiff contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="armstiff fmu_build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ArmStiffness" guid="{875437d1-1984-1d5d-af31-84d5f5fef077}" description="Arm stiffness estimator (Piovesan &amp; Bortoletto 2020): marker coordinates y and muscle excitations u in; inverse kinematics, inverse dynamics, bounded force-sharing QP, joint stiffness R, R_min, R_max and per-joint Poynting-Thomson analysis out. Inputs are sampled at the end of each communication step." author="armstiff contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="armstiff fmu_build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ArmStiffness" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -61,8 +61,8 @@
       <Real start="24.5" min="0.0"/></ScalarVariable>
     <ScalarVariable name="mode" valueReference="2" description="Force sharing: 0 min_norm (least squared forces), 1 hybrid (near phi_emg)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
-    <ScalarVariable name="cutoff_hz" valueReference="3" description="Cut-off of the causal differentiator giving qd and qdd (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.0" unit="Hz" min="0.0"/></ScalarVariable>
+    <ScalarVariable name="cutoff_hz" valueReference="3" description="Cut-off of the causal differentiator giving qd and qdd (0.01 to 10000 Hz)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" unit="Hz" min="0.01" max="10000.0"/></ScalarVariable>
     <ScalarVariable name="height" valueReference="4" description="Subject height; the model is scaled from its start value (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.741" unit="m" min="0.0"/></ScalarVariable>
     <ScalarVariable name="mass" valueReference="5" description="Subject mass; the model is scaled from its start value (&gt; 0)" causality="parameter" variability="fixed" initial="exact">

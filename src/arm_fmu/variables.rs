@@ -5,6 +5,7 @@
 use crate::cosim::{
     BaseUnit, Causality, Start, TableError, UnitDefinitions, Variability, Variable, VariableTable,
 };
+use crate::estimator::pipeline::CUTOFF_HZ_RANGE;
 use crate::model::compile::MarkerCoordinateKind;
 use crate::model::format::CoordinateKind;
 use crate::model::Model;
@@ -345,9 +346,9 @@ pub fn arm_table(model: &Model) -> Result<ArmTable, String> {
             "cutoff_hz",
             Some("Hz"),
             DEFAULT_CUTOFF_HZ,
-            "Cut-off of the causal differentiator giving qd and qdd (> 0)",
+            "Cut-off of the causal differentiator giving qd and qdd (0.01 to 10000 Hz)",
         )
-        .bounds(Some(0.0), None),
+        .bounds(Some(CUTOFF_HZ_RANGE.0), Some(CUTOFF_HZ_RANGE.1)),
     );
     push(
         &mut idx.height,
