@@ -276,17 +276,17 @@ impl ArmStiffnessModel {
             return Err(ModelError::UnknownVariable { var, element: first.max(n) });
         }
         source.copy(self.arm.nq, first, out);
-        // The estimator never publishes NaN after a successful step; cond_w is NaN only
-        // before the first one, which initialisation takes.
-        for x in out.iter_mut() {
-            if !x.is_finite() {
-                *x = 0.0;
-            }
+        // doStep refuses to end OK with a non-finite output, and initialisation takes the first
+        // estimator step, so this holds on every path the FMI layer allows; should it not, the
+        // importer gets an error naming the element rather than a NaN or a made-up value.
+        if let Some(k) = out.iter().position(|x| !x.is_finite()) {
+            let name = self.arm.table.get(var).map(|v| v.element_name(first + k)).unwrap_or_default();
+            return Err(ModelError::NotFinite { name, value: out[k] });
         }
         Ok(())
     }
 
-    /// What the estimator published, unlike `float_run`, which reads non-finite as 0.
+    /// What the estimator published, as `float_run` checks it for the importer.
     fn first_non_finite_float_output(&self) -> Option<(usize, usize, f64)> {
         for &var in &self.float_outputs {
             let Some(source) = self.float_source(var) else {
@@ -886,6 +886,22 @@ mod tests {
 
     fn model() -> ArmStiffnessModel {
         ArmStiffnessModel::default_arm().unwrap()
+    }
+
+    #[test]
+    fn a_getter_refuses_a_non_finite_value_by_name_instead_of_returning_it() {
+        // The setters refuse NaN, so put one straight into the stored inputs.
+        let mut m = model();
+        let i = *m.idx();
+        m.inputs.y[2] = f64::NAN;
+        match m.get_float64(i.y, 2) {
+            Err(ModelError::NotFinite { name, value }) => assert!(name == "y[3]" && value.is_nan(), "{name} = {value}"),
+            other => panic!("y[3] = NaN: {other:?}"),
+        }
+        let mut run = vec![0.0; 15];
+        let e = m.get_float64_run(i.y, 0, &mut run).unwrap_err();
+        assert_eq!(e.to_string(), "y[3] = NaN is not finite, so it is not returned");
+        assert!(m.get_float64(i.y, 1).unwrap().is_finite());
     }
 
     /// The default-arm model initialised at the trial's first frame.

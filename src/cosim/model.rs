@@ -39,6 +39,13 @@ pub enum ModelError {
     BadState(String),
     /// The model does not offer this feature (e.g. input derivatives).
     Unsupported(String),
+    /// An output that holds a non-finite value, which a getter never returns.
+    NotFinite {
+        /// The element's name (`cond_w`, `R[2,3]`).
+        name: String,
+        /// The value.
+        value: f64,
+    },
 }
 
 impl fmt::Display for ModelError {
@@ -58,6 +65,9 @@ impl fmt::Display for ModelError {
             ModelError::NotSettable { name } => write!(f, "{name} cannot be set"),
             ModelError::BadState(d) => write!(f, "bad FMU state: {d}"),
             ModelError::Unsupported(d) => write!(f, "unsupported: {d}"),
+            ModelError::NotFinite { name, value } => {
+                write!(f, "{name} = {value} is not finite, so it is not returned")
+            }
         }
     }
 }

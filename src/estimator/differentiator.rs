@@ -56,7 +56,7 @@ pub enum DifferentiatorError {
     NonFinite {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the bad entry.
+        /// Index of the bad entry (0-based; messages name it 1-based).
         index: usize,
         /// The bad value.
         value: f64,
@@ -72,7 +72,7 @@ impl fmt::Display for DifferentiatorError {
                 write!(f, "{what}: expected size {expected}, got {got}")
             }
             DifferentiatorError::NonFinite { what, index, value } => {
-                write!(f, "{what}[{index}] is not finite ({value})")
+                write!(f, "{what}[{}] is not finite ({value})", index + 1)
             }
         }
     }

@@ -131,7 +131,7 @@ pub enum JointPtError {
     NonFinite {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the bad entry.
+        /// Index of the bad entry (0-based; messages name it 1-based).
         index: usize,
         /// The bad value.
         value: f64,
@@ -140,14 +140,14 @@ pub enum JointPtError {
     BadUnit {
         /// Name of the value (K^S, K^P or C^P).
         what: &'static str,
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// The bad value, N/m or N·s/m.
         value: f64,
     },
     /// M_jj must be positive (kg·m² or kg).
     NonPositiveInertia {
-        /// Index of the joint (coordinate).
+        /// Index of the joint (coordinate) (0-based; messages name it 1-based).
         joint: usize,
         /// The given M_jj, kg·m² or kg.
         value: f64,
@@ -160,12 +160,12 @@ impl fmt::Display for JointPtError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             JointPtError::Dimension { what, expected, got } => write!(f, "{what}: expected size {expected}, got {got}"),
-            JointPtError::NonFinite { what, index, value } => write!(f, "{what}[{index}] is not finite ({value})"),
+            JointPtError::NonFinite { what, index, value } => write!(f, "{what}[{}] is not finite ({value})", index + 1),
             JointPtError::BadUnit { what, muscle, value } => {
-                write!(f, "{what}[{muscle}] = {value} is negative (stiffness in N/m and damping in N s/m are >= 0)")
+                write!(f, "{what}[{}] = {value} is negative (stiffness in N/m and damping in N s/m are >= 0)", muscle + 1)
             }
             JointPtError::NonPositiveInertia { joint, value } => {
-                write!(f, "inertia of joint {joint} must be positive, got {value}")
+                write!(f, "inertia of joint {} must be positive, got {value}", joint + 1)
             }
             JointPtError::BadThreshold(v) => write!(f, "moment-arm threshold must be finite and >= 0, got {v}"),
         }

@@ -37,14 +37,14 @@ pub enum StiffnessError {
     NonFinite {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the bad entry.
+        /// Index of the bad entry (0-based; messages name it 1-based).
         index: usize,
         /// The bad value.
         value: f64,
     },
     /// x₀ must be positive (m).
     NonPositiveLength {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// The given x₀, m.
         value: f64,
@@ -55,7 +55,7 @@ pub enum StiffnessError {
     NegativeForce {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// The given tension, N.
         value: f64,
@@ -65,18 +65,18 @@ pub enum StiffnessError {
     OutsideCrossings {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
-        /// Index of the coordinate.
+        /// Index of the coordinate (0-based; messages name it 1-based).
         coordinate: usize,
         /// The moment arm there, m (dimensionless on a prismatic coordinate).
         value: f64,
     },
     /// A crossing list names a coordinate ≥ k, or repeats one.
     BadCrossings {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
-        /// The coordinate named.
+        /// The coordinate named (0-based; messages name it 1-based).
         coordinate: usize,
     },
     /// Packed Hessians need an assembler with declared crossings, the same as theirs.
@@ -103,22 +103,26 @@ impl fmt::Display for StiffnessError {
                 write!(f, "{what}: expected size {expected}, got {got}")
             }
             StiffnessError::NonFinite { what, index, value } => {
-                write!(f, "{what}[{index}] is not finite ({value})")
+                write!(f, "{what}[{}] is not finite ({value})", index + 1)
             }
             StiffnessError::NonPositiveLength { muscle, value } => {
-                write!(f, "x0[{muscle}] must be positive, got {value} m")
+                write!(f, "x0[{}] must be positive, got {value} m", muscle + 1)
             }
             StiffnessError::BadGamma(g) => write!(f, "gamma must be finite and positive, got {g}"),
             StiffnessError::NegativeForce { what, muscle, value } => {
-                write!(f, "{what}[{muscle}] is negative ({value} N); tensions are >= 0")
+                write!(f, "{what}[{}] is negative ({value} N); tensions are >= 0", muscle + 1)
             }
             StiffnessError::OutsideCrossings { what, muscle, coordinate, value } => write!(
                 f,
-                "{what} of muscle {muscle}: entry {coordinate} = {value} lies outside the coordinates it crosses"
+                "{what} of muscle {}: entry {} = {value} lies outside the coordinates it crosses",
+                muscle + 1,
+                coordinate + 1
             ),
             StiffnessError::BadCrossings { muscle, coordinate } => write!(
                 f,
-                "crossings of muscle {muscle}: coordinate {coordinate} is out of range or repeated"
+                "crossings of muscle {}: coordinate {} is out of range or repeated",
+                muscle + 1,
+                coordinate + 1
             ),
             StiffnessError::PackedLayout { expected_blocks, got_blocks } => write!(
                 f,

@@ -41,7 +41,8 @@ pub enum ZeroPhaseError {
     TooShort(usize),
     /// The sampling is not uniform (index of the first step that differs, its step, the first step; s).
     NonUniform {
-        /// Index of the first step that differs.
+        /// 0-based index of the sample that ends the first step that differs (messages name
+        /// the step's two samples 1-based).
         index: usize,
         /// That step, s.
         step_s: f64,
@@ -50,7 +51,7 @@ pub enum ZeroPhaseError {
     },
     /// A row with the wrong number of columns.
     Dimension {
-        /// Index of the row.
+        /// Index of the row (0-based; messages name it 1-based).
         row: usize,
         /// Number of columns of the first row.
         expected: usize,
@@ -59,9 +60,9 @@ pub enum ZeroPhaseError {
     },
     /// A NaN or infinite sample.
     NonFinite {
-        /// Index of the row (sample).
+        /// Index of the row (sample) (0-based; messages name it 1-based).
         row: usize,
-        /// Index of the column.
+        /// Index of the column (0-based; messages name it 1-based).
         column: usize,
     },
 }
@@ -77,10 +78,11 @@ impl fmt::Display for ZeroPhaseError {
             ZeroPhaseError::TooShort(n) => write!(f, "zero-phase derivatives need at least 3 samples, got {n}"),
             ZeroPhaseError::NonUniform { index, step_s, first_step_s } => write!(
                 f,
-                "zero-phase derivatives need uniform sampling: step {index} is {step_s} s, the first {first_step_s} s"
+                "zero-phase derivatives need uniform sampling: the step from sample {index} to sample {} is {step_s} s, the first {first_step_s} s",
+                index + 1
             ),
-            ZeroPhaseError::Dimension { row, expected, got } => write!(f, "row {row} has {got} values, expected {expected}"),
-            ZeroPhaseError::NonFinite { row, column } => write!(f, "sample {row}, column {column} is not finite"),
+            ZeroPhaseError::Dimension { row, expected, got } => write!(f, "row {} has {got} values, expected {expected}", row + 1),
+            ZeroPhaseError::NonFinite { row, column } => write!(f, "sample {}, column {} is not finite", row + 1, column + 1),
         }
     }
 }

@@ -415,7 +415,7 @@ impl Instance {
                     self.last_step = Severity::Error;
                     return self.fail(
                         Severity::Error,
-                        &format!("doStep(t = {t} s, h = {h} s): output {name} (element index {e}) = {x} is not finite"),
+                        &format!("doStep(t = {t} s, h = {h} s): output {name} = {x} is not finite"),
                     );
                 }
                 self.time = t + h;
@@ -1344,7 +1344,7 @@ mod tests {
         assert_eq!(a.set_float64(&[1, 2], &[1.0, 1e10, 1e300]), Severity::Ok);
         assert_eq!(a.do_step(0.0, 0.1), Severity::Error);
         let log = lines.lock().unwrap().join("\n");
-        assert!(log.contains("output R[2,1] (element index 2) = inf is not finite"), "{log}");
+        assert!(log.contains("output R[2,1] = inf is not finite"), "{log}");
         assert_eq!(a.last_step, Severity::Error);
         assert_eq!(a.time, 0.0, "the step did not complete");
         let mut b = array_instance(FmiVersion::Fmi3);

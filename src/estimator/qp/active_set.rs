@@ -153,21 +153,21 @@ pub enum ActiveSetError {
     NonFinite {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the bad entry.
+        /// Index of the bad entry (0-based; messages name it 1-based).
         index: usize,
         /// The bad value.
         value: f64,
     },
     /// A negative diagonal entry of P.
     NegativeCost {
-        /// Index of the diagonal entry.
+        /// Index of the diagonal entry (0-based; messages name it 1-based).
         index: usize,
         /// Its value.
         value: f64,
     },
     /// u_i < l_i.
     BoundsInverted {
-        /// Index of the variable.
+        /// Index of the variable (0-based; messages name it 1-based).
         index: usize,
         /// Lower bound l_i.
         lower: f64,
@@ -182,10 +182,10 @@ impl fmt::Display for ActiveSetError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Dimension { what, expected, got } => write!(f, "{what}: expected size {expected}, got {got}"),
-            Self::NonFinite { what, index, value } => write!(f, "{what}[{index}] is not finite ({value})"),
-            Self::NegativeCost { index, value } => write!(f, "p[{index}] is negative ({value})"),
+            Self::NonFinite { what, index, value } => write!(f, "{what}[{}] is not finite ({value})", index + 1),
+            Self::NegativeCost { index, value } => write!(f, "p[{}] is negative ({value})", index + 1),
             Self::BoundsInverted { index, lower, upper } => {
-                write!(f, "variable {index}: upper bound {upper} is below lower bound {lower}")
+                write!(f, "variable {}: upper bound {upper} is below lower bound {lower}", index + 1)
             }
             Self::BadWeight(w) => write!(f, "penalty weight must be finite and positive, got {w}"),
         }

@@ -115,28 +115,28 @@ pub enum QpError {
     NonFinite {
         /// Name of the input that is wrong.
         what: &'static str,
-        /// Index of the bad entry.
+        /// Index of the bad entry (0-based; messages name it 1-based).
         index: usize,
         /// The bad value.
         value: f64,
     },
     /// φ₀ must be positive (N).
     NonPositivePhi0 {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// The given φ₀, N.
         value: f64,
     },
     /// Tensions cannot be negative (N).
     NegativeBound {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// The given bound, N.
         value: f64,
     },
     /// Φ_min above Φ_max (N).
     BoundsInverted {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
         /// Φ_min, N.
         min: f64,
@@ -149,16 +149,16 @@ pub enum QpError {
     MissingEmg,
     /// A declared crossing names a coordinate that does not exist.
     BadCrossing {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
-        /// The coordinate named.
+        /// The coordinate named (0-based; messages name it 1-based).
         coordinate: usize,
         /// Number of coordinates.
         coordinates: usize,
     },
     /// A contact row names a coordinate that does not exist or a direction other than ±1.
     BadContact {
-        /// The coordinate named.
+        /// The coordinate named (0-based; messages name it 1-based).
         coordinate: usize,
         /// The direction given.
         direction: f64,
@@ -167,14 +167,14 @@ pub enum QpError {
     },
     /// Two joint contact rows on one coordinate (their λ would not be unique).
     DuplicateContact {
-        /// The coordinate with two contact rows.
+        /// The coordinate with two contact rows (0-based; messages name it 1-based).
         coordinate: usize,
     },
     /// A non-zero moment arm (m or dimensionless) where the crossings say there is none.
     OutsideCrossings {
-        /// Index of the muscle.
+        /// Index of the muscle (0-based; messages name it 1-based).
         muscle: usize,
-        /// Index of the coordinate.
+        /// Index of the coordinate (0-based; messages name it 1-based).
         coordinate: usize,
         /// The moment arm there, m (dimensionless on a prismatic coordinate).
         value: f64,
@@ -192,16 +192,16 @@ impl fmt::Display for QpError {
                 write!(f, "{what}: expected size {expected}, got {got}")
             }
             QpError::NonFinite { what, index, value } => {
-                write!(f, "{what}[{index}] is not finite ({value})")
+                write!(f, "{what}[{}] is not finite ({value})", index + 1)
             }
             QpError::NonPositivePhi0 { muscle, value } => {
-                write!(f, "phi0[{muscle}] must be positive, got {value} N")
+                write!(f, "phi0[{}] must be positive, got {value} N", muscle + 1)
             }
             QpError::NegativeBound { muscle, value } => {
-                write!(f, "phi_min[{muscle}] is negative ({value} N); tensions are >= 0")
+                write!(f, "phi_min[{}] is negative ({value} N); tensions are >= 0", muscle + 1)
             }
             QpError::BoundsInverted { muscle, min, max } => {
-                write!(f, "muscle {muscle}: phi_min {min} N is above phi_max {max} N")
+                write!(f, "muscle {}: phi_min {min} N is above phi_max {max} N", muscle + 1)
             }
             QpError::BadPenaltyWeight(w) => {
                 write!(f, "penalty weight must be finite and positive, got {w}")
@@ -209,18 +209,23 @@ impl fmt::Display for QpError {
             QpError::MissingEmg => write!(f, "hybrid mode needs phi_emg"),
             QpError::BadCrossing { muscle, coordinate, coordinates } => write!(
                 f,
-                "crossings of muscle {muscle} name coordinate {coordinate}, but there are {coordinates}"
+                "crossings of muscle {} name coordinate {}, but there are {coordinates}",
+                muscle + 1,
+                coordinate + 1
             ),
             QpError::BadContact { coordinate, direction, coordinates } => write!(
                 f,
-                "contact row at coordinate {coordinate} with direction {direction}: needs a coordinate below {coordinates} and a direction of +1 or -1"
+                "contact row at coordinate {} with direction {direction}: needs one of coordinates 1 to {coordinates} and a direction of +1 or -1",
+                coordinate + 1
             ),
             QpError::DuplicateContact { coordinate } => {
-                write!(f, "two contact rows at coordinate {coordinate}: give each coordinate at most one")
+                write!(f, "two contact rows at coordinate {}: give each coordinate at most one", coordinate + 1)
             }
             QpError::OutsideCrossings { muscle, coordinate, value } => write!(
                 f,
-                "moment arm of muscle {muscle} at coordinate {coordinate} is {value}, outside its declared crossings"
+                "moment arm of muscle {} at coordinate {} is {value}, outside its declared crossings",
+                muscle + 1,
+                coordinate + 1
             ),
             QpError::Setup(s) => write!(f, "Clarabel setup: {s}"),
             QpError::Failed(r) => write!(f, "force QP failed: {r}"),

@@ -438,8 +438,9 @@ fn bad_inputs_are_typed_errors() {
         ForceSolver::new(2, 1, &ForceSolverConfig::new(QpMode::MinNorm, vec![400.0, 0.0])),
         Err(QpError::NonPositivePhi0 { muscle: 1, .. })
     ));
+    // The index is 0-based; the message names the muscle 1-based, as the CSV columns do.
     let msg = QpError::BoundsInverted { muscle: 4, min: 3.0, max: 2.0 }.to_string();
-    assert!(msg.contains("muscle 4") && msg.contains('3') && msg.contains('2'), "{msg}");
+    assert_eq!(msg, "muscle 5: phi_min 3 N is above phi_max 2 N");
     assert!(s.solve(&base).is_ok());
 }
 
