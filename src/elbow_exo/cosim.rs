@@ -408,10 +408,16 @@ impl CoSimModel for ElbowExoModel {
         let law = Law::from_code(v[0] as i32).ok_or_else(|| bad(format!("law {}", v[0])))?;
         let delay_steps = v[6] as usize;
         let (nq, ny) = (self.nq(), self.exo.f_ext().len());
-        let expected = STATE_SCALARS + nq + ny + delay_steps + 1;
-        if v.len() != expected {
-            return Err(bad(format!("{} values, expected {expected}", v.len())));
-        }
+        // The delay line has the length of the delay the exo was configured with. A
+        // delay_steps set after Reset takes effect at initialisation, so a state saved in
+        // between holds the new parameter beside the old line: both are restored as they were.
+        let Some(line_len) = v.len().checked_sub(STATE_SCALARS + nq + ny).filter(|&n| n >= 1) else {
+            return Err(bad(format!(
+                "{} values, expected at least {} (with a delay line of one value)",
+                v.len(),
+                STATE_SCALARS + nq + ny + 1
+            )));
+        };
         let params = ExoParams {
             law,
             alpha: v[1],
@@ -432,7 +438,13 @@ impl CoSimModel for ElbowExoModel {
             tau_exo_before: v[17],
         };
         let rest = &v[STATE_SCALARS..];
-        self.exo.configure(params).map_err(|e| bad(e.to_string()))?;
+        let configured = ExoParams { delay_steps: line_len - 1, ..params };
+        if v[11] != 0.0 && configured != params {
+            return Err(bad(format!(
+                "an initialised state with delay_steps {delay_steps} and a delay line of {line_len} values"
+            )));
+        }
+        self.exo.configure(configured).map_err(|e| bad(e.to_string()))?;
         self.exo
             .restore(out, &rest[nq..nq + ny], &rest[nq + ny..])
             .map_err(bad)?;
@@ -599,6 +611,40 @@ mod tests {
         for i in 0..15 {
             assert_eq!(m.get_float64(idx::F_EXT, i).unwrap().to_bits(), 0.0f64.to_bits());
         }
+    }
+
+    /// Found by tools/fuzz_fmi.py (ElbowExo, sequences 37665301 and 37668138): a delay_steps set
+    /// after Reset takes effect at initialisation, and the state saved in between must restore.
+    #[test]
+    fn a_state_saved_between_a_new_delay_and_initialisation_restores_and_initialises_as_it_would() {
+        let mut m = model();
+        m.set_int32(idx::DELAY_STEPS, 0, 3).unwrap();
+        m.initialize(0.0).unwrap();
+        m.reset();
+        m.set_int32(idx::DELAY_STEPS, 0, 1).unwrap();
+        let saved = m.save_state();
+        m.reset();
+        m.restore_state(&saved).expect("the state this instance handed out");
+        assert_eq!(m.get_int32(idx::DELAY_STEPS, 0).unwrap(), 1);
+        // Initialised, the restored instance runs the delay of 1 step, as the saved one would.
+        let run = |m: &mut ElbowExoModel| {
+            m.initialize(0.0).unwrap();
+            (0..4)
+                .map(|k| {
+                    m.set_float64(idx::TAU_ELBOW, 0, 1.0 + k as f64).unwrap();
+                    m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+                    m.get_float64(idx::TAU_EXO, 0).unwrap().to_bits()
+                })
+                .collect::<Vec<_>>()
+        };
+        let mut fresh = model();
+        fresh.set_int32(idx::DELAY_STEPS, 0, 1).unwrap();
+        assert_eq!(run(&mut m), run(&mut fresh));
+        // An initialised state whose delay line does not match its delay_steps is corrupt.
+        let mut v: Vec<f64> = saved.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
+        v[11] = 1.0;
+        let bytes: Vec<u8> = v.iter().flat_map(|x| x.to_le_bytes()).collect();
+        assert!(matches!(m.restore_state(&bytes), Err(ModelError::BadState(_))));
     }
 
     #[test]
