@@ -38,10 +38,8 @@ set -e
 # pytest's 5 means "no tests collected": not a failure while no Python test exists yet.
 if [ $rc -ne 0 ] && [ $rc -ne 5 ]; then exit $rc; fi
 
-echo "== FMI call-sequence fuzzer: 20 s per FMU (docs/reliability.md, \"Fuzzing\")"
-# The base seed comes from the commit, so each commit explores new sequences and a failure
-# reproduces from the commit alone (the fuzzer prints the seed of every sequence it reports).
-seed=20260001
-if commit=$(git rev-parse --short=7 HEAD 2>/dev/null); then seed=$((16#$commit)); fi
-.venv/bin/python tools/fuzz_fmi.py --minutes 0.34 --seed "$seed"
+echo "== FMI call-sequence fuzzer: 200 000 calls per FMU (docs/reliability.md, \"Fuzzing\")"
+# A fixed base seed, so that CI runs the same sequences on every machine; explore others with
+# `tools/fuzz_fmi.py --minutes N`, which takes its seed from the clock.
+.venv/bin/python tools/fuzz_fmi.py --calls 200000 --seed 20260001
 echo "all tests passed"
