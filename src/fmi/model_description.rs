@@ -186,28 +186,17 @@ fn header(out: &mut String, info: &FmuInfo, version: &str, token_attr: &str, tok
     );
 }
 
-fn common_attrs(v: &Variable) -> String {
-    let mut a = format!(
-        " causality=\"{}\" variability=\"{}\"",
-        causality(v.causality),
-        variability(v.variability)
-    );
-    if let Some(i) = initial(v.initial) {
-        // FMI 2 and 3 forbid `initial` on inputs and the independent variable (handled by Initial::None).
-        let _ = write!(a, " initial=\"{i}\"");
-    }
-    a
-}
-
-/// FMI 2.0 attributes without the spec's defaults (section 2.2.7: variability "continuous",
-/// and `initial` "calculated" for an output). ArmStiffness has about a thousand outputs, and
-/// spelling the defaults out on each adds 46 kB to its model description.
-fn fmi2_attrs(v: &Variable) -> String {
+/// `causality`, `variability` and `initial`. FMI 2.0 (`fmi2`) leaves out the values that are
+/// its defaults (section 2.2.7: variability "continuous", and `initial` "calculated" for an
+/// output): ArmStiffness has about a thousand outputs, and spelling the defaults out on each
+/// adds 46 kB to its model description. FMI 3.0 writes them all.
+fn common_attrs(v: &Variable, fmi2: bool) -> String {
     let mut a = format!(" causality=\"{}\"", causality(v.causality));
-    if v.variability != Variability::Continuous {
+    if !(fmi2 && v.variability == Variability::Continuous) {
         let _ = write!(a, " variability=\"{}\"", variability(v.variability));
     }
-    let default_initial = v.causality == Causality::Output && v.initial == Initial::Calculated;
+    let default_initial = fmi2 && v.causality == Causality::Output && v.initial == Initial::Calculated;
+    // FMI 2 and 3 forbid `initial` on inputs and the independent variable (handled by Initial::None).
     if let Some(i) = initial(v.initial).filter(|_| !default_initial) {
         let _ = write!(a, " initial=\"{i}\"");
     }
@@ -261,7 +250,7 @@ pub fn fmi2_xml(info: &FmuInfo, table: &VariableTable, guid: &str) -> String {
                 esc(&v.element_name(e)),
                 table.fmi2_vr(vi, e),
                 esc(&v.element_description(e)),
-                fmi2_attrs(v)
+                common_attrs(v, true)
             );
             let tag = match v.kind {
                 Kind::Float64 => "Real",
@@ -362,7 +351,7 @@ pub fn fmi3_xml(info: &FmuInfo, table: &VariableTable, token: &str) -> String {
             esc(&v.name),
             table.fmi3_vr(vi),
             esc(&v.description),
-            common_attrs(v)
+            common_attrs(v, false)
         );
         if let (Some(u), Kind::Float64) = (&v.unit, v.kind) {
             let _ = write!(attrs, " declaredType=\"{}\"", esc(u));

@@ -33,7 +33,7 @@ def extract_fmu(path):
     return extract(str(path), unzipdir=tempfile.mkdtemp(dir=_EXTRACT_ROOT))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def armstiff_exe():
     """The release `armstiff` binary, built if it is not there."""
     if not ARMSTIFF.is_file():
